@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(fuzzyforce VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FUZZYFORCE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FUZZYFORCE_BUILD_BENCH "Build the Google Benchmark suite" OFF)
+option(FUZZYFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(FUZZYFORCE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(GNUInstallDirs)
+
+file(GLOB_RECURSE FUZZYFORCE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(fuzzyforce ${FUZZYFORCE_SOURCES})
+add_library(fuzzyforce::fuzzyforce ALIAS fuzzyforce)
+target_include_directories(fuzzyforce PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fuzzyforce PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt)
+target_compile_options(fuzzyforce PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(fuzzyforce PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzyforce)
+
+add_executable(fuzzyforce_app apps/fuzzyforce/main.cpp)
+set_target_properties(fuzzyforce_app PROPERTIES OUTPUT_NAME fuzzyforce)
+target_link_libraries(fuzzyforce_app PRIVATE fuzzyforce CLI11::CLI11 fmt::fmt)
+target_compile_options(fuzzyforce_app PRIVATE -Wall -Wextra)
+
+# install + exported package config so find_package(fuzzyforce) works
+install(TARGETS fuzzyforce EXPORT fuzzyforceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS fuzzyforce_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT fuzzyforceTargets NAMESPACE fuzzyforce::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/fuzzyforceConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/fuzzyforceConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fuzzyforceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fuzzyforceConfig.cmake
+  ${PROJECT_BINARY_DIR}/fuzzyforceConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)
+
+if(FUZZYFORCE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FUZZYFORCE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

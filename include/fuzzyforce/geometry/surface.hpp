@@ -1,0 +1,64 @@
+#pragma once
+/// \file surface.hpp
+/// Constraint surfaces (curves in a planar task): signed distance, closest point, outward normal,
+/// curvature and the Hessian of the signed distance, all the contact models and the controllers
+/// need.
+///
+/// Conventions (one place for each fact):
+///  - the signed distance d(p) is positive inside the solid (penetration), negative in free space;
+///  - the outward unit normal n points from the solid into free space; grad d = -n;
+///  - the contact force on the robot acts along +n (it can only push the tool out of the solid);
+///  - curvature is kappa > 0 where the solid is convex at the closest point (a disc seen from
+///    outside), kappa < 0 where it is concave (the inside of a hole), 0 for a line;
+///  - hessian is the Hessian of d at p (not at the closest point): for a curve,
+///    H = -kappa / (1 - kappa d) t t^T with t the unit tangent; it is what the rigid constraint
+///    needs for its acceleration-level equation d_ddot = -n^T p_ddot + p_dot^T H p_dot.
+
+#include <memory>
+
+#include "fuzzyforce/core/types.hpp"
+
+namespace fuzzyforce {
+
+/// Which side of the curve is the workpiece.
+enum class Solid { kInside, kOutside };
+
+/// Everything a query returns; every field is sized to the surface dimension.
+struct SurfaceQuery {
+  double distance = 0.0;  ///< signed distance d(p), m (positive inside the solid)
+  VectorX closest;        ///< closest point on the surface, m
+  VectorX normal;         ///< outward unit normal at the closest point
+  VectorX tangent;        ///< unit tangent at the closest point (normal rotated by +90 degrees)
+  double curvature = 0.0; ///< signed curvature at the closest point, 1/m
+  MatrixX hessian;        ///< Hessian of d at p, 1/m
+};
+
+/// A constraint surface. Immutable after construction; query() allocates nothing and never
+/// throws. At points where the closest point is not unique (the centre of a circle) the query
+/// picks a documented, deterministic answer and stays finite.
+class Surface {
+ public:
+  virtual ~Surface() = default;
+  /// Dimension of the ambient task space (2 for every surface here).
+  virtual int dim() const noexcept = 0;
+  /// \param[in] p point (dim dim()).  \param[out] out filled completely.
+  virtual void query(const VectorX& p, SurfaceQuery& out) const noexcept = 0;
+  /// Short name of the surface type ("circle", "line", "ellipse").
+  virtual const char* type_name() const noexcept = 0;
+};
+
+/// Circle of centre c and radius R > 0. Solid::kInside: the solid is the disc.
+std::unique_ptr<Surface> make_circle(const Eigen::Vector2d& center, double radius, Solid solid);
+
+/// Straight line through `point` whose outward normal (into free space) is `normal` (any nonzero
+/// length, normalised here) when solid = kInside; kOutside flips the sides (the solid is the
+/// half-plane the normal points into, and the outward normal is -normal).
+std::unique_ptr<Surface> make_line(const Eigen::Vector2d& point, const Eigen::Vector2d& normal,
+                                   Solid solid);
+
+/// Ellipse of centre c, semi-axes (a, b) > 0 along its own axes, rotated by `angle` rad from the
+/// x axis. The closest point is found by a safeguarded Newton iteration to machine precision.
+std::unique_ptr<Surface> make_ellipse(const Eigen::Vector2d& center, const Eigen::Vector2d& semi_axes,
+                                      double angle, Solid solid);
+
+}  // namespace fuzzyforce

@@ -1,0 +1,39 @@
+#pragma once
+/// \file loader.hpp
+/// Parse and validate a scenario file. Every problem becomes one ScenarioError whose what() is a
+/// single line `FILE:LINE: key.path: expected ..., found ...`; nothing is guessed, an unknown key
+/// (a typo) is an error, never a silent default.
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fuzzyforce/scenario/scenario.hpp"
+
+namespace fuzzyforce {
+
+/// Raised by the loader; what() is the whole one-line message (without the leading "error: ").
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An override `key.path=value` applied to the YAML tree before validation (e.g.
+/// `contact.stiffness=1e5`, `disturbances[0].direction=tangent`). The value is parsed as YAML.
+struct Override {
+  std::string path;
+  std::string value;
+};
+
+/// Parse `key.path=value`; throws ScenarioError on a malformed string.
+Override parse_override(const std::string& text);
+
+/// Load, apply overrides, validate. Throws ScenarioError.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// Same from text; `source` names it in messages.
+Scenario load_scenario_from_string(const std::string& text, const std::string& source,
+                                   const std::vector<Override>& overrides = {});
+
+}  // namespace fuzzyforce

@@ -1,0 +1,155 @@
+#pragma once
+/// \file scenario.hpp
+/// The scenario: plain typed structs, every quantity in SI units, filled and validated once by
+/// the loader (scenario/loader.hpp). Nothing downstream re-parses or re-validates; the paper's
+/// numbers live in scenarios/*.yaml, not here (the defaults below are the documented defaults of
+/// optional keys, see docs/scenario.md).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "fuzzyforce/geometry/surface.hpp"
+
+namespace fuzzyforce {
+
+/// robot: the arm. Only planar_2link exists so far; the lists have one entry per link.
+struct RobotSpec {
+  std::string type = "planar_2link";
+  std::vector<double> link_lengths;  ///< m, > 0
+  std::vector<double> masses;        ///< kg, > 0
+  std::vector<double> com;           ///< distance of each link's centre of mass from its joint, m, >= 0
+  std::vector<double> inertias;      ///< inertia of each link about its centre of mass, kg m^2, >= 0
+  std::array<double, 2> gravity{0.0, -9.81};  ///< m/s^2, default: vertical plane
+};
+
+/// surface: the workpiece contour.
+struct SurfaceSpec {
+  std::string type = "circle";  ///< circle | line | ellipse
+  std::array<double, 2> center{0.0, 0.0};     ///< circle, ellipse
+  double radius = 0.0;                        ///< circle, m
+  std::array<double, 2> semi_axes{0.0, 0.0};  ///< ellipse, m
+  double angle = 0.0;                         ///< ellipse, rad
+  std::array<double, 2> point{0.0, 0.0};      ///< line
+  std::array<double, 2> normal{0.0, 1.0};     ///< line: outward normal for solid: inside
+  Solid solid = Solid::kInside;
+};
+
+enum class ContactModelType { kKelvinVoigt, kHuntCrossley, kRigidBilateral, kRigidUnilateral };
+
+/// contact: how the environment produces the force (the paper does not say; docs/contact.md).
+struct ContactSpec {
+  ContactModelType model = ContactModelType::kKelvinVoigt;
+  double stiffness = 0.0;    ///< k_e: N/m (kelvin_voigt), N/m^p (hunt_crossley)
+  double damping = 0.0;      ///< c_e: N s/m (kelvin_voigt); c_hc: s/m (hunt_crossley)
+  double exponent = 1.5;     ///< p (hunt_crossley)
+  double restitution = 0.0;  ///< e in [0, 1] (rigid_unilateral)
+  /// Baumgarte stabilisation of the rigid constraint: d_ddot + 2 w d_dot + w^2 d = 0, w in rad/s
+  double baumgarte_frequency = 50.0;
+};
+
+enum class TrajectoryType { kCircle, kLine, kHold };
+
+/// trajectory: the planned end-effector path r_d(t) (paper eq. 21-22 for the circle).
+struct TrajectorySpec {
+  TrajectoryType type = TrajectoryType::kCircle;
+  std::array<double, 2> center{0.0, 0.0};  ///< circle: x_d = c_x - R sin(w t + phase), y_d = c_y + R cos(w t + phase)
+  double radius = 0.0;                      ///< circle, m
+  double angular_velocity = 0.0;            ///< circle, rad/s
+  double phase = 0.0;                       ///< circle, rad
+  std::array<double, 2> start{0.0, 0.0};    ///< line: x_d = start + velocity t
+  std::array<double, 2> velocity{0.0, 0.0}; ///< line, m/s
+  std::array<double, 2> point{0.0, 0.0};    ///< hold
+};
+
+/// force: the unidirectional force targets, N (paper eq. 10, Section 4).
+struct ForceSpec {
+  double desired = 0.0;  ///< f_dm
+  double max = 0.0;      ///< f_max > f_min
+  double min = 0.0;      ///< f_min >= 0
+};
+
+enum class DisturbanceDirection { kOutwardNormal, kInwardNormal, kTangent, kFixed };
+
+/// disturbances[i]: a rectangular force pulse on the end effector, active for
+/// start <= t < start + duration.
+struct DisturbanceSpec {
+  double start = 0.0;     ///< s
+  double duration = 0.0;  ///< s, > 0
+  double magnitude = 0.0; ///< N, >= 0
+  DisturbanceDirection direction = DisturbanceDirection::kOutwardNormal;
+  std::array<double, 2> vector{0.0, 0.0};  ///< kFixed: direction [fx, fy] (normalised at load)
+};
+
+/// controller.fuzzy: membership and consequent parameters of Rule Sets 1 and 2 (eq. 13-20).
+struct FuzzySpec {
+  double d_small = 5.0;    ///< d_s, N s/m
+  double d_medium = 15.0;  ///< d_med, N s/m
+  double d_big = 25.0;     ///< d_b, N s/m
+  double lambda = 5.0;     ///< eq. 18, 1/s, > 0
+  double k_p = 1.0;        ///< slope of `positive` (eq. 13)
+  double k_n = 1.0;        ///< slope of `negative` (eq. 14)
+  double k_small = 1.0;    ///< gaussian widths (eq. 15-17); no effect on a centre average
+  double k_medium = 1.0;
+  double k_big = 1.0;
+  /// Rule Set 1 stiffness centres, N/m; negative means "lambda x the d centre" (the default).
+  double km_small = -1.0;
+  double km_medium = -1.0;
+  double km_big = -1.0;
+};
+
+/// controller: paper eq. 7 with fixed (impedance) or fuzzy-tuned (eq. 18-20) d_m, k_m.
+struct ControllerSpec {
+  std::string type = "impedance";  ///< impedance | fuzzy_unidirectional | fuzzy_rule_set_1
+  double inertia = 0.0;    ///< m_m, kg, > 0
+  double damping = 0.0;    ///< d_m, N s/m (impedance)
+  double stiffness = 0.0;  ///< k_m, N/m (impedance)
+  FuzzySpec fuzzy;
+};
+
+/// initial: the start state.
+struct InitialSpec {
+  bool at_reference = true;  ///< at rest at x_d(0) by inverse kinematics
+  bool elbow_positive = true;///< sign of q2 for the inverse kinematics
+  std::vector<double> q;     ///< explicit start (when !at_reference), rad
+  std::vector<double> dq;    ///< explicit start, rad/s (default zeros)
+};
+
+enum class IntegratorType { kRk4, kSemiImplicitEuler };
+
+/// simulation: fixed-step integration.
+struct SimulationSpec {
+  double duration = 0.0;  ///< s, > 0
+  double dt = 0.0;        ///< s, > 0
+  IntegratorType integrator = IntegratorType::kRk4;
+  /// 0: continuous control (evaluated at every integrator stage); > 0: sampled with zero-order
+  /// hold, a multiple of dt.
+  double control_period = 0.0;
+};
+
+struct OutputSpec {
+  double sample_period = 1.0e-3;  ///< s, >= dt; rows of timeseries.csv
+};
+
+struct MetricsSpec {
+  double from = 0.0;  ///< s; metrics over t >= from
+};
+
+/// A whole validated scenario.
+struct Scenario {
+  std::string name;
+  std::string source;  ///< file it came from (for messages)
+  RobotSpec robot;
+  SurfaceSpec surface;
+  ContactSpec contact;
+  TrajectorySpec trajectory;
+  ForceSpec force;
+  std::vector<DisturbanceSpec> disturbances;
+  ControllerSpec controller;
+  InitialSpec initial;
+  SimulationSpec simulation;
+  OutputSpec output;
+  MetricsSpec metrics;
+};
+
+}  // namespace fuzzyforce
