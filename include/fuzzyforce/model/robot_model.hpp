@@ -1,0 +1,76 @@
+#pragma once
+/// \file robot_model.hpp
+/// Joint-space dynamics of a rigid arm (paper eq. 1-3) and its task-space form (eq. 4).
+///
+///   M(q) qdd + C(q, dq) dq + G(q) = tau + J(q)^T f            (eq. 1)
+///   r = phi(q),  r_dot = J(q) dq                              (eq. 2-3)
+///
+/// Model/data split as in Pinocchio: a RobotModel is immutable after construction; every buffer
+/// lives in a RobotData sized once by make_data(). compute() fills the whole RobotData in one
+/// call (one virtual call per integrator stage), allocates nothing and never throws.
+
+#include <memory>
+
+#include "fuzzyforce/core/types.hpp"
+
+namespace fuzzyforce {
+
+/// Everything the controllers and the simulator need at one state (q, dq).
+struct RobotData {
+  MatrixQ M;        ///< inertia matrix M(q) (dof x dof), kg m^2
+  VectorQ c;        ///< Coriolis and centrifugal torques C(q, dq) dq (dof), N m
+  VectorQ g;        ///< gravity torques G(q) (dof), N m
+  VectorX x;        ///< end-effector position phi(q) (task_dim), m
+  VectorX xdot;     ///< end-effector velocity J dq (task_dim), m/s
+  MatrixXQ J;       ///< end-effector Jacobian (task_dim x dof)
+  VectorX Jdot_dq;  ///< dJ/dt dq (task_dim), m/s^2
+};
+
+/// An arm: n revolute or prismatic joints, an end-effector point in a 2-D or 3-D task space.
+class RobotModel {
+ public:
+  virtual ~RobotModel() = default;
+  /// Number of joints (<= kMaxDof).
+  virtual int dof() const noexcept = 0;
+  /// Task-space dimension (<= kMaxTask).
+  virtual int task_dim() const noexcept = 0;
+  /// Fill every field of `data` at (q, dq). \param[in] q joints (dim dof). \param[in] dq (dim dof).
+  virtual void compute(const VectorQ& q, const VectorQ& dq, RobotData& data) const noexcept = 0;
+  /// The Coriolis matrix C(q, dq) (dof x dof) whose product with dq is RobotData::c, chosen so
+  /// that dM/dt - 2C is skew-symmetric (paper Property 2).
+  virtual void coriolis_matrix(const VectorQ& q, const VectorQ& dq, MatrixQ& C) const noexcept = 0;
+  /// End-effector position phi(q) (eq. 2).
+  virtual void forward_kinematics(const VectorQ& q, VectorX& x) const noexcept = 0;
+  /// Joint positions reaching x; `elbow_positive` picks the branch (sign of q2 for the 2-link arm).
+  /// \return false when x is out of reach (q is left unchanged).
+  virtual bool inverse_kinematics(const VectorX& x, bool elbow_positive, VectorQ& q) const noexcept = 0;
+  /// Kinetic energy 1/2 dq^T M dq, J.
+  virtual double kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept = 0;
+  /// Potential energy in the gravity field (zero at the base), J.
+  virtual double potential_energy(const VectorQ& q) const noexcept = 0;
+  /// Short name ("planar_2link").
+  virtual const char* type_name() const noexcept = 0;
+};
+
+/// A RobotData sized for `model` (the only allocation-free-later step: call at configure).
+RobotData make_data(const RobotModel& model);
+
+/// Task-space dynamics of eq. 4, for a square, invertible Jacobian:
+///   M_r r_ddot + C_r r_dot + G_r = J^-T tau + f
+///   M_r = J^-T M J^-1,  C_r r_dot = J^-T C dq - M_r Jdot dq,  G_r = J^-T G.
+struct TaskSpaceData {
+  MatrixX Jinv;     ///< J^-1 (task_dim x task_dim)
+  MatrixX Mr;       ///< M_r, kg
+  VectorX Cr_rdot;  ///< C_r r_dot, N
+  VectorX Gr;       ///< G_r, N
+  double det_J = 0.0;
+};
+
+/// A TaskSpaceData sized for `model`.
+TaskSpaceData make_task_space_data(const RobotModel& model);
+
+/// Compute eq. 4 from a filled RobotData. Returns Status::kSingular when |det J| <= min_det (the
+/// outputs are then left unchanged) and kNonFinite for a non-finite result. noexcept, no heap.
+Status compute_task_space(const RobotData& data, TaskSpaceData& ts, double min_det = 1e-9) noexcept;
+
+}  // namespace fuzzyforce

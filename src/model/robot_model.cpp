@@ -1,0 +1,72 @@
+#include "fuzzyforce/model/robot_model.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace fuzzyforce {
+
+RobotData make_data(const RobotModel& model) {
+  const int n = model.dof();
+  const int m = model.task_dim();
+  RobotData d;
+  d.M = MatrixQ::Zero(n, n);
+  d.c = VectorQ::Zero(n);
+  d.g = VectorQ::Zero(n);
+  d.x = VectorX::Zero(m);
+  d.xdot = VectorX::Zero(m);
+  d.J = MatrixXQ::Zero(m, n);
+  d.Jdot_dq = VectorX::Zero(m);
+  return d;
+}
+
+TaskSpaceData make_task_space_data(const RobotModel& model) {
+  const int m = model.task_dim();
+  TaskSpaceData ts;
+  ts.Jinv = MatrixX::Zero(m, m);
+  ts.Mr = MatrixX::Zero(m, m);
+  ts.Cr_rdot = VectorX::Zero(m);
+  ts.Gr = VectorX::Zero(m);
+  return ts;
+}
+
+namespace {
+
+// inverse of a small square matrix without heap: closed forms for 2x2 and 3x3
+bool small_inverse(const MatrixXQ& A, MatrixX& inv, double& det, double min_det) noexcept {
+  const auto n = A.rows();
+  if (n == 2) {
+    det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    if (!(std::abs(det) > min_det)) return false;
+    inv.resize(2, 2);
+    inv << A(1, 1) / det, -A(0, 1) / det, -A(1, 0) / det, A(0, 0) / det;
+    return true;
+  }
+  if (n == 3) {
+    const Eigen::Matrix3d B = A.topLeftCorner(3, 3);
+    det = B.determinant();
+    if (!(std::abs(det) > min_det)) return false;
+    inv = B.inverse();
+    return true;
+  }
+  det = 0.0;
+  return false;
+}
+
+}  // namespace
+
+Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double min_det) noexcept {
+  if (d.J.rows() != d.J.cols()) return Status::kSingular;
+  double det = 0.0;
+  if (!small_inverse(d.J, ts.Jinv, det, min_det)) return Status::kSingular;
+  ts.det_J = det;
+  // M_r = J^-T M J^-1 (eq. 4)
+  ts.Mr.noalias() = ts.Jinv.transpose() * d.M * ts.Jinv;
+  // C_r r_dot = J^-T C dq - M_r Jdot dq, because d(J^-1)/dt r_dot = -J^-1 Jdot dq
+  ts.Cr_rdot.noalias() = ts.Jinv.transpose() * d.c;
+  ts.Cr_rdot.noalias() -= ts.Mr * d.Jdot_dq;
+  ts.Gr.noalias() = ts.Jinv.transpose() * d.g;
+  if (!ts.Mr.allFinite() || !ts.Cr_rdot.allFinite() || !ts.Gr.allFinite()) return Status::kNonFinite;
+  return Status::kOk;
+}
+
+}  // namespace fuzzyforce
