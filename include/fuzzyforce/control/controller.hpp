@@ -1,0 +1,119 @@
+#pragma once
+/// \file controller.hpp
+/// Task-space force controllers for a real robot loop, usable without the simulator.
+///
+/// Lifecycle as in ros2_control: construct + configure (validate parameters, size every buffer;
+/// may throw std::invalid_argument), activate (reset internal state, no allocation), update
+/// (real time: no allocation, no exception, no I/O; returns a Status).
+///
+/// All the paper's controllers share the torque law of eq. 7 and differ only in how the target
+/// damping d_m and stiffness k_m are chosen at each update:
+///   tau = J^T [ M_r (r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d)) + C_r r_dot + G_r - f ]
+/// with e = r_d - r, f the measured contact force on the robot and f_d = f_dm n (eq. 8).
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fuzzyforce/core/types.hpp"
+#include "fuzzyforce/model/robot_model.hpp"
+
+namespace fuzzyforce {
+
+/// The force targets of eq. 9-12, N.
+struct ForceTargets {
+  double f_dm = 0.0;   ///< desired normal force magnitude
+  double f_max = 0.0;  ///< upper bound of the unidirectional force
+  double f_min = 0.0;  ///< lower bound (the paper's Section 4 uses 1 N; eq. 12 uses 0)
+};
+
+/// What the controller reads at one update (all measured or planned; no simulator state).
+struct ControlInput {
+  double t = 0.0;   ///< s
+  VectorQ q;        ///< measured joint positions (dof)
+  VectorQ dq;       ///< measured joint velocities (dof)
+  VectorX force;    ///< measured contact force on the robot (task_dim), N
+  VectorX normal;   ///< outward unit normal of the surface at the contact (task_dim)
+  VectorX x_d;      ///< reference position r_d (task_dim), m
+  VectorX v_d;      ///< reference velocity (task_dim), m/s
+  VectorX a_d;      ///< reference acceleration (task_dim), m/s^2
+};
+
+/// Most rules any built-in rule base has (Rule Set 1: 9).
+inline constexpr int kMaxRuleStrengths = 16;
+
+/// What the controller writes at one update.
+struct ControlOutput {
+  VectorQ tau;             ///< joint torques (dof), N m
+  double d_m = 0.0;        ///< target damping used, N s/m
+  double k_m = 0.0;        ///< target stiffness used, N/m
+  double s = 0.0;          ///< eq. 18 (0 where unused)
+  double f_m = 0.0;        ///< measured force along the normal, n^T f, N
+  bool fuzzy_fallback = false;  ///< no fuzzy rule fired; the documented fallback was used
+  std::array<double, kMaxRuleStrengths> strengths{};  ///< normalised rule strengths (n_strengths)
+};
+
+/// Base of every controller.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Reset internal state (none for the paper's controllers). No allocation.
+  virtual void activate() noexcept {}
+  /// One control update. \param[in] in measured state, force and reference. \param[out] out
+  /// filled on kOk; on any other status out.tau is set to zero.
+  virtual Status update(const ControlInput& in, ControlOutput& out) noexcept = 0;
+  /// Scenario name of the controller type.
+  virtual const char* type_name() const noexcept = 0;
+  /// Names of the rule strengths the controller reports (the CSV adds one column each).
+  virtual std::vector<std::string> strength_names() const { return {}; }
+};
+
+/// Shared eq. 7 machinery: holds the nominal model and the workspace.
+class TaskSpaceController : public Controller {
+ public:
+  /// \param[in] nominal the controller's model of the arm (may differ from the plant, Remark 3);
+  /// the controller keeps a reference, so it must outlive the controller.
+  TaskSpaceController(const RobotModel& nominal, const ForceTargets& targets, double m_m);
+
+  const ForceTargets& targets() const noexcept { return targets_; }
+  double inertia() const noexcept { return m_m_; }
+  /// Size of the model's joint space.
+  int dof() const noexcept { return model_.dof(); }
+
+ protected:
+  /// Fill data_ and ts_ from the measured state. Call first in update().
+  Status prepare(const ControlInput& in) noexcept;
+  /// eq. 7 with the given d_m, k_m, after prepare().
+  Status torque(const ControlInput& in, double d_m, double k_m, ControlOutput& out) noexcept;
+  /// Velocity error e_dot = v_d - J dq and position error e = r_d - r, after prepare().
+  const VectorX& e() const noexcept { return e_; }
+  const VectorX& e_dot() const noexcept { return e_dot_; }
+
+  const RobotModel& model_;
+  ForceTargets targets_;
+  double m_m_;
+  RobotData data_;
+  TaskSpaceData ts_;
+  VectorX e_, e_dot_, w_;
+};
+
+/// Fixed-parameter impedance controller: eq. 7 with constant m_m, d_m, k_m (paper Section 4
+/// uses m_m = 1.2, d_m = 15, k_m = 60).
+class ImpedanceController final : public TaskSpaceController {
+ public:
+  ImpedanceController(const RobotModel& nominal, const ForceTargets& targets, double m_m,
+                      double d_m, double k_m);
+  Status update(const ControlInput& in, ControlOutput& out) noexcept override;
+  const char* type_name() const noexcept override { return "impedance"; }
+
+ private:
+  double d_m_, k_m_;
+};
+
+/// A ControlInput sized for `model`.
+ControlInput make_control_input(const RobotModel& model);
+/// A ControlOutput sized for `model`.
+ControlOutput make_control_output(const RobotModel& model);
+
+}  // namespace fuzzyforce

@@ -1,0 +1,65 @@
+#pragma once
+/// \file metrics.hpp
+/// Run metrics, accumulated at every step (not only at output samples) over t >= metrics.from.
+/// The key names are a contract (docs/outputs.md).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fuzzyforce/sim/simulator.hpp"
+
+namespace fuzzyforce {
+
+struct Metrics {
+  double min_normal_force_N = 0.0;
+  double max_normal_force_N = 0.0;
+  double contact_lost_s = 0.0;    ///< time with fn <= 0
+  long separations = 0;           ///< in-contact (fn > 0) to lost (fn <= 0) transitions
+  double over_max_s = 0.0;        ///< time with fn >= f_max
+  double rms_force_error_N = 0.0; ///< RMS of fn - f_dm
+  double rms_position_error_m = 0.0;
+  double max_position_error_m = 0.0;
+  double max_abs_torque_Nm = 0.0;
+  double dm_min = 0.0;
+  double dm_max = 0.0;
+  double km_min = 0.0;
+  double km_max = 0.0;
+  /// min fn over t >= the first disturbance's start (NaN-free: equals min_normal_force_N when
+  /// there is no disturbance)
+  double min_normal_force_after_disturbance_N = 0.0;
+  double max_penetration_m = 0.0;  ///< largest signed distance into the solid
+  double rms_tangential_error_m = 0.0;  ///< RMS of t^T (r_d - r)
+  long steps = 0;
+  double wall_time_s = 0.0;
+  bool ok = true;
+  std::string status = "ok";  ///< ok | failed
+  std::string failure;        ///< why, when failed
+
+  /// (key, value) pairs of the numeric metrics in their contract order.
+  std::vector<std::pair<std::string, double>> numeric() const;
+  /// metrics.json text.
+  std::string to_json() const;
+};
+
+/// Accumulates Metrics from the samples of a run. add() is noexcept and allocation-free.
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(double from, double f_dm, double f_max, double t_disturbance);
+  /// \param[in] s the state at the end of a step. \param[in] dt the step.
+  void add(const SimSample& s, double dt) noexcept;
+  Metrics finish(long steps, double wall_time_s) const;
+
+ private:
+  double from_, f_dm_, f_max_, t_dist_;
+  long n_ = 0;
+  bool prev_contact_ = true;
+  bool have_prev_ = false;
+  double min_fn_ = 0.0, max_fn_ = 0.0, lost_ = 0.0, over_ = 0.0, sum_fe2_ = 0.0, sum_pe2_ = 0.0;
+  double max_pe_ = 0.0, max_tau_ = 0.0, dm_min_ = 0.0, dm_max_ = 0.0, km_min_ = 0.0, km_max_ = 0.0;
+  double min_fn_dist_ = 0.0, max_pen_ = 0.0, sum_te2_ = 0.0;
+  long separations_ = 0;
+  bool any_dist_ = false;
+};
+
+}  // namespace fuzzyforce

@@ -1,0 +1,22 @@
+#pragma once
+/// \file run.hpp
+/// One whole run of a scenario: simulate, accumulate metrics, optionally record
+/// timeseries.csv and metrics.json into a folder.
+
+#include <string>
+
+#include "fuzzyforce/scenario/scenario.hpp"
+#include "fuzzyforce/sim/metrics.hpp"
+
+namespace fuzzyforce {
+
+struct RunOptions {
+  std::string out_dir;  ///< empty: no files
+};
+
+/// Run to the end or to the first failing step. A failed run still returns metrics (over what
+/// was simulated) with status "failed" and the reason, and what was recorded stays a valid CSV.
+/// Throws ScenarioError for a scenario that cannot be built and std::runtime_error for I/O.
+Metrics run_scenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace fuzzyforce

@@ -1,0 +1,121 @@
+#pragma once
+/// \file simulator.hpp
+/// Fixed-step simulation of the constrained arm (paper eq. 1 with the disturbance of Section 4):
+///   M(q) qdd + C(q, dq) dq + G(q) = tau + J^T (f + f_dist)
+/// with the contact force f from one of four environment models (docs/contact.md):
+///  - kelvin_voigt, hunt_crossley: compliant, f = f_m(delta, ddelta) n, f_m >= 0;
+///  - rigid_bilateral: holonomic constraint d(x) = 0 at acceleration level with Baumgarte
+///    stabilisation d_ddot + 2 w d_dot + w^2 d = 0; f = lambda n with lambda signed;
+///  - rigid_unilateral: the same while lambda >= 0; when lambda would turn negative the contact
+///    opens (located inside the step) and the arm flies free; a re-contact (located inside the
+///    step) is an impact with restitution e that resets the normal velocity.
+/// With continuous control (control_period 0) the controller runs at every integrator stage; for
+/// the rigid models the torque depends on the constraint force and the force on the torque (an
+/// algebraic loop), solved at every stage by a secant iteration to machine precision (exact in
+/// one secant step when the controller is affine in the force, as the impedance controller is).
+///
+/// Construction (build) validates and allocates; step() allocates nothing, never throws and
+/// returns a Status.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fuzzyforce/control/controller.hpp"
+#include "fuzzyforce/core/types.hpp"
+#include "fuzzyforce/geometry/surface.hpp"
+#include "fuzzyforce/model/robot_model.hpp"
+#include "fuzzyforce/scenario/scenario.hpp"
+#include "fuzzyforce/trajectory/trajectory.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace fuzzyforce {
+
+/// Everything known at one instant of the simulation (one integrator stage or a step boundary).
+struct SimSample {
+  double t = 0.0;
+  VectorQ q, dq, qdd;
+  VectorX x;        ///< end-effector position, m
+  VectorX xdot;     ///< m/s
+  VectorX xddot;    ///< m/s^2 (J qdd + Jdot dq)
+  Reference ref;    ///< r_d, its velocity and acceleration
+  VectorX force;    ///< contact force on the robot, N
+  double fn = 0.0;  ///< signed normal force along the outward normal, N
+  VectorX normal;   ///< outward normal at the closest surface point
+  VectorX tangent;
+  double delta = 0.0;  ///< signed distance into the solid, m
+  VectorX fdist;    ///< disturbance force, N
+  VectorQ tau;      ///< applied joint torques, N m
+  ControlOutput ctrl;   ///< the controller's last output (d_m, k_m, s, strengths)
+  bool contact_mode = false;  ///< rigid models: the constraint is active
+  int loop_iterations = 0;    ///< secant iterations of the algebraic loop (rigid models)
+  double loop_residual = 0.0; ///< |constraint acceleration residual| at the solution, m/s^2
+};
+
+/// The simulator of one scenario.
+class Simulator {
+ public:
+  /// Build every object from a validated scenario. Throws ScenarioError (scenario/loader.hpp)
+  /// when the scenario cannot be simulated (an unreachable start, a singular start pose).
+  explicit Simulator(const Scenario& scenario);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Advance one dt. noexcept, no heap; on a failure the state is left at the last good step.
+  Status step() noexcept;
+
+  /// The state at time(), with forces, torques and the controller's output.
+  const SimSample& sample() const noexcept { return now_; }
+  double time() const noexcept { return now_.t; }
+  long step_index() const noexcept { return k_; }
+  /// Steps of the whole scenario, duration / dt rounded.
+  long total_steps() const noexcept { return n_steps_; }
+  double dt() const noexcept { return dt_; }
+  const Scenario& scenario() const noexcept { return sc_; }
+  const Controller& controller() const noexcept { return *controller_; }
+  const RobotModel& plant() const noexcept { return *plant_; }
+  const Surface& surface() const noexcept { return *surface_; }
+  /// Why the last failing step failed (empty while all is well).
+  const std::string& failure() const noexcept { return failure_; }
+  /// Count of contact openings and impacts located inside steps (rigid_unilateral).
+  long openings() const noexcept { return openings_; }
+  long impacts() const noexcept { return impacts_; }
+
+ private:
+  Status evaluate(double t, const VectorQ& q, const VectorQ& dq, bool control_now, double t_dist,
+                  bool contact_mode, SimSample& out) noexcept;
+  Status solve_rigid(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
+                     SimSample& out) noexcept;
+  Status control(SimSample& s) noexcept;
+  void accelerations(SimSample& s) noexcept;
+  Status advance(double h, bool control_now, bool contact_mode, const SimSample& k1, VectorQ& q,
+                 VectorQ& dq) noexcept;
+  void impact(VectorQ& q, VectorQ& dq) noexcept;
+  bool control_instant(long k) const noexcept;
+  void set_failure(Status st, const char* where) noexcept;
+
+  Scenario sc_;
+  std::unique_ptr<RobotModel> plant_;
+  std::unique_ptr<RobotModel> nominal_;
+  std::unique_ptr<Surface> surface_;
+  std::unique_ptr<Controller> controller_;
+  Trajectory trajectory_;
+  double dt_ = 0.0;
+  long n_steps_ = 0;
+  long control_every_ = 0;  // 0: continuous
+  long k_ = 0;
+  bool contact_mode_ = false;
+  long openings_ = 0, impacts_ = 0;
+  double lambda_warm_ = 0.0;
+  VectorQ held_tau_;
+  SimSample now_, stage_, probe_;
+  RobotData pd_;
+  SurfaceQuery sq_;
+  ControlInput cin_;
+  Eigen::LLT<MatrixQ> llt_;
+  std::string failure_;
+};
+
+}  // namespace fuzzyforce

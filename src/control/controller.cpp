@@ -1,0 +1,120 @@
+#include "fuzzyforce/control/controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace fuzzyforce {
+
+namespace {
+
+void require_positive(double v, const char* what) {
+  if (!(std::isfinite(v) && v > 0.0)) {
+    throw std::invalid_argument(std::string(what) + ": expected a finite number > 0, got " +
+                                std::to_string(v));
+  }
+}
+
+void require_non_negative(double v, const char* what) {
+  if (!(std::isfinite(v) && v >= 0.0)) {
+    throw std::invalid_argument(std::string(what) + ": expected a finite number >= 0, got " +
+                                std::to_string(v));
+  }
+}
+
+bool all_finite(const ControlInput& in) noexcept {
+  return std::isfinite(in.t) && in.q.allFinite() && in.dq.allFinite() && in.force.allFinite() &&
+         in.normal.allFinite() && in.x_d.allFinite() && in.v_d.allFinite() && in.a_d.allFinite();
+}
+
+}  // namespace
+
+ControlInput make_control_input(const RobotModel& model) {
+  ControlInput in;
+  in.q = VectorQ::Zero(model.dof());
+  in.dq = VectorQ::Zero(model.dof());
+  in.force = VectorX::Zero(model.task_dim());
+  in.normal = VectorX::Zero(model.task_dim());
+  in.x_d = VectorX::Zero(model.task_dim());
+  in.v_d = VectorX::Zero(model.task_dim());
+  in.a_d = VectorX::Zero(model.task_dim());
+  return in;
+}
+
+ControlOutput make_control_output(const RobotModel& model) {
+  ControlOutput out;
+  out.tau = VectorQ::Zero(model.dof());
+  return out;
+}
+
+TaskSpaceController::TaskSpaceController(const RobotModel& nominal, const ForceTargets& targets,
+                                         double m_m)
+    : model_(nominal), targets_(targets), m_m_(m_m) {
+  if (nominal.dof() != nominal.task_dim()) {
+    throw std::invalid_argument(
+        "controller: eq. 7 needs a square Jacobian, expected dof == task_dim, got dof " +
+        std::to_string(nominal.dof()) + " and task_dim " + std::to_string(nominal.task_dim()));
+  }
+  require_positive(m_m, "controller.inertia (m_m)");
+  require_non_negative(targets.f_min, "force.min");
+  require_positive(targets.f_max, "force.max");
+  if (!(targets.f_max > targets.f_min)) {
+    throw std::invalid_argument("force: expected max > min, got max " +
+                                std::to_string(targets.f_max) + " and min " +
+                                std::to_string(targets.f_min));
+  }
+  if (!std::isfinite(targets.f_dm)) throw std::invalid_argument("force.desired: expected finite");
+  data_ = make_data(nominal);
+  ts_ = make_task_space_data(nominal);
+  e_ = VectorX::Zero(nominal.task_dim());
+  e_dot_ = VectorX::Zero(nominal.task_dim());
+  w_ = VectorX::Zero(nominal.task_dim());
+}
+
+Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
+  if (!all_finite(in)) return Status::kNonFinite;
+  model_.compute(in.q, in.dq, data_);
+  const Status st = compute_task_space(data_, ts_);
+  if (st != Status::kOk) return st;
+  e_.noalias() = in.x_d - data_.x;
+  e_dot_.noalias() = in.v_d - data_.xdot;
+  return Status::kOk;
+}
+
+Status TaskSpaceController::torque(const ControlInput& in, double d_m, double k_m,
+                                   ControlOutput& out) noexcept {
+  // w = r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d), f_d = f_dm n (eq. 7, 8)
+  w_.noalias() = in.a_d + (d_m * e_dot_ + k_m * e_ + in.force - targets_.f_dm * in.normal) / m_m_;
+  // tau = J^T [M_r w + C_r r_dot + G_r - f]
+  VectorX task = ts_.Mr * w_;
+  task += ts_.Cr_rdot + ts_.Gr - in.force;
+  out.tau.noalias() = data_.J.transpose() * task;
+  out.d_m = d_m;
+  out.k_m = k_m;
+  out.f_m = in.normal.dot(in.force);
+  if (!out.tau.allFinite()) {
+    out.tau.setZero();
+    return Status::kNonFinite;
+  }
+  return Status::kOk;
+}
+
+ImpedanceController::ImpedanceController(const RobotModel& nominal, const ForceTargets& targets,
+                                         double m_m, double d_m, double k_m)
+    : TaskSpaceController(nominal, targets, m_m), d_m_(d_m), k_m_(k_m) {
+  require_non_negative(d_m, "controller.damping (d_m)");
+  require_non_negative(k_m, "controller.stiffness (k_m)");
+}
+
+Status ImpedanceController::update(const ControlInput& in, ControlOutput& out) noexcept {
+  const Status st = prepare(in);
+  if (st != Status::kOk) {
+    out.tau.setZero();
+    return st;
+  }
+  out.s = 0.0;
+  out.fuzzy_fallback = false;
+  return torque(in, d_m_, k_m_, out);
+}
+
+}  // namespace fuzzyforce

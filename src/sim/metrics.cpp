@@ -1,0 +1,135 @@
+#include "fuzzyforce/sim/metrics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fuzzyforce {
+
+MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
+                                       double t_disturbance)
+    : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance) {}
+
+void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
+  if (s.t < from_ - 1e-12) return;
+  const double fn = s.fn;
+  const bool contact = fn > 0.0;
+  const double pe = (s.ref.x - s.x).norm();
+  const double te = s.tangent.dot(s.ref.x - s.x);
+  const double tau = s.tau.cwiseAbs().maxCoeff();
+  if (n_ == 0) {
+    min_fn_ = max_fn_ = fn;
+    dm_min_ = dm_max_ = s.ctrl.d_m;
+    km_min_ = km_max_ = s.ctrl.k_m;
+    max_pen_ = s.delta;
+  }
+  ++n_;
+  min_fn_ = std::min(min_fn_, fn);
+  max_fn_ = std::max(max_fn_, fn);
+  if (!contact) lost_ += dt;
+  if (fn >= f_max_) over_ += dt;
+  if (have_prev_ && prev_contact_ && !contact) ++separations_;
+  prev_contact_ = contact;
+  have_prev_ = true;
+  sum_fe2_ += (fn - f_dm_) * (fn - f_dm_);
+  sum_pe2_ += pe * pe;
+  sum_te2_ += te * te;
+  max_pe_ = std::max(max_pe_, pe);
+  max_tau_ = std::max(max_tau_, tau);
+  dm_min_ = std::min(dm_min_, s.ctrl.d_m);
+  dm_max_ = std::max(dm_max_, s.ctrl.d_m);
+  km_min_ = std::min(km_min_, s.ctrl.k_m);
+  km_max_ = std::max(km_max_, s.ctrl.k_m);
+  max_pen_ = std::max(max_pen_, s.delta);
+  if (s.t >= t_dist_ - 1e-12) {
+    min_fn_dist_ = any_dist_ ? std::min(min_fn_dist_, fn) : fn;
+    any_dist_ = true;
+  }
+}
+
+Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
+  Metrics m;
+  const double n = n_ > 0 ? static_cast<double>(n_) : 1.0;
+  m.min_normal_force_N = min_fn_;
+  m.max_normal_force_N = max_fn_;
+  m.contact_lost_s = lost_;
+  m.separations = separations_;
+  m.over_max_s = over_;
+  m.rms_force_error_N = std::sqrt(sum_fe2_ / n);
+  m.rms_position_error_m = std::sqrt(sum_pe2_ / n);
+  m.max_position_error_m = max_pe_;
+  m.max_abs_torque_Nm = max_tau_;
+  m.dm_min = dm_min_;
+  m.dm_max = dm_max_;
+  m.km_min = km_min_;
+  m.km_max = km_max_;
+  m.min_normal_force_after_disturbance_N = any_dist_ ? min_fn_dist_ : min_fn_;
+  m.max_penetration_m = max_pen_;
+  m.rms_tangential_error_m = std::sqrt(sum_te2_ / n);
+  m.steps = steps;
+  m.wall_time_s = wall_time_s;
+  return m;
+}
+
+std::vector<std::pair<std::string, double>> Metrics::numeric() const {
+  return {{"min_normal_force_N", min_normal_force_N},
+          {"max_normal_force_N", max_normal_force_N},
+          {"contact_lost_s", contact_lost_s},
+          {"separations", static_cast<double>(separations)},
+          {"over_max_s", over_max_s},
+          {"rms_force_error_N", rms_force_error_N},
+          {"rms_position_error_m", rms_position_error_m},
+          {"max_position_error_m", max_position_error_m},
+          {"max_abs_torque_Nm", max_abs_torque_Nm},
+          {"dm_min", dm_min},
+          {"dm_max", dm_max},
+          {"km_min", km_min},
+          {"km_max", km_max},
+          {"min_normal_force_after_disturbance_N", min_normal_force_after_disturbance_N},
+          {"max_penetration_m", max_penetration_m},
+          {"rms_tangential_error_m", rms_tangential_error_m},
+          {"steps", static_cast<double>(steps)},
+          {"wall_time_s", wall_time_s}};
+}
+
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<int>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  return fmt::format("{}", v);
+}
+
+}  // namespace
+
+std::string Metrics::to_json() const {
+  std::string out = "{\n";
+  for (const auto& [k, v] : numeric()) {
+    if (k == "separations" || k == "steps") {
+      out += fmt::format("  \"{}\": {},\n", k, static_cast<long long>(v));
+    } else {
+      out += fmt::format("  \"{}\": {},\n", k, json_number(v));
+    }
+  }
+  out += fmt::format("  \"status\": {},\n", json_string(status));
+  out += fmt::format("  \"failure\": {}\n}}\n", json_string(failure));
+  return out;
+}
+
+}  // namespace fuzzyforce

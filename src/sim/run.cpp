@@ -1,0 +1,55 @@
+#include "fuzzyforce/sim/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "fuzzyforce/io/recorder.hpp"
+#include "fuzzyforce/sim/simulator.hpp"
+
+namespace fuzzyforce {
+
+Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
+  const auto t_start = std::chrono::steady_clock::now();
+  Simulator sim(sc);
+  double t_dist = std::numeric_limits<double>::infinity();
+  for (const auto& d : sc.disturbances) t_dist = std::min(t_dist, d.start);
+  MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, t_dist);
+
+  std::unique_ptr<Recorder> rec;
+  const long every = std::max(1L, std::lround(sc.output.sample_period / sc.simulation.dt));
+  if (!opt.out_dir.empty()) {
+    rec = std::make_unique<Recorder>(opt.out_dir + "/timeseries.csv",
+                                     sim.controller().strength_names(), 4096);
+    rec->push(sim.sample());
+  }
+  acc.add(sim.sample(), 0.0);
+
+  Status st = Status::kOk;
+  const long n = sim.total_steps();
+  while (sim.step_index() < n) {
+    st = sim.step();
+    if (st != Status::kOk) break;
+    acc.add(sim.sample(), sim.dt());
+    if (rec && sim.step_index() % every == 0) {
+      if (rec->full()) rec->flush();
+      rec->push(sim.sample());
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  Metrics m = acc.finish(sim.step_index(), wall);
+  if (st != Status::kOk) {
+    m.ok = false;
+    m.status = "failed";
+    m.failure = sim.failure();
+  }
+  if (rec) {
+    rec->close();
+    write_file_atomic(opt.out_dir + "/metrics.json", m.to_json());
+  }
+  return m;
+}
+
+}  // namespace fuzzyforce
