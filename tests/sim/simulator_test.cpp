@@ -73,6 +73,25 @@ TEST(Simulator, RigidContactAlgebraicLoopIsSolvedExactly) {
   }
 }
 
+// the fuzzy controllers make the loop nonlinear in the force (d_m depends on f_m): the secant
+// iteration must still converge to the constraint equation at every stage
+TEST(Simulator, RigidContactLoopConvergesForTheFuzzyControllers) {
+  for (const char* type : {"fuzzy_unidirectional", "fuzzy_rule_set_1"}) {
+    Scenario sc = paper_scenario(ContactModelType::kRigidBilateral, 2.5);
+    sc.controller.type = type;
+    sc.controller.fuzzy.k_p = sc.controller.fuzzy.k_n = 10.0;  // a stronger nonlinearity
+    Simulator sim(sc);
+    int max_it = 0;
+    while (sim.step_index() < sim.total_steps()) {
+      ASSERT_EQ(sim.step(), Status::kOk) << type << " " << sim.failure();
+      EXPECT_LT(sim.sample().loop_residual, 1e-9) << type;
+      max_it = std::max(max_it, sim.sample().loop_iterations);
+    }
+    EXPECT_LE(max_it, 10) << type;
+    EXPECT_GT(sim.sample().ctrl.d_m, 0.0);
+  }
+}
+
 TEST(Simulator, RigidBilateralStaysOnTheSurface) {
   Simulator sim(paper_scenario(ContactModelType::kRigidBilateral, 3.0));
   double worst = 0.0;
