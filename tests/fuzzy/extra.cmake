@@ -1,0 +1,13 @@
+# independent check of the fuzzy layer against fuzzylite 6 (built only when pkg-config finds it)
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(FUZZYLITE QUIET IMPORTED_TARGET fuzzylite)
+endif()
+if(FUZZYLITE_FOUND)
+  add_executable(test_fuzzylite_check ${CMAKE_CURRENT_LIST_DIR}/fuzzylite_check.cpp)
+  target_link_libraries(test_fuzzylite_check PRIVATE fuzzyforce GTest::gtest_main
+    PkgConfig::FUZZYLITE)
+  gtest_discover_tests(test_fuzzylite_check DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "fuzzylite not found by pkg-config: test_fuzzylite_check is not built")
+endif()
