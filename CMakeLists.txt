@@ -22,6 +22,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -31,7 +32,7 @@ add_library(fuzzyforce::fuzzyforce ALIAS fuzzyforce)
 target_include_directories(fuzzyforce PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(fuzzyforce PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt)
+target_link_libraries(fuzzyforce PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp fmt::fmt)
 target_compile_options(fuzzyforce PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(fuzzyforce PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzyforce)
 
@@ -39,6 +40,8 @@ add_executable(fuzzyforce_app apps/fuzzyforce/main.cpp)
 set_target_properties(fuzzyforce_app PROPERTIES OUTPUT_NAME fuzzyforce)
 target_link_libraries(fuzzyforce_app PRIVATE fuzzyforce CLI11::CLI11 fmt::fmt)
 target_compile_options(fuzzyforce_app PRIVATE -Wall -Wextra)
+target_compile_definitions(fuzzyforce_app PRIVATE
+  FUZZYFORCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # install + exported package config so find_package(fuzzyforce) works
 install(TARGETS fuzzyforce EXPORT fuzzyforceTargets

@@ -4,12 +4,15 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "fuzzyforce/report/reproduce.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/run.hpp"
 
@@ -72,6 +75,40 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   return 0;
 }
 
+// the shipped scenarios: --scenarios, else $FUZZYFORCE_SCENARIOS, else ./scenarios, else the
+// source tree this binary was built from
+std::string find_scenario_dir(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* env = std::getenv("FUZZYFORCE_SCENARIOS")) return env;
+  std::error_code ec;
+  if (fs::exists("scenarios/huang2003-fuzzy.yaml", ec)) return "scenarios";
+  return FUZZYFORCE_SCENARIO_DIR;
+}
+
+int cmd_reproduce(const std::string& study, const std::string& out, const std::string& scenarios,
+                  int jobs, bool no_figures, bool force) {
+  if (study != "huang2003") {
+    throw std::invalid_argument(
+        fmt::format("reproduce: unknown study '{}', expected huang2003", study));
+  }
+  std::error_code ec;
+  if (!force && fs::exists(fs::path(out) / "report.md", ec)) {
+    throw std::invalid_argument(fmt::format(
+        "{}: --out: the folder already holds a report; pass --force to overwrite it", out));
+  }
+  ReproduceOptions opt;
+  opt.out_dir = out;
+  opt.scenario_dir = find_scenario_dir(scenarios);
+  opt.jobs = jobs;
+  opt.figures = !no_figures;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string table = reproduce_huang2003(opt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("{}\n", table);
+  fmt::print("report: {}/report.md ({:.1f} s)\n", out, wall);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,6 +124,17 @@ int main(int argc, char** argv) {
   run->add_option("--set", run_sets, "override a scenario key: key.path=value (repeatable)");
   run->add_flag("--force", run_force, "overwrite results already in --out");
 
+  std::string rep_study, rep_out = "out/huang2003", rep_scen;
+  int rep_jobs = 0;
+  bool rep_nofig = false, rep_force = false;
+  auto* rep = app.add_subcommand("reproduce", "reproduce a paper's study (huang2003)");
+  rep->add_option("study", rep_study, "study name: huang2003")->required();
+  rep->add_option("--out", rep_out, "output folder")->capture_default_str();
+  rep->add_option("--scenarios", rep_scen, "folder with the shipped scenario files");
+  rep->add_option("--jobs", rep_jobs, "worker threads (0: all cores)")->capture_default_str();
+  rep->add_flag("--no-figures", rep_nofig, "skip gnuplot");
+  rep->add_flag("--force", rep_force, "overwrite a report already in --out");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -98,6 +146,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);
+    if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
   } catch (const ScenarioError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;

@@ -32,6 +32,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
     st = sim.step();
     if (st != Status::kOk) break;
     acc.add(sim.sample(), sim.dt());
+    if (opt.stop_on_separation && acc.separations() > 0) break;
     if (rec && sim.step_index() % every == 0) {
       if (rec->full()) rec->flush();
       rec->push(sim.sample());

@@ -118,6 +118,27 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
   }
 }
 
+Simulator::Snapshot Simulator::snapshot() const {
+  return Snapshot{k_, contact_mode_, openings_, impacts_, lambda_warm_, held_tau_, now_};
+}
+
+void Simulator::restore(const Snapshot& s) noexcept {
+  k_ = s.k;
+  contact_mode_ = s.contact_mode;
+  openings_ = s.openings;
+  impacts_ = s.impacts;
+  lambda_warm_ = s.lambda_warm;
+  held_tau_ = s.held_tau;
+  now_ = s.now;
+  failure_.clear();
+}
+
+bool Simulator::set_disturbance_magnitude(std::size_t index, double magnitude) noexcept {
+  if (index >= sc_.disturbances.size()) return false;
+  sc_.disturbances[index].magnitude = magnitude;
+  return true;
+}
+
 bool Simulator::control_instant(long k) const noexcept {
   return control_every_ == 0 || k % control_every_ == 0;
 }

@@ -49,6 +49,7 @@ class MetricsAccumulator {
   /// \param[in] s the state at the end of a step. \param[in] dt the step.
   void add(const SimSample& s, double dt) noexcept;
   Metrics finish(long steps, double wall_time_s) const;
+  long separations() const noexcept { return separations_; }
 
  private:
   double from_, f_dm_, f_max_, t_dist_;

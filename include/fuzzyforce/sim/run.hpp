@@ -12,6 +12,8 @@ namespace fuzzyforce {
 
 struct RunOptions {
   std::string out_dir;  ///< empty: no files
+  /// Stop at the first separation counted by the metrics (margin searches need only a yes/no).
+  bool stop_on_separation = false;
 };
 
 /// Run to the end or to the first failing step. A failed run still returns metrics (over what

@@ -66,6 +66,21 @@ class Simulator {
   /// Advance one dt. noexcept, no heap; on a failure the state is left at the last good step.
   Status step() noexcept;
 
+  /// Everything that evolves during a run (the models are immutable), so that a run can be
+  /// continued from a saved instant: margin searches simulate the common prefix once.
+  struct Snapshot {
+    long k = 0;
+    bool contact_mode = false;
+    long openings = 0, impacts = 0;
+    double lambda_warm = 0.0;
+    VectorQ held_tau;
+    SimSample now;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s) noexcept;
+  /// Change one disturbance's magnitude (N) for the rest of the run; false for a bad index.
+  bool set_disturbance_magnitude(std::size_t index, double magnitude) noexcept;
+
   /// The state at time(), with forces, torques and the controller's output.
   const SimSample& sample() const noexcept { return now_; }
   double time() const noexcept { return now_.t; }

@@ -1,0 +1,150 @@
+#include "fuzzyforce/report/figures.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "fuzzyforce/io/recorder.hpp"
+
+namespace fs = std::filesystem;
+
+namespace fuzzyforce {
+
+namespace {
+
+// contract columns of timeseries.csv, 1-based for gnuplot (docs/outputs.md)
+constexpr int kT = 1, kX = 6, kY = 7, kXd = 8, kYd = 9, kFn = 10, kTau1 = 13, kTau2 = 14, kDm = 15;
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+struct Figure {
+  std::string name;
+  std::string body;  // gnuplot commands after the terminal and output are set
+};
+
+std::string csv(const std::string& run) { return fmt::format("'runs/{}/timeseries.csv'", run); }
+
+}  // namespace
+
+void require_gnuplot() {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    throw std::runtime_error(
+        "gnuplot: not found on PATH; install the Debian package gnuplot-nox "
+        "(apt-get install gnuplot-nox) or pass --no-figures");
+  }
+}
+
+std::string figure_caption(const std::string& name) {
+  if (name == "fig4_position_impedance") return "Fig. 4: position response, fixed impedance";
+  if (name == "fig5_force_impedance") return "Fig. 5: force along the normal, fixed impedance";
+  if (name == "fig6_torque_impedance") return "Fig. 6: joint torques, fixed impedance";
+  if (name == "fig7_position_fuzzy") return "Fig. 7: position response, fuzzy";
+  if (name == "fig8_force_fuzzy") return "Fig. 8: force along the normal, fuzzy";
+  if (name == "fig9_torque_fuzzy") return "Fig. 9: joint torques, fuzzy";
+  if (name == "fig10_dm_fuzzy") return "Fig. 10: impedance parameter d_m, fuzzy";
+  if (name == "path") return "End-effector path over the circle, both controllers";
+  if (name == "force_all_impedance") return "Normal force under every environment, impedance";
+  if (name == "force_all_fuzzy") return "Normal force under every environment, fuzzy";
+  return name;
+}
+
+std::vector<std::string> make_figures(const ReportData& rd) {
+  const double f_dm = rd.fuzzy.force.desired, f_max = rd.fuzzy.force.max;
+  const double T = rd.fuzzy.simulation.duration;
+  std::vector<Figure> figs;
+  const std::string common_t = fmt::format("set xrange [0:{}]\nset xlabel 't (s)'\n", T);
+  for (const char* ctrl : {"impedance", "fuzzy"}) {
+    const std::string run = fmt::format("{}_kv1e4_outward", ctrl);
+    const std::string title = std::string(ctrl) == "impedance"
+                                  ? "fixed impedance (m_m = 1.2, d_m = 15, k_m = 60)"
+                                  : "fuzzy unidirectional (Rule Set 2)";
+    const bool imp = std::string(ctrl) == "impedance";
+    figs.push_back({fmt::format("fig{}_position_{}", imp ? 4 : 7, ctrl),
+                    fmt::format("set title 'Position response, {}, Kelvin-Voigt 1e4 N/m'\n{}"
+                                "set ylabel 'position (m)'\n"
+                                "plot {} u {}:{} w l lw 2 t 'x', '' u {}:{} w l lw 2 t 'y', "
+                                "'' u {}:{} w l dt 2 lw 2 t 'x_d', '' u {}:{} w l dt 2 lw 2 t 'y_d'\n",
+                                title, common_t, csv(run), kT, kX, kT, kY, kT, kXd, kT, kYd)});
+    figs.push_back({fmt::format("fig{}_force_{}", imp ? 5 : 8, ctrl),
+                    fmt::format("set title 'Force along the outward normal, {}, Kelvin-Voigt 1e4 "
+                                "N/m'\n{}set ylabel 'f_n (N)'\n"
+                                "plot {} u {}:{} w l lw 2 t 'f_n', {} w l dt 2 lw 2 t 'f_{{dm}}', "
+                                "{} w l dt 3 lw 2 t 'f_{{max}}', 0 w l lc 'black' t '0'\n",
+                                title, common_t, csv(run), kT, kFn, f_dm, f_max)});
+    figs.push_back({fmt::format("fig{}_torque_{}", imp ? 6 : 9, ctrl),
+                    fmt::format("set title 'Joint torques, {}, Kelvin-Voigt 1e4 N/m'\n{}"
+                                "set ylabel 'torque (N m)'\n"
+                                "plot {} u {}:{} w l lw 2 t '{{/Symbol t}}_1', '' u {}:{} w l lw 2 "
+                                "t '{{/Symbol t}}_2'\n",
+                                title, common_t, csv(run), kT, kTau1, kT, kTau2)});
+    std::string all = fmt::format(
+        "set title 'Force along the outward normal under every environment, {}'\n{}"
+        "set ylabel 'f_n (N)'\nplot ",
+        title, common_t);
+    for (std::size_t i = 0; i < rd.variants.size(); ++i) {
+      const auto& v = rd.variants[i];
+      all += fmt::format("{} u {}:{} w l lw 1.5 t '{}', ",
+                         csv(fmt::format("{}_{}_outward", ctrl, v.key)), kT, kFn, v.label);
+    }
+    all += fmt::format("{} w l dt 2 lc 'gray' t 'f_{{dm}}', 0 w l lc 'black' t '0'\n", f_dm);
+    figs.push_back({fmt::format("force_all_{}", ctrl), all});
+  }
+  figs.push_back({"fig10_dm_fuzzy",
+                  fmt::format("set title 'Impedance parameter d_m, fuzzy unidirectional, "
+                              "Kelvin-Voigt 1e4 N/m'\n{}set ylabel 'd_m (N s/m)'\n"
+                              "plot {} u {}:{} w l lw 2 t 'd_m (k_p = k_n = 1)', {} u {}:{} w l "
+                              "lw 1.5 t 'd_m (k_p = k_n = 10)', {} u {}:{} w l lw 1.5 t 'd_m (k_p "
+                              "= k_n = 100)'\n",
+                              common_t, csv("fuzzy_kv1e4_outward"), kT, kDm,
+                              csv("fuzzy_kp10_kv1e4_outward"), kT, kDm,
+                              csv("fuzzy_kp100_kv1e4_outward"), kT, kDm)});
+  const auto& s = rd.fuzzy.surface;
+  figs.push_back(
+      {"path", fmt::format("set title 'End-effector path, Kelvin-Voigt 1e4 N/m, outward pulse'\n"
+                           "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+                           "set parametric\nset trange [0:2*pi]\n"
+                           "plot {}+{}*cos(t),{}+{}*sin(t) w l lc 'black' lw 1 t 'surface', "
+                           "{} u {}:{} w l lw 2 t 'impedance', {} u {}:{} w l lw 2 dt 2 t "
+                           "'fuzzy'\nunset parametric\n",
+                           s.center[0], s.radius, s.center[1], s.radius,
+                           csv("impedance_kv1e4_outward"), kX, kY, csv("fuzzy_kv1e4_outward"), kX,
+                           kY)});
+
+  std::string script =
+      "# written by fuzzyforce reproduce huang2003; rerun with: gnuplot figures.gp\n"
+      "set datafile separator ','\nset grid\nset key top right\n";
+  for (const auto& f : figs) {
+    for (const char* term : {"png", "svg"}) {
+      const bool png = std::string(term) == "png";
+      script += fmt::format(
+          "reset\nset datafile separator ','\nset grid\nset key top right box opaque\n"
+          "set terminal {} size 1000,560 {} font ',11'\nset output '{}.{}'\n{}"
+          "unset output\n",
+          png ? "pngcairo" : "svg", png ? "enhanced" : "dynamic enhanced", f.name, term, f.body);
+    }
+  }
+  write_file_atomic((fs::path(rd.out_dir) / "figures.gp").string(), script);
+  const std::string cmd = fmt::format("cd {} && gnuplot figures.gp > figures.log 2>&1",
+                                      shell_quote(rd.out_dir));
+  if (std::system(cmd.c_str()) != 0) {
+    throw std::runtime_error(fmt::format(
+        "{}/figures.gp: gnuplot failed; see {}/figures.log", rd.out_dir, rd.out_dir));
+  }
+  std::vector<std::string> names;
+  for (const auto& f : figs) names.push_back(f.name);
+  return names;
+}
+
+}  // namespace fuzzyforce
