@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Regenerate the committed copy of the reproduction report (docs/huang2003/) from a Release build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh -DFUZZYFORCE_BUILD_TESTS=OFF
+tmp="$(mktemp -d)"
+build/fuzzyforce reproduce huang2003 --out "$tmp"
+rm -rf docs/huang2003
+mkdir -p docs/huang2003
+cp "$tmp"/report.md "$tmp"/*.png docs/huang2003/
+rm -rf "$tmp"
+echo "wrote docs/huang2003/"
