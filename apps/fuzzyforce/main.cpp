@@ -66,6 +66,7 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
     opt.out_dir = out;
   }
   const Metrics m = run_scenario(sc, opt);
+  for (const auto& w : m.warnings) fmt::print(stderr, "warning: {}\n", w);
   print_summary(sc, m);
   if (!out.empty()) fmt::print("wrote {}/timeseries.csv and {}/metrics.json\n", out, out);
   if (!m.ok) {

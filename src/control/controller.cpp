@@ -71,10 +71,17 @@ TaskSpaceController::TaskSpaceController(const RobotModel& nominal, const ForceT
   w_ = VectorX::Zero(nominal.task_dim());
 }
 
+void TaskSpaceController::set_singularity_handling(double w_min, double mu_max) {
+  require_non_negative(w_min, "controller.singular_threshold");
+  require_non_negative(mu_max, "controller.singular_damping");
+  w_min_ = w_min;
+  mu_max_ = mu_max;
+}
+
 Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
   if (!all_finite(in)) return Status::kNonFinite;
   model_.compute(in.q, in.dq, data_);
-  const Status st = compute_task_space(data_, ts_);
+  const Status st = compute_task_space(data_, ts_, w_min_, mu_max_);
   if (st != Status::kOk) return st;
   e_.noalias() = in.x_d - data_.x;
   e_dot_.noalias() = in.v_d - data_.xdot;
@@ -92,6 +99,7 @@ Status TaskSpaceController::torque(const ControlInput& in, double d_m, double k_
   out.d_m = d_m;
   out.k_m = k_m;
   out.f_m = in.normal.dot(in.force);
+  out.damped_inverse = ts_.damped;
   if (!out.tau.allFinite()) {
     out.tau.setZero();
     return Status::kNonFinite;

@@ -5,8 +5,26 @@
 
 namespace fuzzyforce {
 
+namespace {
+
+std::unique_ptr<TaskSpaceController> make_task_space_controller(const ControllerSpec& spec,
+                                                                const RobotModel& nominal,
+                                                                const ForceTargets& targets);
+
+}  // namespace
+
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const RobotModel& nominal,
                                             const ForceTargets& targets) {
+  auto c = make_task_space_controller(spec, nominal, targets);
+  c->set_singularity_handling(spec.singular_threshold, spec.singular_damping);
+  return c;
+}
+
+namespace {
+
+std::unique_ptr<TaskSpaceController> make_task_space_controller(const ControllerSpec& spec,
+                                                                const RobotModel& nominal,
+                                                                const ForceTargets& targets) {
   if (spec.type == "impedance") {
     return std::make_unique<ImpedanceController>(nominal, targets, spec.inertia, spec.damping,
                                                  spec.stiffness);
@@ -35,5 +53,7 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Ro
       "controller.type: expected impedance, fuzzy_unidirectional or fuzzy_rule_set_1, got " +
       spec.type);
 }
+
+}  // namespace
 
 }  // namespace fuzzyforce

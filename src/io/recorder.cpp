@@ -13,7 +13,8 @@ namespace {
 
 // diagnostics after the contract columns and the rule strengths
 const std::vector<std::string>& diagnostic_columns() {
-  static const std::vector<std::string> cols = {"delta", "fm_meas", "fdx", "fdy", "ex", "ey"};
+  static const std::vector<std::string> cols = {"delta", "fm_meas", "fdx", "fdy", "ex", "ey",
+                                                       "damped", "saturated"};
   return cols;
 }
 
@@ -79,6 +80,8 @@ bool Recorder::push(const SimSample& s) noexcept {
   r[c++] = s.fdist[1];
   r[c++] = s.ref.x[0] - s.x[0];
   r[c++] = s.ref.x[1] - s.x[1];
+  r[c++] = s.ctrl.damped_inverse ? 1.0 : 0.0;
+  r[c++] = s.saturated ? 1.0 : 0.0;
   ++rows_;
   return true;
 }

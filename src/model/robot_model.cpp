@@ -32,7 +32,8 @@ TaskSpaceData make_task_space_data(const RobotModel& model) {
 namespace {
 
 // inverse of a small square matrix without heap: closed forms for 2x2 and 3x3
-bool small_inverse(const MatrixXQ& A, MatrixX& inv, double& det, double min_det) noexcept {
+template <class Mat>
+bool small_inverse(const Mat& A, MatrixX& inv, double& det, double min_det) noexcept {
   const auto n = A.rows();
   if (n == 2) {
     det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
@@ -54,10 +55,29 @@ bool small_inverse(const MatrixXQ& A, MatrixX& inv, double& det, double min_det)
 
 }  // namespace
 
-Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double min_det) noexcept {
+Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double w_min,
+                          double mu_max) noexcept {
   if (d.J.rows() != d.J.cols()) return Status::kSingular;
+  constexpr double kMinDet = 1e-12;
   double det = 0.0;
-  if (!small_inverse(d.J, ts.Jinv, det, min_det)) return Status::kSingular;
+  const bool exact = small_inverse(d.J, ts.Jinv, det, kMinDet);
+  const double w = std::abs(det);
+  if (exact && w >= w_min) {
+    ts.damped = false;
+  } else if (mu_max > 0.0 && w_min > 0.0) {
+    // damped least squares: J^T (J J^T + mu^2 I)^-1
+    const double r = w / w_min;
+    const double mu2 = (1.0 - r * r) * mu_max * mu_max;
+    MatrixX A = d.J * d.J.transpose();
+    A.diagonal().array() += mu2;
+    MatrixX Ainv;
+    double det_a = 0.0;
+    if (!small_inverse(A, Ainv, det_a, 0.0)) return Status::kSingular;
+    ts.Jinv.noalias() = d.J.transpose() * Ainv;
+    ts.damped = true;
+  } else {
+    return Status::kSingular;
+  }
   ts.det_J = det;
   // M_r = J^-T M J^-1 (eq. 4)
   ts.Mr.noalias() = ts.Jinv.transpose() * d.M * ts.Jinv;

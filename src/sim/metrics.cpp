@@ -30,6 +30,8 @@ void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   max_fn_ = std::max(max_fn_, fn);
   if (!contact) lost_ += dt;
   if (fn >= f_max_) over_ += dt;
+  if (s.saturated) sat_ += dt;
+  if (s.ctrl.damped_inverse) damped_ += dt;
   if (have_prev_ && prev_contact_ && !contact) ++separations_;
   prev_contact_ = contact;
   have_prev_ = true;
@@ -68,6 +70,8 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.min_normal_force_after_disturbance_N = any_dist_ ? min_fn_dist_ : min_fn_;
   m.max_penetration_m = max_pen_;
   m.rms_tangential_error_m = std::sqrt(sum_te2_ / n);
+  m.saturated_s = sat_;
+  m.damped_inverse_s = damped_;
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;
@@ -90,6 +94,8 @@ std::vector<std::pair<std::string, double>> Metrics::numeric() const {
           {"min_normal_force_after_disturbance_N", min_normal_force_after_disturbance_N},
           {"max_penetration_m", max_penetration_m},
           {"rms_tangential_error_m", rms_tangential_error_m},
+          {"saturated_s", saturated_s},
+          {"damped_inverse_s", damped_inverse_s},
           {"steps", static_cast<double>(steps)},
           {"wall_time_s", wall_time_s}};
 }

@@ -41,6 +41,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   Metrics m = acc.finish(sim.step_index(), wall);
+  m.warnings = sim.warnings();
   if (st != Status::kOk) {
     m.ok = false;
     m.status = "failed";

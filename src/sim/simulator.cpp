@@ -49,7 +49,8 @@ Simulator::~Simulator() = default;
 Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
   const std::string& src = sc.source;
   try {
-    plant_ = make_robot(sc.robot);
+    // the simulation integrates the true arm; the controller uses the nominal one (Remark 3)
+    plant_ = make_robot(sc.plant_given ? sc.plant : sc.robot);
     nominal_ = make_robot(sc.robot);
     surface_ = make_surface(sc.surface);
     controller_ = make_controller(sc.controller, *nominal_, make_force_targets(sc.force));
@@ -74,6 +75,26 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
   cin_ = make_control_input(*plant_);
   llt_ = Eigen::LLT<MatrixQ>(n);
   held_tau_ = VectorQ::Zero(n);
+  q_noise_ = VectorQ::Zero(n);
+  dq_noise_ = VectorQ::Zero(n);
+  probe_q_ = VectorQ::Zero(n);
+  probe_dq_ = VectorQ::Zero(n);
+  if (!sc.actuators.torque_limits.empty()) {
+    if (static_cast<int>(sc.actuators.torque_limits.size()) != n) {
+      throw ScenarioError(fmt::format("{}: actuators.torque_limits: expected {} values, found {}",
+                                      src, n, sc.actuators.torque_limits.size()));
+    }
+    tau_limits_ = VectorQ::Zero(n);
+    for (int i = 0; i < n; ++i) tau_limits_[i] = sc.actuators.torque_limits[static_cast<size_t>(i)];
+  }
+  sensing_ = sc.sensor.active() || sc.controller.normal == NormalSource::kMeasuredForce;
+  rng_.seed(sc.sensor.seed);
+  delay_line_.assign(static_cast<std::size_t>(std::lround(sc.sensor.force_delay / dt_)) + 1,
+                     Eigen::Vector2d::Zero());
+  if (sc.sensor.force_cutoff > 0.0) {
+    const double tau_f = 1.0 / (2.0 * M_PI * sc.sensor.force_cutoff);
+    filter_alpha_ = dt_ / (tau_f + dt_);
+  }
   controller_->activate();
 
   // start state
@@ -106,6 +127,7 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
     }
     contact_mode_ = std::abs(sq_.distance) <= kOnSurfaceTol;
   }
+  n_estimate_ = Eigen::Vector2d(sq_.normal[0], sq_.normal[1]);
   Status st = evaluate(0.0, q, dq, true, 0.5 * dt_, contact_mode_, now_);
   if (st == Status::kOk && cm == ContactModelType::kRigidUnilateral && contact_mode_ &&
       now_.fn < 0.0) {
@@ -116,10 +138,66 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
     throw ScenarioError(fmt::format("{}: initial: the start state cannot be simulated ({})", src,
                                     to_string(st)));
   }
+  make_warnings();
 }
 
+double Simulator::apparent_mass() const noexcept {
+  // the mass the contact sees: the controller imposes m_m (eq. 6); the bare arm has
+  // m_eff = 1 / (n^T J M^-1 J^T n); the lighter one sets the contact frequency
+  RobotData d = pd_;
+  plant_->compute(now_.q, now_.dq, d);
+  const Eigen::LLT<MatrixQ> llt(d.M);
+  const VectorQ u = llt.solve(VectorQ(d.J.transpose() * now_.normal));
+  const double m_eff = 1.0 / now_.normal.dot(d.J * u);
+  return std::min(m_eff, sc_.controller.inertia);
+}
+
+double Simulator::stiffness_ratio() const noexcept {
+  const auto& c = sc_.contact;
+  double k = 0.0;
+  if (c.model == ContactModelType::kKelvinVoigt) {
+    k = c.stiffness;
+  } else if (c.model == ContactModelType::kHuntCrossley) {
+    // local stiffness p k_e delta^(p-1) at the larger of the current and the nominal penetration
+    const double d0 = std::pow(std::max(sc_.force.desired, 1e-3) / c.stiffness, 1.0 / c.exponent);
+    k = c.exponent * c.stiffness * std::pow(std::max(now_.delta, d0), c.exponent - 1.0);
+  } else {
+    return 0.0;
+  }
+  return dt_ * std::sqrt(k / apparent_mass());
+}
+
+void Simulator::make_warnings() {
+  // 0.5 keeps RK4's amplitude error per step near 1e-4 on an oscillator of that frequency
+  constexpr double kSafe = 0.5;
+  const double r = stiffness_ratio();
+  if (r > kSafe) {
+    warnings_.push_back(fmt::format(
+        "{}: simulation.dt: {} s is too coarse for the contact stiffness: dt * sqrt(k / m) = "
+        "{:.3g} with m = {:.3g} kg; largest safe dt {:.3g} s",
+        sc_.source, dt_, r, apparent_mass(), kSafe * dt_ / r));
+  }
+  const auto& c = sc_.controller;
+  double d_max = c.damping, k_max = c.stiffness;
+  if (c.type != "impedance") {
+    d_max = std::max({c.fuzzy.d_small, c.fuzzy.d_medium, c.fuzzy.d_big});
+    k_max = std::max({c.fuzzy.lambda * d_max, c.fuzzy.km_small, c.fuzzy.km_medium, c.fuzzy.km_big});
+  }
+  const double rate = std::max(std::sqrt(k_max / c.inertia), d_max / c.inertia);
+  if (dt_ * rate > kSafe) {
+    warnings_.push_back(fmt::format(
+        "{}: simulation.dt: {} s is too coarse for the impedance: dt * max(sqrt(k_m / m_m), d_m / "
+        "m_m) = {:.3g}; largest safe dt {:.3g} s",
+        sc_.source, dt_, dt_ * rate, kSafe / rate));
+  }
+}
+
+
 Simulator::Snapshot Simulator::snapshot() const {
-  return Snapshot{k_, contact_mode_, openings_, impacts_, lambda_warm_, held_tau_, now_};
+  return Snapshot{k_,          contact_mode_, openings_,   impacts_,    lambda_warm_,
+                  held_tau_,   now_,          rng_,        delay_line_, delay_head_,
+                  f_filtered_, f_measured_,   n_estimate_, q_noise_,    dq_noise_,
+                  held_saturated_};
 }
 
 void Simulator::restore(const Snapshot& s) noexcept {
@@ -130,6 +208,16 @@ void Simulator::restore(const Snapshot& s) noexcept {
   lambda_warm_ = s.lambda_warm;
   held_tau_ = s.held_tau;
   now_ = s.now;
+  rng_ = s.rng;
+  // same size by construction: copy element-wise, no allocation
+  std::copy(s.delay_line.begin(), s.delay_line.end(), delay_line_.begin());
+  delay_head_ = s.delay_head;
+  f_filtered_ = s.f_filtered;
+  f_measured_ = s.f_measured;
+  n_estimate_ = s.n_estimate;
+  q_noise_ = s.q_noise;
+  dq_noise_ = s.dq_noise;
+  held_saturated_ = s.held_saturated;
   failure_.clear();
 }
 
@@ -146,10 +234,24 @@ bool Simulator::control_instant(long k) const noexcept {
 void Simulator::set_failure(Status st, const char* where) noexcept {
   // the only allocation outside configure, and only once the run has already failed
   try {
-    failure_ = fmt::format("{} at t = {:.6f} s ({}); q = ({:.6g}, {:.6g}), dq = ({:.6g}, {:.6g})",
-                           to_string(st), now_.t, where, now_.q[0], now_.q[1], now_.dq[0],
-                           now_.dq[1]);
+    std::string cause = "unknown: check the gains, the limits and the surface";
+    const double r = stiffness_ratio();
+    if (r > 1.0) {
+      cause = fmt::format("dt too large for contact stiffness: dt * sqrt(k_e / m_eff) = {:.3g} "
+                          "(largest safe dt {:.3g} s)",
+                          r, 0.5 * dt_ / r);
+    } else if (now_.ctrl.damped_inverse) {
+      cause = "near a kinematic singularity (damped inverse active)";
+    } else if (st == Status::kSingular) {
+      cause = "kinematic singularity: the Jacobian cannot be inverted";
+    }
+    failure_ = fmt::format(
+        "{} at t = {:.6f} s ({}); q = ({:.6g}, {:.6g}), dq = ({:.6g}, {:.6g}), penetration {:.3g} "
+        "m; probable cause: {}",
+        to_string(st), now_.t, where, now_.q[0], now_.q[1], now_.dq[0], now_.dq[1], now_.delta,
+        cause);
   } catch (...) {
+
     failure_.clear();
   }
 }
@@ -163,10 +265,33 @@ Status Simulator::control(SimSample& s) noexcept {
   cin_.x_d = s.ref.x;
   cin_.v_d = s.ref.v;
   cin_.a_d = s.ref.a;
+  if (sensing_) {
+    // what the sensors reported at the last step boundary (sense())
+    cin_.q += q_noise_;
+    cin_.dq += dq_noise_;
+    cin_.force[0] = f_measured_[0];
+    cin_.force[1] = f_measured_[1];
+    if (sc_.controller.normal == NormalSource::kMeasuredForce) {
+      cin_.normal[0] = n_estimate_[0];
+      cin_.normal[1] = n_estimate_[1];
+    }
+  }
   const Status st = controller_->update(cin_, s.ctrl);
-  held_tau_ = s.ctrl.tau;
   s.tau = s.ctrl.tau;
+  s.saturated = false;
+  if (tau_limits_.size() > 0) {
+    for (int i = 0; i < s.tau.size(); ++i) {
+      const double lim = tau_limits_[i];
+      if (s.tau[i] > lim || s.tau[i] < -lim) {
+        s.tau[i] = std::clamp(s.tau[i], -lim, lim);
+        s.saturated = true;
+      }
+    }
+  }
+  held_tau_ = s.tau;
+  held_saturated_ = s.saturated;
   return st;
+
 }
 
 void Simulator::accelerations(SimSample& s) noexcept {
@@ -226,6 +351,7 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
       st = control(out);
     } else {
       out.tau = held_tau_;
+      out.saturated = held_saturated_;
     }
     accelerations(out);
   }
@@ -252,6 +378,7 @@ Status Simulator::solve_rigid(double, const VectorQ&, const VectorQ&, bool contr
       st = control(out);
     } else {
       out.tau = held_tau_;
+      out.saturated = held_saturated_;
     }
     accelerations(out);
     return -out.normal.dot(out.xddot) + bias;
@@ -420,20 +547,72 @@ Status Simulator::step() noexcept {
     set_failure(Status::kNonFinite, "state after the step");
     return Status::kNonFinite;
   }
+  probe_q_ = q;
+  probe_dq_ = dq;
   ++k_;
-  const double t1 = static_cast<double>(k_) * dt_;
-  st = evaluate(t1, q, dq, control_instant(k_), t1 + 0.5 * dt_, contact_mode_, now_);
-  if (st == Status::kOk && sc_.contact.model == ContactModelType::kRigidUnilateral &&
-      contact_mode_ && now_.fn < 0.0) {
-    contact_mode_ = false;
-    ++openings_;
-    st = evaluate(t1, q, dq, control_instant(k_), t1 + 0.5 * dt_, contact_mode_, now_);
+  return finish_step(static_cast<double>(k_) * dt_);
+}
+
+Status Simulator::finish_step(double t1) noexcept {
+  const VectorQ& q = probe_q_;
+  const VectorQ& dq = probe_dq_;
+  auto eval_end = [&](bool control_now) noexcept {
+    Status st = evaluate(t1, q, dq, control_now, t1 + 0.5 * dt_, contact_mode_, now_);
+    if (st == Status::kOk && sc_.contact.model == ContactModelType::kRigidUnilateral &&
+        contact_mode_ && now_.fn < 0.0) {
+      contact_mode_ = false;
+      ++openings_;
+      st = evaluate(t1, q, dq, control_now, t1 + 0.5 * dt_, contact_mode_, now_);
+    }
+    return st;
+  };
+  Status st = Status::kOk;
+  if (sensing_) {
+    // the sensors sample the true state at the step boundary (torque held), then the controller
+    // runs on what they report
+    st = eval_end(false);
+    if (st == Status::kOk) {
+      sense();
+      if (control_instant(k_)) st = eval_end(true);
+    }
+  } else {
+    st = eval_end(control_instant(k_));
   }
   if (st != Status::kOk) {
     set_failure(st, "evaluation after the step");
     return st;
   }
+  if (now_.delta > sc_.simulation.max_penetration) {
+    set_failure(Status::kPenetration, "simulation.max_penetration");
+    return Status::kPenetration;
+  }
+  if (plant_->kinetic_energy(now_.q, now_.dq) > sc_.simulation.max_kinetic_energy) {
+    set_failure(Status::kEnergyBlowUp, "simulation.max_kinetic_energy");
+    return Status::kEnergyBlowUp;
+  }
   return Status::kOk;
+}
+
+void Simulator::sense() noexcept {
+  const auto& sn = sc_.sensor;
+  // transport delay: a ring of past true forces, one per step
+  const Eigen::Vector2d f_true(now_.force[0], now_.force[1]);
+  delay_line_[delay_head_] = f_true;
+  delay_head_ = (delay_head_ + 1) % delay_line_.size();
+  const Eigen::Vector2d delayed = delay_line_[delay_head_];
+  Eigen::Vector2d f = delayed + Eigen::Vector2d(sn.force_bias[0], sn.force_bias[1]);
+  const double g0 = gauss_(rng_);
+  const double g1 = gauss_(rng_);
+  f += sn.force_noise * Eigen::Vector2d(g0, g1);
+  // first-order low-pass, discretised with the step
+  f_filtered_ += filter_alpha_ * (f - f_filtered_);
+  f_measured_ = sn.force_cutoff > 0.0 ? f_filtered_ : f;
+  if (sc_.controller.normal == NormalSource::kMeasuredForce &&
+      f_measured_.norm() >= sc_.controller.normal_min_force) {
+    n_estimate_ = f_measured_.normalized();
+  }
+  for (int i = 0; i < q_noise_.size(); ++i) q_noise_[i] = sn.position_noise * gauss_(rng_);
+  for (int i = 0; i < dq_noise_.size(); ++i) dq_noise_[i] = sn.velocity_noise * gauss_(rng_);
 }
 
 }  // namespace fuzzyforce

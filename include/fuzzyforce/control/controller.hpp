@@ -51,6 +51,7 @@ struct ControlOutput {
   double s = 0.0;          ///< eq. 18 (0 where unused)
   double f_m = 0.0;        ///< measured force along the normal, n^T f, N
   bool fuzzy_fallback = false;  ///< no fuzzy rule fired; the documented fallback was used
+  bool damped_inverse = false;  ///< J^-1 was replaced by the damped inverse (near a singularity)
   std::array<double, kMaxRuleStrengths> strengths{};  ///< normalised rule strengths (n_strengths)
 };
 
@@ -80,6 +81,9 @@ class TaskSpaceController : public Controller {
   double inertia() const noexcept { return m_m_; }
   /// Size of the model's joint space.
   int dof() const noexcept { return model_.dof(); }
+  /// Damped inverse below the manipulability w_min (see compute_task_space); w_min = 0 turns it
+  /// off (a singular pose then returns Status::kSingular). Configure-time.
+  void set_singularity_handling(double w_min, double mu_max);
 
  protected:
   /// Fill data_ and ts_ from the measured state. Call first in update().
@@ -93,6 +97,7 @@ class TaskSpaceController : public Controller {
   const RobotModel& model_;
   ForceTargets targets_;
   double m_m_;
+  double w_min_ = 0.0, mu_max_ = 0.0;
   RobotData data_;
   TaskSpaceData ts_;
   VectorX e_, e_dot_, w_;

@@ -64,13 +64,19 @@ struct TaskSpaceData {
   VectorX Cr_rdot;  ///< C_r r_dot, N
   VectorX Gr;       ///< G_r, N
   double det_J = 0.0;
+  bool damped = false;  ///< Jinv is the damped inverse (near a singularity)
 };
 
 /// A TaskSpaceData sized for `model`.
 TaskSpaceData make_task_space_data(const RobotModel& model);
 
-/// Compute eq. 4 from a filled RobotData. Returns Status::kSingular when |det J| <= min_det (the
-/// outputs are then left unchanged) and kNonFinite for a non-finite result. noexcept, no heap.
-Status compute_task_space(const RobotData& data, TaskSpaceData& ts, double min_det = 1e-9) noexcept;
+/// Compute eq. 4 from a filled RobotData. With the manipulability w = |det J| below w_min and
+/// mu_max > 0, J^-1 is replaced by the damped inverse J^T (J J^T + mu^2 I)^-1 with
+/// mu^2 = (1 - (w / w_min)^2) mu_max^2 (continuous at w = w_min, bounded at w = 0) and
+/// ts.damped is set. Returns Status::kSingular when no inverse is formed (w <= 1e-12 without
+/// damping; the outputs are then left unchanged) and kNonFinite for a non-finite result.
+/// noexcept, no heap.
+Status compute_task_space(const RobotData& data, TaskSpaceData& ts, double w_min = 0.0,
+                          double mu_max = 0.0) noexcept;
 
 }  // namespace fuzzyforce

@@ -98,6 +98,13 @@ struct FuzzySpec {
   double km_big = -1.0;
 };
 
+/// Where the controller takes the contact normal n from (paper Remark 2).
+enum class NormalSource {
+  kGeometry,       ///< the known surface, at the end effector's closest point
+  kMeasuredForce,  ///< the direction of the measured force; the last estimate (at first the
+                   ///< geometric normal) is kept while |f| < normal_min_force
+};
+
 /// controller: paper eq. 7 with fixed (impedance) or fuzzy-tuned (eq. 18-20) d_m, k_m.
 struct ControllerSpec {
   std::string type = "impedance";  ///< impedance | fuzzy_unidirectional | fuzzy_rule_set_1
@@ -105,6 +112,36 @@ struct ControllerSpec {
   double damping = 0.0;    ///< d_m, N s/m (impedance)
   double stiffness = 0.0;  ///< k_m, N/m (impedance)
   FuzzySpec fuzzy;
+  NormalSource normal = NormalSource::kGeometry;
+  double normal_min_force = 0.5;  ///< N, below this the measured-force normal is not updated
+  /// Below this manipulability |det J| (m^2 for a planar arm) J^-1 is replaced by the damped
+  /// inverse J^T (J J^T + mu^2 I)^-1 with mu^2 = (1 - (w / w_min)^2) singular_damping^2.
+  double singular_threshold = 1e-3;
+  double singular_damping = 0.02;  ///< mu_max, m
+};
+
+/// sensor: what the controller measures (paper Remarks 2-3). All zero: ideal sensors.
+/// The noise is white and Gaussian, drawn once per integration step from a generator seeded
+/// with `seed`, so a run stays reproducible.
+struct SensorSpec {
+  double force_noise = 0.0;                    ///< N, standard deviation per force component
+  std::array<double, 2> force_bias{0.0, 0.0};  ///< N, constant offset of the measured force
+  double force_cutoff = 0.0;                   ///< Hz, first-order low-pass (0: none)
+  double force_delay = 0.0;                    ///< s, transport delay (rounded to steps)
+  double position_noise = 0.0;                 ///< rad, per measured joint position
+  double velocity_noise = 0.0;                 ///< rad/s, per measured joint velocity
+  unsigned long long seed = 1;
+  /// True when any imperfection is set.
+  bool active() const noexcept {
+    return force_noise > 0.0 || force_bias[0] != 0.0 || force_bias[1] != 0.0 ||
+           force_cutoff > 0.0 || force_delay > 0.0 || position_noise > 0.0 ||
+           velocity_noise > 0.0;
+  }
+};
+
+/// actuators: torque saturation, N m per joint (empty: unlimited).
+struct ActuatorSpec {
+  std::vector<double> torque_limits;
 };
 
 /// initial: the start state.
@@ -125,6 +162,9 @@ struct SimulationSpec {
   /// 0: continuous control (evaluated at every integrator stage); > 0: sampled with zero-order
   /// hold, a multiple of dt.
   double control_period = 0.0;
+  /// Fault detection: the run stops with a message past these bounds.
+  double max_penetration = 0.05;        ///< m
+  double max_kinetic_energy = 1.0e3;    ///< J
 };
 
 struct OutputSpec {
@@ -139,13 +179,19 @@ struct MetricsSpec {
 struct Scenario {
   std::string name;
   std::string source;  ///< file it came from (for messages)
-  RobotSpec robot;
+  RobotSpec robot;  ///< the controller's nominal model (and the plant unless `plant` is given)
+  /// plant: the true arm (paper Remark 3); the loader fills every field, taking robot's values
+  /// for the keys plant does not set. plant_given is false when the scenario has no plant key.
+  RobotSpec plant;
+  bool plant_given = false;
   SurfaceSpec surface;
   ContactSpec contact;
   TrajectorySpec trajectory;
   ForceSpec force;
   std::vector<DisturbanceSpec> disturbances;
   ControllerSpec controller;
+  SensorSpec sensor;
+  ActuatorSpec actuators;
   InitialSpec initial;
   SimulationSpec simulation;
   OutputSpec output;

@@ -30,11 +30,14 @@ struct Metrics {
   double min_normal_force_after_disturbance_N = 0.0;
   double max_penetration_m = 0.0;  ///< largest signed distance into the solid
   double rms_tangential_error_m = 0.0;  ///< RMS of t^T (r_d - r)
+  double saturated_s = 0.0;        ///< time with a torque limit active
+  double damped_inverse_s = 0.0;   ///< time with the damped inverse active (near a singularity)
   long steps = 0;
   double wall_time_s = 0.0;
   bool ok = true;
   std::string status = "ok";  ///< ok | failed
   std::string failure;        ///< why, when failed
+  std::vector<std::string> warnings;  ///< load-time warnings of the simulator (not in the JSON)
 
   /// (key, value) pairs of the numeric metrics in their contract order.
   std::vector<std::pair<std::string, double>> numeric() const;
@@ -58,7 +61,7 @@ class MetricsAccumulator {
   bool have_prev_ = false;
   double min_fn_ = 0.0, max_fn_ = 0.0, lost_ = 0.0, over_ = 0.0, sum_fe2_ = 0.0, sum_pe2_ = 0.0;
   double max_pe_ = 0.0, max_tau_ = 0.0, dm_min_ = 0.0, dm_max_ = 0.0, km_min_ = 0.0, km_max_ = 0.0;
-  double min_fn_dist_ = 0.0, max_pen_ = 0.0, sum_te2_ = 0.0;
+  double min_fn_dist_ = 0.0, max_pen_ = 0.0, sum_te2_ = 0.0, sat_ = 0.0, damped_ = 0.0;
   long separations_ = 0;
   bool any_dist_ = false;
 };

@@ -18,6 +18,7 @@
 /// returns a Status.
 
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ struct SimSample {
   VectorX fdist;    ///< disturbance force, N
   VectorQ tau;      ///< applied joint torques, N m
   ControlOutput ctrl;   ///< the controller's last output (d_m, k_m, s, strengths)
+  bool saturated = false;     ///< a torque limit clipped the controller's torque
   bool contact_mode = false;  ///< rigid models: the constraint is active
   int loop_iterations = 0;    ///< secant iterations of the algebraic loop (rigid models)
   double loop_residual = 0.0; ///< |constraint acceleration residual| at the solution, m/s^2
@@ -75,6 +77,12 @@ class Simulator {
     double lambda_warm = 0.0;
     VectorQ held_tau;
     SimSample now;
+    std::mt19937_64 rng;
+    std::vector<Eigen::Vector2d> delay_line;
+    std::size_t delay_head = 0;
+    Eigen::Vector2d f_filtered, f_measured, n_estimate;
+    VectorQ q_noise, dq_noise;
+    bool held_saturated = false;
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s) noexcept;
@@ -94,6 +102,9 @@ class Simulator {
   const Surface& surface() const noexcept { return *surface_; }
   /// Why the last failing step failed (empty while all is well).
   const std::string& failure() const noexcept { return failure_; }
+  /// One-line load-time warnings (dt too large for the contact or the impedance), each naming
+  /// the key and the largest safe value.
+  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
   /// Count of contact openings and impacts located inside steps (rigid_unilateral).
   long openings() const noexcept { return openings_; }
   long impacts() const noexcept { return impacts_; }
@@ -110,6 +121,11 @@ class Simulator {
   void impact(VectorQ& q, VectorQ& dq) noexcept;
   bool control_instant(long k) const noexcept;
   void set_failure(Status st, const char* where) noexcept;
+  void sense() noexcept;
+  Status finish_step(double t1) noexcept;
+  double stiffness_ratio() const noexcept;
+  double apparent_mass() const noexcept;
+  void make_warnings();
 
   Scenario sc_;
   std::unique_ptr<RobotModel> plant_;
@@ -131,6 +147,21 @@ class Simulator {
   ControlInput cin_;
   Eigen::LLT<MatrixQ> llt_;
   std::string failure_;
+  std::vector<std::string> warnings_;
+  // sensors (docs/robustness.md): sampled at step boundaries, held over the step
+  bool sensing_ = false;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  std::vector<Eigen::Vector2d> delay_line_;
+  std::size_t delay_head_ = 0;
+  double filter_alpha_ = 1.0;
+  Eigen::Vector2d f_filtered_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d f_measured_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d n_estimate_ = Eigen::Vector2d::Zero();
+  VectorQ q_noise_, dq_noise_;
+  VectorQ tau_limits_;
+  VectorQ probe_q_, probe_dq_;
+  bool held_saturated_ = false;
 };
 
 }  // namespace fuzzyforce

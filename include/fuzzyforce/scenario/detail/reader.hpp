@@ -1,0 +1,104 @@
+#pragma once
+/// \file reader.hpp
+/// Internal to the scenario loader: typed reads from the tree (numbers with ranges, lists,
+/// enums, maps with a closed set of keys), each failing with one `expected ..., found ...` line.
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzyforce/scenario/detail/tree.hpp"
+
+namespace fuzzyforce::detail {
+
+/// A value to read: the node (nullptr when the key is missing), its key path, and where a message
+/// points (the node, or the enclosing map for a missing key).
+struct Field {
+  const TreeNode* node = nullptr;
+  std::string path;
+  Where where;
+};
+
+/// An allowed interval for a number, with its unit; `bounds` replaces the generated interval text
+/// when the bound depends on other keys (e.g. "in (force.min, force.max) = (1, 12)").
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  std::string unit;
+  std::string bounds;
+
+  bool contains(double v) const;
+  /// "a number > 0 (kg)"; "a finite number > 0 (kg)" when `finite`.
+  std::string describe(bool finite = false) const;
+};
+
+Range any_number(std::string unit = {});
+Range positive(std::string unit = {});
+Range non_negative(std::string unit = {});
+
+/// The allowed keys of one variant of a section (e.g. surface type `line`).
+struct KeySet {
+  std::string_view name;
+  std::vector<std::string_view> keys;
+};
+
+/// Closest candidate by edit distance (case-insensitive), or empty if none is close.
+std::string_view closest_match(std::string_view word, const std::vector<std::string_view>& options);
+
+/// Typed reads for one source file; every failure throws ScenarioError.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  const std::string& source() const { return source_; }
+
+  [[noreturn]] void fail(const Field& field, std::string_view message) const;
+  /// `path: expected <what>, found <describe(node)>` ("found nothing (missing key)" if missing).
+  [[noreturn]] void expected(const Field& field, std::string_view what) const;
+  [[noreturn]] void expected(const Field& field, std::string_view what,
+                             std::string_view found) const;
+
+  /// A map field: fails unless it is a map; `what` names it in the message.
+  void require_map(const Field& field, std::string_view what) const;
+  /// The entry `key` of a map field (node nullptr when absent).
+  Field child(const Field& map, std::string_view key) const;
+  /// The items of a list field; fails unless it is a list.
+  std::vector<Field> items(const Field& list, std::string_view what) const;
+  /// Fails at the first key of `map` not in `allowed`, suggesting the closest one. For a section
+  /// with variants, `others` explains a key that belongs to another value of `selector` (e.g.
+  /// "('radius' applies to type circle, not line)").
+  void check_keys(const Field& map, const std::vector<std::string_view>& allowed,
+                  std::string_view selector = {}, std::string_view chosen = {},
+                  const std::vector<KeySet>& others = {}) const;
+
+  /// A finite number in `range`; fails if missing.
+  double number(const Field& field, const Range& range) const;
+  /// number() when present, else `fallback`.
+  double number_or(const Field& field, const Range& range, double fallback) const;
+  /// A list of exactly `count` numbers, each in `range`.
+  std::vector<double> numbers(const Field& field, std::size_t count, const Range& range) const;
+  std::array<double, 2> vec2(const Field& field, const Range& range) const;
+  /// A nonzero 2-vector of finite numbers.
+  std::array<double, 2> nonzero_vec2(const Field& field, std::string_view unit) const;
+  /// The index of the scalar in `allowed`; fails (with a suggestion) otherwise. `alternative`
+  /// extends the expectation in the message (e.g. " or a vector [fx, fy]").
+  std::size_t choice(const Field& field, const std::vector<std::string_view>& allowed,
+                     std::string_view alternative = {}) const;
+  /// A non-empty single-line string.
+  std::string text(const Field& field, std::string_view what) const;
+
+ private:
+  std::string source_;
+};
+
+/// "a, b, c"
+std::string join(const std::vector<std::string_view>& words);
+/// Shortest round-trip text of a number.
+std::string show(double v);
+
+}  // namespace fuzzyforce::detail

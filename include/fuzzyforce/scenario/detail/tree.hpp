@@ -1,0 +1,83 @@
+#pragma once
+/// \file tree.hpp
+/// Internal to the scenario loader: a plain copy of the YAML document that remembers where each
+/// node came from (file line or a --set override), so that every later error can name its line.
+/// yaml-cpp stays out of the public headers; this tree is what the overrides edit and what the
+/// validation walks.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzyforce/scenario/loader.hpp"
+
+namespace fuzzyforce::detail {
+
+/// Where a node is: a 1-based line of the file, or an override from the command line.
+struct Where {
+  int line = 0;
+  bool from_override = false;
+};
+
+struct TreeEntry;
+
+/// One YAML node. Maps keep their keys in file order (duplicates are rejected on parsing).
+struct TreeNode {
+  enum class Kind { kNull, kScalar, kList, kMap };
+
+  Kind kind = Kind::kNull;
+  std::string text;   ///< scalar text
+  bool plain = true;  ///< scalar is unquoted and untagged (only a plain scalar can be a number)
+  Where where;
+  std::vector<TreeNode> items;     ///< kList
+  std::vector<TreeEntry> entries;  ///< kMap
+
+  const TreeNode* find(std::string_view key) const;
+  TreeNode* find(std::string_view key);
+};
+
+/// A map entry: the key, the line of the key, and the value.
+struct TreeEntry {
+  std::string key;
+  Where where;
+  TreeNode value;
+};
+
+/// Largest scenario file accepted, bytes.
+inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 20;
+
+/// `SOURCE:LINE: PATH: MESSAGE` (or `SOURCE: PATH (from --set): MESSAGE`), made one line.
+std::string format_error(const std::string& source, Where where, std::string_view path,
+                         std::string_view message);
+
+/// Throws ScenarioError with format_error(...).
+[[noreturn]] void fail(const std::string& source, Where where, std::string_view path,
+                       std::string_view message);
+
+/// Reads a scenario file (size-capped); throws ScenarioError for a missing, unreadable,
+/// directory or oversized file.
+std::string read_scenario_file(const std::string& path);
+
+/// Parses a whole scenario document; throws ScenarioError for binary data, invalid YAML, an empty
+/// document, several documents, duplicate keys or a top level that is not a map.
+TreeNode parse_document(std::string_view text, const std::string& source);
+
+/// Parses the value of an override (null when empty); every node is marked as from --set.
+TreeNode parse_override_value(std::string_view text, const std::string& source,
+                              const std::string& path);
+
+/// Applies one override to the tree (before validation); throws ScenarioError naming the path.
+void apply_override(TreeNode& root, const Override& override_value, const std::string& source);
+
+/// The value of a plain scalar that is a YAML 1.2 number (decimal, 0x.., 0o.., .inf, .nan);
+/// nullopt for anything else, including quoted scalars. Out-of-range decimals give +-inf.
+std::optional<double> parse_number(const TreeNode& node);
+
+/// A printable, single-line excerpt of arbitrary text (at most about 40 characters).
+std::string shorten(std::string_view text);
+
+/// A short, single-line description of a node for `found ...` ("a map", "'abc'", ...).
+std::string describe(const TreeNode& node);
+
+}  // namespace fuzzyforce::detail
