@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -32,11 +33,12 @@ add_library(fuzzyforce::fuzzyforce ALIAS fuzzyforce)
 target_include_directories(fuzzyforce PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(fuzzyforce PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp fmt::fmt)
+target_link_libraries(fuzzyforce PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp fmt::fmt TBB::tbb)
 target_compile_options(fuzzyforce PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(fuzzyforce PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzyforce)
 
-add_executable(fuzzyforce_app apps/fuzzyforce/main.cpp)
+file(GLOB FUZZYFORCE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/fuzzyforce/*.cpp)
+add_executable(fuzzyforce_app ${FUZZYFORCE_APP_SOURCES})
 set_target_properties(fuzzyforce_app PROPERTIES OUTPUT_NAME fuzzyforce)
 target_link_libraries(fuzzyforce_app PRIVATE fuzzyforce CLI11::CLI11 fmt::fmt)
 target_compile_options(fuzzyforce_app PRIVATE -Wall -Wextra)
@@ -50,6 +52,7 @@ install(TARGETS fuzzyforce EXPORT fuzzyforceTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fuzzyforce_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyforce/scenarios)
 install(EXPORT fuzzyforceTargets NAMESPACE fuzzyforce::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)
 include(CMakePackageConfigHelpers)
