@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fuzzyforce/report/reproduce.hpp"
+#include "fuzzyforce/report/robustness.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/run.hpp"
 
@@ -110,6 +111,16 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   return 0;
 }
 
+int cmd_robustness(const std::string& out, const std::string& scenarios, int jobs) {
+  RobustnessOptions opt;
+  opt.out_file = out;
+  opt.scenario_dir = find_scenario_dir(scenarios);
+  opt.jobs = jobs;
+  fmt::print("{}", robustness_study(opt));
+  fmt::print("report: {}\n", out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -136,6 +147,13 @@ int main(int argc, char** argv) {
   rep->add_flag("--no-figures", rep_nofig, "skip gnuplot");
   rep->add_flag("--force", rep_force, "overwrite a report already in --out");
 
+  std::string rob_out = "out/robustness.md", rob_scen;
+  int rob_jobs = 0;
+  auto* rob = app.add_subcommand("robustness", "margins under sensor, sampling, model and actuator imperfections");
+  rob->add_option("--out", rob_out, "markdown file to write")->capture_default_str();
+  rob->add_option("--scenarios", rob_scen, "folder with the shipped scenario files");
+  rob->add_option("--jobs", rob_jobs, "worker threads (0: all cores)")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -148,6 +166,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);
     if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
+    if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
   } catch (const ScenarioError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;

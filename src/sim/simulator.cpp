@@ -328,6 +328,11 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
       case DisturbanceDirection::kOutwardNormal: out.fdist += d.magnitude * out.normal; break;
       case DisturbanceDirection::kInwardNormal: out.fdist -= d.magnitude * out.normal; break;
       case DisturbanceDirection::kTangent: out.fdist += d.magnitude * out.tangent; break;
+      case DisturbanceDirection::kNormalAngle: {
+        const double a = d.angle * M_PI / 180.0;
+        out.fdist += d.magnitude * (std::cos(a) * out.normal + std::sin(a) * out.tangent);
+        break;
+      }
       case DisturbanceDirection::kFixed: {
         const double nrm = std::hypot(d.vector[0], d.vector[1]);
         out.fdist[0] += d.magnitude * d.vector[0] / nrm;

@@ -69,7 +69,9 @@ struct ForceSpec {
   double min = 0.0;      ///< f_min >= 0
 };
 
-enum class DisturbanceDirection { kOutwardNormal, kInwardNormal, kTangent, kFixed };
+/// kNormalAngle: at `angle` degrees from the outward normal, turning towards the tangent
+/// (0: outward normal, 90: tangent, 180: inward normal).
+enum class DisturbanceDirection { kOutwardNormal, kInwardNormal, kTangent, kFixed, kNormalAngle };
 
 /// disturbances[i]: a rectangular force pulse on the end effector, active for
 /// start <= t < start + duration.
@@ -79,6 +81,7 @@ struct DisturbanceSpec {
   double magnitude = 0.0; ///< N, >= 0
   DisturbanceDirection direction = DisturbanceDirection::kOutwardNormal;
   std::array<double, 2> vector{0.0, 0.0};  ///< kFixed: direction [fx, fy] (normalised at load)
+  double angle = 0.0;  ///< kNormalAngle: degrees from the outward normal towards the tangent
 };
 
 /// controller.fuzzy: membership and consequent parameters of Rule Sets 1 and 2 (eq. 13-20).
