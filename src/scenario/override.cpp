@@ -1,0 +1,134 @@
+// --set overrides: path syntax and application to the tree before validation
+#include <fmt/format.h>
+
+#include <charconv>
+
+#include "fuzzyforce/scenario/detail/tree.hpp"
+
+namespace fuzzyforce::detail {
+
+namespace {
+
+struct Segment {
+  bool is_index = false;
+  std::string key;
+  std::size_t index = 0;
+};
+
+bool is_key_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+// key ('.' key | '[' digits ']')*; false on a syntax error
+bool split_path(std::string_view path, std::vector<Segment>& out) {
+  out.clear();
+  std::size_t i = 0;
+  bool want_key = true;
+  while (i < path.size()) {
+    if (want_key) {
+      const std::size_t begin = i;
+      while (i < path.size() && is_key_char(path[i])) ++i;
+      if (i == begin) return false;
+      out.push_back({false, std::string(path.substr(begin, i - begin)), 0});
+      want_key = false;
+    } else if (path[i] == '.') {
+      ++i;
+      want_key = true;
+    } else if (path[i] == '[') {
+      const std::size_t begin = ++i;
+      while (i < path.size() && path[i] >= '0' && path[i] <= '9') ++i;
+      if (i == begin || i >= path.size() || path[i] != ']' || i - begin > 9) return false;
+      Segment s;
+      s.is_index = true;
+      std::from_chars(path.data() + begin, path.data() + i, s.index);
+      out.push_back(std::move(s));
+      ++i;
+    } else {
+      return false;
+    }
+  }
+  return !out.empty() && !want_key;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+[[noreturn]] void bad_override(std::string_view text, std::string_view found) {
+  throw ScenarioError(
+      fmt::format("--set '{}': expected key.path=value (e.g. contact.stiffness=1e5 or "
+                  "disturbances[0].direction=tangent), found {}",
+                  shorten(text), found));
+}
+
+}  // namespace
+
+void apply_override(TreeNode& root, const Override& override_value, const std::string& source) {
+  const Where here{0, true};
+  std::vector<Segment> segments;
+  if (!split_path(override_value.path, segments)) {
+    fail(source, here, override_value.path,
+         "expected a key path like contact.stiffness or disturbances[0].magnitude, found a "
+         "malformed path");
+  }
+  TreeNode value = parse_override_value(override_value.value, source, override_value.path);
+
+  TreeNode* node = &root;
+  std::string walked;
+  for (const Segment& s : segments) {
+    if (s.is_index) {
+      if (node->kind != TreeNode::Kind::kList) {
+        fail(source, here, walked,
+             fmt::format("expected a list to take item [{}] of, found {}", s.index,
+                         describe(*node)));
+      }
+      if (s.index >= node->items.size()) {
+        fail(source, here, fmt::format("{}[{}]", walked, s.index),
+             fmt::format("expected an index below {} (the list has {} item{}), found {}",
+                         node->items.size(), node->items.size(), node->items.size() == 1 ? "" : "s",
+                         s.index));
+      }
+      node = &node->items[s.index];
+      walked += fmt::format("[{}]", s.index);
+      continue;
+    }
+    if (node->kind == TreeNode::Kind::kNull) {
+      node->kind = TreeNode::Kind::kMap;
+      node->where = here;
+    }
+    if (node->kind != TreeNode::Kind::kMap) {
+      fail(source, here, walked.empty() ? std::string("(top level)") : walked,
+           fmt::format("expected a map to set '{}' in, found {}", s.key, describe(*node)));
+    }
+    walked += walked.empty() ? s.key : "." + s.key;
+    TreeNode* child = node->find(s.key);
+    if (child == nullptr) {
+      node->entries.push_back({s.key, here, TreeNode{}});
+      child = &node->entries.back().value;
+      child->where = here;
+    }
+    node = child;
+  }
+  *node = std::move(value);
+}
+
+}  // namespace fuzzyforce::detail
+
+namespace fuzzyforce {
+
+Override parse_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos) detail::bad_override(text, "no '='");
+  const std::string_view path = detail::trim(std::string_view(text).substr(0, eq));
+  if (path.empty()) detail::bad_override(text, "an empty key path");
+  std::vector<detail::Segment> segments;
+  if (!detail::split_path(path, segments)) {
+    detail::bad_override(text, fmt::format("the malformed key path '{}'", detail::shorten(path)));
+  }
+  return Override{std::string(path), text.substr(eq + 1)};
+}
+
+}  // namespace fuzzyforce

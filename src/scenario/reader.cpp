@@ -1,0 +1,250 @@
+// typed reads from the scenario tree with one-line messages
+#include "fuzzyforce/scenario/detail/reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace fuzzyforce::detail {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// optimal string alignment distance (levenshtein plus adjacent transpositions)
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[n][m];
+}
+
+std::string suggestion(std::string_view word, const std::vector<std::string_view>& options) {
+  const std::string_view best = closest_match(word, options);
+  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
+}
+
+std::string index_path(const std::string& path, std::size_t i) {
+  return fmt::format("{}[{}]", path, i);
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+std::string Range::describe(bool finite) const {
+  std::string out = finite ? "a finite number" : "a number";
+  if (!bounds.empty()) {
+    out += " " + bounds;
+  } else if (std::isfinite(lo) && std::isfinite(hi)) {
+    out +=
+        fmt::format(" in {}{}, {}{}", lo_open ? '(' : '[', show(lo), show(hi), hi_open ? ')' : ']');
+  } else if (std::isfinite(lo)) {
+    out += fmt::format(" {} {}", lo_open ? ">" : ">=", show(lo));
+  } else if (std::isfinite(hi)) {
+    out += fmt::format(" {} {}", hi_open ? "<" : "<=", show(hi));
+  }
+  if (!unit.empty()) out += " (" + unit + ")";
+  return out;
+}
+
+Range any_number(std::string unit) {
+  Range r;
+  r.unit = std::move(unit);
+  return r;
+}
+
+Range positive(std::string unit) {
+  Range r;
+  r.lo = 0.0;
+  r.lo_open = true;
+  r.unit = std::move(unit);
+  return r;
+}
+
+Range non_negative(std::string unit) {
+  Range r;
+  r.lo = 0.0;
+  r.unit = std::move(unit);
+  return r;
+}
+
+std::string_view closest_match(std::string_view word,
+                               const std::vector<std::string_view>& options) {
+  const std::string w = lower(word);
+  std::string_view best;
+  std::size_t best_distance = std::string::npos;
+  for (std::string_view option : options) {
+    const std::size_t d = edit_distance(w, lower(option));
+    if (d < best_distance) {
+      best_distance = d;
+      best = option;
+    }
+  }
+  if (best.empty()) return best;
+  const std::size_t limit = std::clamp<std::size_t>(best.size() / 3, 1, 3);
+  return best_distance <= limit ? best : std::string_view();
+}
+
+std::string join(const std::vector<std::string_view>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+std::string show(double v) { return fmt::format("{}", v); }
+
+void Reader::fail(const Field& field, std::string_view message) const {
+  detail::fail(source_, field.where, field.path, message);
+}
+
+void Reader::expected(const Field& field, std::string_view what) const {
+  expected(field, what, field.node ? describe(*field.node) : "nothing (missing key)");
+}
+
+void Reader::expected(const Field& field, std::string_view what, std::string_view found) const {
+  fail(field, fmt::format("expected {}, found {}", what, found));
+}
+
+void Reader::require_map(const Field& field, std::string_view what) const {
+  if (field.node == nullptr || field.node->kind != TreeNode::Kind::kMap) expected(field, what);
+}
+
+Field Reader::child(const Field& map, std::string_view key) const {
+  Field out;
+  out.path = map.path.empty() ? std::string(key) : map.path + "." + std::string(key);
+  out.where = map.where;
+  if (map.node == nullptr) return out;
+  for (const auto& e : map.node->entries) {
+    if (e.key == key) {
+      out.node = &e.value;
+      out.where = e.value.where;
+      if (out.where.line == 0 && !out.where.from_override) out.where = e.where;
+      return out;
+    }
+  }
+  return out;
+}
+
+std::vector<Field> Reader::items(const Field& list, std::string_view what) const {
+  if (list.node == nullptr || list.node->kind != TreeNode::Kind::kList) expected(list, what);
+  std::vector<Field> out;
+  for (std::size_t i = 0; i < list.node->items.size(); ++i) {
+    const TreeNode& item = list.node->items[i];
+    out.push_back({&item, index_path(list.path, i), item.where});
+  }
+  return out;
+}
+
+void Reader::check_keys(const Field& map, const std::vector<std::string_view>& allowed,
+                        std::string_view selector, std::string_view chosen,
+                        const std::vector<KeySet>& others) const {
+  for (const auto& e : map.node->entries) {
+    if (std::find(allowed.begin(), allowed.end(), e.key) != allowed.end()) continue;
+    const Field key{&e.value, map.path.empty() ? e.key : map.path + "." + e.key, e.where};
+    std::vector<std::string_view> users;
+    for (const auto& set : others) {
+      if (std::find(set.keys.begin(), set.keys.end(), e.key) != set.keys.end()) {
+        users.push_back(set.name);
+      }
+    }
+    std::string message = "unknown key, expected one of " + join(allowed);
+    if (!users.empty()) {
+      message +=
+          fmt::format(" ('{}' applies to {} {}, not {})", e.key, selector, join(users), chosen);
+    } else {
+      message += suggestion(e.key, allowed);
+    }
+    fail(key, message);
+  }
+}
+
+double Reader::number(const Field& field, const Range& range) const {
+  if (field.node == nullptr) expected(field, range.describe());
+  const std::optional<double> v = parse_number(*field.node);
+  if (!v) expected(field, range.describe());
+  if (!std::isfinite(*v)) expected(field, range.describe(true));
+  if (!range.contains(*v)) expected(field, range.describe());
+  return *v;
+}
+
+double Reader::number_or(const Field& field, const Range& range, double fallback) const {
+  return field.node ? number(field, range) : fallback;
+}
+
+std::vector<double> Reader::numbers(const Field& field, std::size_t count,
+                                    const Range& range) const {
+  const std::string each = range.describe();
+  const std::string what =
+      fmt::format("a list of {} numbers{}", count, each.substr(std::string("a number").size()));
+  if (field.node == nullptr || field.node->kind != TreeNode::Kind::kList ||
+      field.node->items.size() != count) {
+    expected(field, what);
+  }
+  std::vector<double> out;
+  for (const Field& item : items(field, what)) out.push_back(number(item, range));
+  return out;
+}
+
+std::array<double, 2> Reader::vec2(const Field& field, const Range& range) const {
+  const std::vector<double> v = numbers(field, 2, range);
+  return {v[0], v[1]};
+}
+
+std::array<double, 2> Reader::nonzero_vec2(const Field& field, std::string_view unit) const {
+  const std::array<double, 2> v = vec2(field, any_number(std::string(unit)));
+  if (v[0] == 0.0 && v[1] == 0.0) {
+    expected(field, "a nonzero vector [x, y]", "[0, 0]");
+  }
+  return v;
+}
+
+std::size_t Reader::choice(const Field& field, const std::vector<std::string_view>& allowed,
+                           std::string_view alternative) const {
+  const std::string what = "one of " + join(allowed) + std::string(alternative);
+  if (field.node == nullptr || field.node->kind != TreeNode::Kind::kScalar) expected(field, what);
+  const std::string& value = field.node->text;
+  for (std::size_t i = 0; i < allowed.size(); ++i) {
+    if (allowed[i] == value) return i;
+  }
+  expected(field, what, describe(*field.node) + suggestion(value, allowed));
+}
+
+std::string Reader::text(const Field& field, std::string_view what) const {
+  if (field.node == nullptr || field.node->kind != TreeNode::Kind::kScalar ||
+      field.node->text.empty()) {
+    expected(field, what);
+  }
+  for (char c : field.node->text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      expected(field, what, "a string with control characters");
+    }
+  }
+  return field.node->text;
+}
+
+}  // namespace fuzzyforce::detail

@@ -1,0 +1,1176 @@
+// scenario loader: shipped scenarios, every key's failure modes, file-level errors, overrides
+#include "fuzzyforce/scenario/loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace fuzzyforce {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = "test.yaml";
+
+// block style, one key a line, so the expected lines are easy to compute
+const std::string kBase = R"(name: test
+robot:
+  type: planar_2link
+  link_lengths: [0.6, 0.6]
+  masses: [0.1, 0.1]
+  com: [0.3, 0.3]
+  inertias: [0.3, 0.3]
+  gravity: [0.0, -9.81]
+surface:
+  type: circle
+  center: [0.8, -0.4]
+  radius: 0.3
+  solid: inside
+contact:
+  model: kelvin_voigt
+  stiffness: 1.0e4
+  damping: 0.0
+trajectory:
+  type: circle
+  center: [0.8, -0.4]
+  radius: 0.3
+  angular_velocity: 1.0
+  phase: 0.0
+force:
+  desired: 10.0
+  max: 12.0
+  min: 1.0
+disturbances:
+  - start: 2.0
+    duration: 0.06
+    magnitude: 2.0
+    direction: outward_normal
+controller:
+  type: impedance
+  inertia: 1.2
+  damping: 15.0
+  stiffness: 60.0
+initial:
+  at: reference
+  elbow: positive
+  velocity: zero
+simulation:
+  duration: 10.0
+  dt: 1.0e-4
+  integrator: rk4
+  control_period: 0.0
+output:
+  sample_period: 1.0e-3
+metrics:
+  from: 0.5
+)";
+
+// the controller block replaced by a fuzzy one whose `fuzzy:` map starts on the edit line + 3
+const char* const kImpedanceBlock =
+    "  type: impedance\n  inertia: 1.2\n  damping: 15.0\n  stiffness: 60.0\n";
+#define FF_FUZZY(type, body) "  type: " type "\n  inertia: 1.2\n  fuzzy:\n" body
+
+std::string error_of(const std::string& text, const std::vector<Override>& overrides = {},
+                     const std::string& source = kSource) {
+  try {
+    load_scenario_from_string(text, source, overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("(wrong exception type) ") + e.what();
+  }
+  return "(no error)";
+}
+
+std::string file_error_of(const std::string& path, const std::vector<Override>& overrides = {}) {
+  try {
+    load_scenario(path, overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("(wrong exception type) ") + e.what();
+  }
+  return "(no error)";
+}
+
+int line_at(const std::string& text, std::size_t pos) {
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+bool one_line(const std::string& s) { return s.find('\n') == std::string::npos && !s.empty(); }
+
+std::string replace_once(std::string text, const std::string& find, const std::string& with) {
+  const std::size_t pos = text.find(find);
+  EXPECT_NE(pos, std::string::npos) << find;
+  if (pos != std::string::npos) text.replace(pos, find.size(), with);
+  return text;
+}
+
+// a temporary directory removed at the end of the test
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    path_ = fs::temp_directory_path() / ("ff_scenario_test_" + std::to_string(rd()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string write(const std::string& name, const std::string& content) const {
+    const fs::path p = path_ / name;
+    std::ofstream out(p, std::ios::binary);
+    out << content;
+    return p.string();
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// ---- table of mutations of kBase -------------------------------------------------------------
+
+constexpr int kSection = -1;  // line of the first key of the edited section (a missing key)
+constexpr int kRoot = -2;     // line 1 (a missing top-level key)
+
+struct Mutation {
+  const char* name;
+  const char* section;  // top-level key whose block is edited, "" for the whole text
+  const char* find;     // replaced text (first occurrence in the section); "*": whole section
+  const char* replace;
+  const char* path;     // key path the message must name
+  const char* message;  // text that must follow "path: "
+  int line = 0;         // >= 0: offset from the edit's line; kSection; kRoot
+};
+
+struct Applied {
+  std::string text;
+  int line = 0;
+};
+
+Applied apply(const Mutation& m) {
+  Applied out{kBase, 0};
+  std::size_t section = 0;
+  if (*m.section != '\0') {
+    section = out.text.find("\n" + std::string(m.section) + ":");
+    EXPECT_NE(section, std::string::npos) << m.section;
+    section += 1;
+  }
+  std::size_t pos = 0;
+  std::size_t length = 0;
+  if (std::string(m.find) == "*") {
+    pos = section;
+    std::size_t end = out.text.find('\n', section);
+    while (end + 1 < out.text.size() && out.text[end + 1] == ' ')
+      end = out.text.find('\n', end + 1);
+    length = end + 1 - pos;
+  } else {
+    pos = out.text.find(m.find, section);
+    EXPECT_NE(pos, std::string::npos) << m.find;
+    length = std::string(m.find).size();
+  }
+  out.text.replace(pos, length, m.replace);
+  if (m.line == kRoot) {
+    out.line = 1;
+  } else if (m.line == kSection) {
+    out.line = line_at(out.text, section) + 1;
+  } else {
+    out.line = line_at(out.text, pos) + m.line;
+  }
+  return out;
+}
+
+const Mutation kMutations[] = {
+    // top level
+    {"name_missing", "", "name: test\n", "", "name", "expected a scenario name", kRoot},
+    {"name_list", "", "name: test", "name: [a]", "name", "found a list of 1 item"},
+    {"name_empty", "", "name: test", "name: ''", "name", "found the string ''"},
+    {"name_misspelt", "", "name: test", "nme: test", "nme",
+     "unknown key, expected one of name, robot, surface, contact, trajectory, force, "
+     "disturbances, controller, initial, simulation, output, metrics (did you mean 'name'?)"},
+    {"top_unknown", "", "name: test", "name: test\ncolour: red", "colour",
+     "unknown key, expected one of name, robot", 1},
+    // robot
+    {"robot_missing", "robot", "*", "", "robot", "expected a map with type, link_lengths", kRoot},
+    {"robot_scalar", "robot", "*", "robot: 5\n", "robot", "expected a map", 0},
+    {"robot_misspelt", "robot", "robot:", "robt:", "robt", "unknown key, expected one of name"},
+    {"robot_type_missing", "robot", "  type: planar_2link\n", "", "robot.type",
+     "expected one of planar_2link, found nothing (missing key)", kSection},
+    {"robot_type_bad", "robot", "type: planar_2link", "type: planar_3link", "robot.type",
+     "expected one of planar_2link, found 'planar_3link' (did you mean 'planar_2link'?)"},
+    {"robot_type_misspelt", "robot", "  type:", "  typ:", "robot.typ",
+     "unknown key, expected one of type, link_lengths, masses, com, inertias, gravity (did you "
+     "mean 'type'?)"},
+    {"links_missing", "robot", "  link_lengths: [0.6, 0.6]\n", "", "robot.link_lengths",
+     "expected a list of 2 numbers > 0 (m), found nothing (missing key)", kSection},
+    {"links_scalar", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: 0.6", "robot.link_lengths",
+     "expected a list of 2 numbers > 0 (m), found 0.6"},
+    {"links_map", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: {a: 1}", "robot.link_lengths",
+     "found a map"},
+    {"links_short", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: [0.6]",
+     "robot.link_lengths", "expected a list of 2 numbers > 0 (m), found a list of 1 item"},
+    {"links_long", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: [0.6, 0.6, 0.6]",
+     "robot.link_lengths", "found a list of 3 items"},
+    {"links_negative", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: [0.6, -0.6]",
+     "robot.link_lengths[1]", "expected a number > 0 (m), found -0.6"},
+    {"links_zero", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: [0, 0.6]",
+     "robot.link_lengths[0]", "expected a number > 0 (m), found 0"},
+    {"links_nan", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: [.nan, 0.6]",
+     "robot.link_lengths[0]", "expected a finite number > 0 (m), found .nan"},
+    {"links_string", "robot", "link_lengths: [0.6, 0.6]", "link_lengths: [0.6, long]",
+     "robot.link_lengths[1]", "expected a number > 0 (m), found 'long'"},
+    {"links_misspelt", "robot", "link_lengths:", "link_length:", "robot.link_length",
+     "(did you mean 'link_lengths'?)"},
+    {"masses_missing", "robot", "  masses: [0.1, 0.1]\n", "", "robot.masses",
+     "expected a list of 2 numbers > 0 (kg), found nothing (missing key)", kSection},
+    {"masses_zero", "robot", "masses: [0.1, 0.1]", "masses: [0.1, 0]", "robot.masses[1]",
+     "expected a number > 0 (kg), found 0"},
+    {"masses_inf", "robot", "masses: [0.1, 0.1]", "masses: [.inf, 0.1]", "robot.masses[0]",
+     "expected a finite number > 0 (kg), found .inf"},
+    {"masses_huge", "robot", "masses: [0.1, 0.1]", "masses: [1e999, 0.1]", "robot.masses[0]",
+     "expected a finite number > 0 (kg), found 1e999"},
+    {"masses_string", "robot", "masses: [0.1, 0.1]", "masses: heavy", "robot.masses",
+     "expected a list of 2 numbers > 0 (kg), found 'heavy'"},
+    {"masses_quoted", "robot", "masses: [0.1, 0.1]", "masses: [0.1, \"0.1\"]", "robot.masses[1]",
+     "expected a number > 0 (kg), found the string '0.1'"},
+    {"masses_misspelt", "robot", "masses:", "mases:", "robot.mases", "(did you mean 'masses'?)"},
+    {"com_missing", "robot", "  com: [0.3, 0.3]\n", "", "robot.com",
+     "expected a list of 2 numbers >= 0 (m), found nothing (missing key)", kSection},
+    {"com_beyond_link", "robot", "com: [0.3, 0.3]", "com: [0.3, 0.7]", "robot.com[1]",
+     "expected a number in [0, robot.link_lengths[1]] = [0, 0.6] (m), found 0.7"},
+    {"com_negative", "robot", "com: [0.3, 0.3]", "com: [-0.1, 0.3]", "robot.com[0]",
+     "expected a number >= 0 (m), found -0.1"},
+    {"com_nan", "robot", "com: [0.3, 0.3]", "com: [0.3, .NaN]", "robot.com[1]",
+     "expected a finite number >= 0 (m), found .NaN"},
+    {"com_map", "robot", "com: [0.3, 0.3]", "com: {x: 0.3}", "robot.com", "found a map"},
+    {"com_misspelt", "robot", "com:", "comm:", "robot.comm", "(did you mean 'com'?)"},
+    {"inertias_missing", "robot", "  inertias: [0.3, 0.3]\n", "", "robot.inertias",
+     "expected a list of 2 numbers >= 0 (kg m^2), found nothing (missing key)", kSection},
+    {"inertias_negative", "robot", "inertias: [0.3, 0.3]", "inertias: [-1, 0.3]",
+     "robot.inertias[0]", "expected a number >= 0 (kg m^2), found -1"},
+    {"inertias_inf", "robot", "inertias: [0.3, 0.3]", "inertias: [0.3, -.inf]", "robot.inertias[1]",
+     "expected a finite number >= 0 (kg m^2), found -.inf"},
+    {"inertias_map", "robot", "inertias: [0.3, 0.3]", "inertias: {a: 1}", "robot.inertias",
+     "found a map"},
+    {"inertias_misspelt", "robot", "inertias:", "inertia:", "robot.inertia",
+     "(did you mean 'inertias'?)"},
+    {"gravity_inf", "robot", "gravity: [0.0, -9.81]", "gravity: [0.0, .inf]", "robot.gravity[1]",
+     "expected a finite number (m/s^2), found .inf"},
+    {"gravity_string", "robot", "gravity: [0.0, -9.81]", "gravity: down", "robot.gravity",
+     "expected a list of 2 numbers (m/s^2), found 'down'"},
+    {"gravity_long", "robot", "gravity: [0.0, -9.81]", "gravity: [0, -9.81, 0]", "robot.gravity",
+     "found a list of 3 items"},
+    {"gravity_misspelt", "robot", "gravity:", "gravty:", "robot.gravty",
+     "(did you mean 'gravity'?)"},
+    // surface
+    {"surface_missing", "surface", "*", "", "surface", "found nothing (missing key)", kRoot},
+    {"surface_list", "surface", "*", "surface: [circle]\n", "surface", "found a list of 1 item"},
+    {"surface_type_missing", "surface", "  type: circle\n", "", "surface.type",
+     "expected one of circle, line, ellipse, found nothing (missing key)", kSection},
+    {"surface_type_bad", "surface", "type: circle", "type: square", "surface.type",
+     "expected one of circle, line, ellipse, found 'square'"},
+    {"surface_type_typo", "surface", "type: circle", "type: cirle", "surface.type",
+     "found 'cirle' (did you mean 'circle'?)"},
+    {"surface_type_key_typo", "surface", "  type: circle", "  tpye: circle", "surface.tpye",
+     "unknown key, expected one of type, center, radius, solid, point, normal, semi_axes, angle "
+     "(did you mean 'type'?)"},
+    {"surface_center_missing", "surface", "  center: [0.8, -0.4]\n", "", "surface.center",
+     "expected a list of 2 numbers (m), found nothing (missing key)", kSection},
+    {"surface_center_scalar", "surface", "center: [0.8, -0.4]", "center: 0.8", "surface.center",
+     "found 0.8"},
+    {"surface_center_nan", "surface", "center: [0.8, -0.4]", "center: [0.8, .nan]",
+     "surface.center[1]", "expected a finite number (m), found .nan"},
+    {"surface_radius_missing", "surface", "  radius: 0.3\n", "", "surface.radius",
+     "expected a number > 0 (m), found nothing (missing key)", kSection},
+    {"surface_radius_null", "surface", "radius: 0.3", "radius:", "surface.radius",
+     "expected a number > 0 (m), found nothing (null)"},
+    {"surface_radius_zero", "surface", "radius: 0.3", "radius: 0", "surface.radius",
+     "expected a number > 0 (m), found 0"},
+    {"surface_radius_negative", "surface", "radius: 0.3", "radius: -0.3", "surface.radius",
+     "found -0.3"},
+    {"surface_radius_inf", "surface", "radius: 0.3", "radius: .inf", "surface.radius",
+     "expected a finite number > 0 (m), found .inf"},
+    {"surface_radius_string", "surface", "radius: 0.3", "radius: big", "surface.radius",
+     "expected a number > 0 (m), found 'big'"},
+    {"surface_radius_misspelt", "surface", "radius:", "raduis:", "surface.raduis",
+     "unknown key, expected one of type, center, radius, solid (did you mean 'radius'?)"},
+    {"surface_solid_missing", "surface", "  solid: inside\n", "", "surface.solid",
+     "expected one of inside, outside, found nothing (missing key)", kSection},
+    {"surface_solid_bad", "surface", "solid: inside", "solid: both", "surface.solid",
+     "expected one of inside, outside, found 'both'"},
+    {"surface_solid_list", "surface", "solid: inside", "solid: [inside]", "surface.solid",
+     "found a list of 1 item"},
+    {"surface_solid_misspelt", "surface", "solid:", "solide:", "surface.solide",
+     "(did you mean 'solid'?)"},
+    {"line_with_radius", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: line\n  point: [0.8, -0.1]\n  normal: [0, 1]\n  radius: 0.3", "surface.radius",
+     "unknown key, expected one of type, point, normal, solid ('radius' applies to type circle, "
+     "not line)",
+     3},
+    {"line_normal_zero", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: line\n  point: [0.8, -0.1]\n  normal: [0, 0.0]", "surface.normal",
+     "expected a nonzero vector [x, y], found [0, 0]", 2},
+    {"line_normal_missing", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: line\n  point: [0.8, -0.1]", "surface.normal", "found nothing (missing key)", 0},
+    {"line_point_nan", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: line\n  point: [.nan, -0.1]\n  normal: [0, 1]", "surface.point[0]",
+     "expected a finite number (m), found .nan", 1},
+    {"ellipse_axis_zero", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: ellipse\n  center: [0.8, -0.4]\n  semi_axes: [0.3, 0]\n  angle: 0",
+     "surface.semi_axes[1]", "expected a number > 0 (m), found 0", 2},
+    {"ellipse_angle_missing", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: ellipse\n  center: [0.8, -0.4]\n  semi_axes: [0.3, 0.2]", "surface.angle",
+     "expected a number (rad), found nothing (missing key)", 0},
+    {"ellipse_angle_string", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+     "type: ellipse\n  center: [0.8, -0.4]\n  semi_axes: [0.3, 0.2]\n  angle: steep",
+     "surface.angle", "expected a number (rad), found 'steep'", 3},
+    // contact
+    {"contact_missing", "contact", "*", "", "contact", "found nothing (missing key)", kRoot},
+    {"contact_model_missing", "contact", "  model: kelvin_voigt\n", "", "contact.model",
+     "expected one of kelvin_voigt, hunt_crossley, rigid_bilateral, rigid_unilateral, found "
+     "nothing (missing key)",
+     kSection},
+    {"contact_model_bad", "contact", "model: kelvin_voigt", "model: spring", "contact.model",
+     "found 'spring'"},
+    {"contact_model_typo", "contact", "model: kelvin_voigt", "model: kelvin_vogt", "contact.model",
+     "(did you mean 'kelvin_voigt'?)"},
+    {"stiffness_missing", "contact", "  stiffness: 1.0e4\n", "", "contact.stiffness",
+     "expected a number > 0 (N/m), found nothing (missing key)", kSection},
+    {"stiffness_zero", "contact", "stiffness: 1.0e4", "stiffness: 0", "contact.stiffness",
+     "expected a number > 0 (N/m), found 0"},
+    {"stiffness_negative", "contact", "stiffness: 1.0e4", "stiffness: -1e4", "contact.stiffness",
+     "found -1e4"},
+    {"stiffness_nan", "contact", "stiffness: 1.0e4", "stiffness: .nan", "contact.stiffness",
+     "expected a finite number > 0 (N/m), found .nan"},
+    {"stiffness_string", "contact", "stiffness: 1.0e4", "stiffness: stiff", "contact.stiffness",
+     "found 'stiff'"},
+    {"stiffness_misspelt", "contact", "stiffness:", "stifness:", "contact.stifness",
+     "unknown key, expected one of model, stiffness, damping (did you mean 'stiffness'?)"},
+    {"contact_damping_negative", "contact", "damping: 0.0", "damping: -1", "contact.damping",
+     "expected a number >= 0 (N s/m), found -1"},
+    {"contact_damping_inf", "contact", "damping: 0.0", "damping: .inf", "contact.damping",
+     "expected a finite number >= 0 (N s/m), found .inf"},
+    {"contact_damping_list", "contact", "damping: 0.0", "damping: [0]", "contact.damping",
+     "found a list of 1 item"},
+    {"contact_damping_misspelt", "contact", "damping:", "dampin:", "contact.dampin",
+     "(did you mean 'damping'?)"},
+    {"bilateral_stiffness", "contact", "model: kelvin_voigt", "model: rigid_bilateral",
+     "contact.stiffness",
+     "unknown key, expected one of model, baumgarte_frequency ('stiffness' applies to model "
+     "kelvin_voigt, hunt_crossley, not rigid_bilateral)",
+     1},
+    {"unilateral_restitution", "contact", "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
+     "model: rigid_unilateral\n  restitution: 1.5", "contact.restitution",
+     "expected a number in [0, 1], found 1.5", 1},
+    {"unilateral_restitution_nan", "contact",
+     "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
+     "model: rigid_unilateral\n  restitution: .nan", "contact.restitution",
+     "expected a finite number in [0, 1], found .nan", 1},
+    {"baumgarte_zero", "contact", "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
+     "model: rigid_unilateral\n  baumgarte_frequency: 0", "contact.baumgarte_frequency",
+     "expected a number > 0 (rad/s), found 0", 1},
+    {"baumgarte_misspelt", "contact", "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
+     "model: rigid_bilateral\n  baumgarte_frequncy: 50", "contact.baumgarte_frequncy",
+     "(did you mean 'baumgarte_frequency'?)", 1},
+    {"hunt_crossley_exponent", "contact", "damping: 0.0", "damping: 0.0\n  exponent: 0.5",
+     "contact.exponent",
+     "unknown key, expected one of model, stiffness, damping ('exponent' "
+     "applies to model hunt_crossley, not kelvin_voigt)",
+     1},
+    {"hunt_crossley_exponent_low", "contact", "model: kelvin_voigt",
+     "model: hunt_crossley\n  exponent: 0.5", "contact.exponent",
+     "expected a number >= 1, found 0.5", 1},
+    // trajectory
+    {"trajectory_missing", "trajectory", "*", "", "trajectory", "found nothing (missing key)",
+     kRoot},
+    {"trajectory_type_missing", "trajectory", "  type: circle\n", "", "trajectory.type",
+     "expected one of circle, line, hold, found nothing (missing key)", kSection},
+    {"trajectory_type_bad", "trajectory", "type: circle", "type: spiral", "trajectory.type",
+     "expected one of circle, line, hold, found 'spiral'"},
+    {"trajectory_center_missing", "trajectory", "  center: [0.8, -0.4]\n", "", "trajectory.center",
+     "found nothing (missing key)", kSection},
+    {"trajectory_center_string", "trajectory", "center: [0.8, -0.4]", "center: origin",
+     "trajectory.center", "expected a list of 2 numbers (m), found 'origin'"},
+    {"trajectory_radius_zero", "trajectory", "radius: 0.3", "radius: 0.0", "trajectory.radius",
+     "expected a number > 0 (m), found 0.0"},
+    {"trajectory_radius_nan", "trajectory", "radius: 0.3", "radius: .nan", "trajectory.radius",
+     "expected a finite number > 0 (m), found .nan"},
+    {"trajectory_radius_missing", "trajectory", "  radius: 0.3\n", "", "trajectory.radius",
+     "found nothing (missing key)", kSection},
+    {"omega_missing", "trajectory", "  angular_velocity: 1.0\n", "", "trajectory.angular_velocity",
+     "expected a number (rad/s), found nothing (missing key)", kSection},
+    {"omega_string", "trajectory", "angular_velocity: 1.0", "angular_velocity: fast",
+     "trajectory.angular_velocity", "found 'fast'"},
+    {"omega_inf", "trajectory", "angular_velocity: 1.0", "angular_velocity: .inf",
+     "trajectory.angular_velocity", "expected a finite number (rad/s), found .inf"},
+    {"omega_misspelt", "trajectory", "angular_velocity:", "angular_velocty:",
+     "trajectory.angular_velocty", "(did you mean 'angular_velocity'?)"},
+    {"phase_nan", "trajectory", "phase: 0.0", "phase: .nan", "trajectory.phase",
+     "expected a finite number (rad), found .nan"},
+    {"phase_map", "trajectory", "phase: 0.0", "phase: {}", "trajectory.phase",
+     "found an empty map"},
+    {"phase_misspelt", "trajectory", "phase:", "phse:", "trajectory.phse",
+     "(did you mean 'phase'?)"},
+    {"line_trajectory_radius", "trajectory", "type: circle\n  center: [0.8, -0.4]",
+     "type: line\n  start: [0.5, 0]\n  velocity: [0, 0.1]\n  center: [0.8, -0.4]",
+     "trajectory.center",
+     "unknown key, expected one of type, start, velocity ('center' applies to type circle, not "
+     "line)",
+     3},
+    {"hold_point_short", "trajectory", "*", "trajectory:\n  type: hold\n  point: [1]\n",
+     "trajectory.point", "expected a list of 2 numbers (m), found a list of 1 item", 2},
+    // force
+    {"force_missing", "force", "*", "", "force", "expected a map with desired, max and min", kRoot},
+    {"force_list", "force", "*", "force: [10, 12, 1]\n", "force",
+     "expected a map with desired, max and min, found a list of 3 items"},
+    {"desired_missing", "force", "  desired: 10.0\n", "", "force.desired",
+     "found nothing (missing key)", kSection},
+    {"max_missing", "force", "  max: 12.0\n", "", "force.max", "found nothing (missing key)",
+     kSection},
+    {"min_missing", "force", "  min: 1.0\n", "", "force.min",
+     "expected a number >= 0 (N), found nothing (missing key)", kSection},
+    {"desired_above_max", "force", "desired: 10.0", "desired: 15", "force.desired",
+     "expected a number in (force.min, force.max) = (1, 12) (N), found 15"},
+    {"desired_at_max", "force", "desired: 10.0", "desired: 12", "force.desired",
+     "expected a number in (force.min, force.max) = (1, 12) (N), found 12"},
+    {"desired_at_min", "force", "desired: 10.0", "desired: 1.0", "force.desired",
+     "in (force.min, force.max) = (1, 12) (N), found 1.0"},
+    {"desired_nan", "force", "desired: 10.0", "desired: .nan", "force.desired",
+     "expected a finite number in (force.min, force.max) = (1, 12) (N), found .nan"},
+    {"desired_string", "force", "desired: 10.0", "desired: ten", "force.desired", "found 'ten'"},
+    {"max_below_min", "force", "max: 12.0", "max: 0.5", "force.max",
+     "expected a number > force.min = 1 (N), found 0.5"},
+    {"max_inf", "force", "max: 12.0", "max: .inf", "force.max",
+     "expected a finite number > force.min = 1 (N), found .inf"},
+    {"min_negative", "force", "min: 1.0", "min: -1", "force.min",
+     "expected a number >= 0 (N), found -1"},
+    {"min_list", "force", "min: 1.0", "min: [1]", "force.min", "found a list of 1 item"},
+    {"desired_misspelt", "force", "desired:", "desire:", "force.desire",
+     "unknown key, expected one of desired, max, min (did you mean 'desired'?)"},
+    // disturbances
+    {"disturbances_map", "disturbances", "*", "disturbances: {start: 2}\n", "disturbances",
+     "expected a list of disturbances (maps with start, duration, magnitude, direction), found "
+     "a map"},
+    {"disturbances_null", "disturbances", "*", "disturbances:\n", "disturbances",
+     "found nothing (null)"},
+    {"disturbance_scalar", "disturbances", "*", "disturbances: [5]\n", "disturbances[0]",
+     "expected a map with start, duration, magnitude and direction, found 5"},
+    {"disturbance_start_missing", "disturbances", "  - start: 2.0\n    duration", "  - duration",
+     "disturbances[0].start", "found nothing (missing key)", kSection},
+    {"disturbance_start_negative", "disturbances", "start: 2.0", "start: -1",
+     "disturbances[0].start", "expected a number >= 0 (s), found -1"},
+    {"disturbance_start_nan", "disturbances", "start: 2.0", "start: .nan", "disturbances[0].start",
+     "expected a finite number >= 0 (s), found .nan"},
+    {"disturbance_duration_zero", "disturbances", "duration: 0.06", "duration: 0",
+     "disturbances[0].duration", "expected a number > 0 (s), found 0"},
+    {"disturbance_duration_missing", "disturbances", "    duration: 0.06\n", "",
+     "disturbances[0].duration", "expected a number > 0 (s), found nothing (missing key)",
+     kSection},
+    {"disturbance_duration_string", "disturbances", "duration: 0.06", "duration: short",
+     "disturbances[0].duration", "found 'short'"},
+    {"disturbance_magnitude_negative", "disturbances", "magnitude: 2.0", "magnitude: -2",
+     "disturbances[0].magnitude", "expected a number >= 0 (N), found -2"},
+    {"disturbance_magnitude_inf", "disturbances", "magnitude: 2.0", "magnitude: .inf",
+     "disturbances[0].magnitude", "expected a finite number >= 0 (N), found .inf"},
+    {"disturbance_magnitude_missing", "disturbances", "    magnitude: 2.0\n", "",
+     "disturbances[0].magnitude", "found nothing (missing key)", kSection},
+    {"disturbance_magnitude_misspelt", "disturbances",
+     "magnitude:", "magnitud:", "disturbances[0].magnitud", "(did you mean 'magnitude'?)"},
+    {"disturbance_direction_missing", "disturbances", "    direction: outward_normal\n", "",
+     "disturbances[0].direction",
+     "expected one of outward_normal, inward_normal, tangent or a vector [fx, fy], found "
+     "nothing (missing key)",
+     kSection},
+    {"disturbance_direction_bad", "disturbances", "direction: outward_normal", "direction: up",
+     "disturbances[0].direction",
+     "expected one of outward_normal, inward_normal, tangent or a vector [fx, fy], found 'up'"},
+    {"disturbance_direction_typo", "disturbances", "direction: outward_normal",
+     "direction: tangnet", "disturbances[0].direction", "(did you mean 'tangent'?)"},
+    {"disturbance_direction_zero", "disturbances", "direction: outward_normal", "direction: [0, 0]",
+     "disturbances[0].direction", "expected a nonzero vector [x, y], found [0, 0]"},
+    {"disturbance_direction_nan", "disturbances", "direction: outward_normal",
+     "direction: [1, .nan]", "disturbances[0].direction[1]", "expected a finite number"},
+    {"disturbance_direction_map", "disturbances", "direction: outward_normal", "direction: {x: 1}",
+     "disturbances[0].direction", "found a map"},
+    {"second_disturbance", "disturbances", "direction: outward_normal",
+     "direction: outward_normal\n  - {start: 3, duration: 0.1, magnitude: -1, direction: tangent}",
+     "disturbances[1].magnitude", "expected a number >= 0 (N), found -1", 1},
+    // controller
+    {"controller_missing", "controller", "*", "", "controller", "found nothing (missing key)",
+     kRoot},
+    {"controller_type_missing", "controller", "  type: impedance\n", "", "controller.type",
+     "expected one of impedance, fuzzy_unidirectional, fuzzy_rule_set_1, found nothing "
+     "(missing key)",
+     kSection},
+    {"controller_type_bad", "controller", "type: impedance", "type: pid", "controller.type",
+     "found 'pid'"},
+    {"inertia_missing", "controller", "  inertia: 1.2\n", "", "controller.inertia",
+     "expected a number > 0 (kg), found nothing (missing key)", kSection},
+    {"inertia_zero", "controller", "inertia: 1.2", "inertia: 0", "controller.inertia",
+     "expected a number > 0 (kg), found 0"},
+    {"inertia_nan", "controller", "inertia: 1.2", "inertia: .nan", "controller.inertia",
+     "expected a finite number > 0 (kg), found .nan"},
+    {"inertia_misspelt", "controller", "inertia:", "intertia:", "controller.intertia",
+     "(did you mean 'inertia'?)"},
+    {"impedance_damping_missing", "controller", "  damping: 15.0\n", "", "controller.damping",
+     "expected a number >= 0 (N s/m), found nothing (missing key)", kSection},
+    {"impedance_damping_negative", "controller", "damping: 15.0", "damping: -15",
+     "controller.damping", "expected a number >= 0 (N s/m), found -15"},
+    {"impedance_damping_string", "controller", "damping: 15.0", "damping: high",
+     "controller.damping", "found 'high'"},
+    {"impedance_stiffness_missing", "controller", "  stiffness: 60.0\n", "", "controller.stiffness",
+     "expected a number >= 0 (N/m), found nothing (missing key)", kSection},
+    {"impedance_stiffness_negative", "controller", "stiffness: 60.0", "stiffness: -60",
+     "controller.stiffness", "expected a number >= 0 (N/m), found -60"},
+    {"impedance_stiffness_inf", "controller", "stiffness: 60.0", "stiffness: .inf",
+     "controller.stiffness", "expected a finite number >= 0 (N/m), found .inf"},
+    {"impedance_stiffness_misspelt", "controller", "stiffness:", "stifness:", "controller.stifness",
+     "(did you mean 'stiffness'?)"},
+    {"impedance_with_fuzzy", "controller", "stiffness: 60.0",
+     "stiffness: 60.0\n  fuzzy: {d_small: 5}", "controller.fuzzy",
+     "unknown key, expected one of type, inertia, damping, stiffness ('fuzzy' applies to type "
+     "fuzzy_unidirectional, fuzzy_rule_set_1, not impedance)",
+     1},
+    {"fuzzy_with_damping", "controller", kImpedanceBlock,
+     "  type: fuzzy_unidirectional\n  inertia: 1.2\n  damping: 15.0\n", "controller.damping",
+     "('damping' applies to type impedance, not fuzzy_unidirectional)", 2},
+    {"fuzzy_list", "controller", kImpedanceBlock,
+     "  type: fuzzy_unidirectional\n  inertia: 1.2\n  fuzzy: [5, 15]\n", "controller.fuzzy",
+     "expected a map of fuzzy parameters", 2},
+    {"fuzzy_d_small_zero", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    d_small: 0\n"), "controller.fuzzy.d_small",
+     "expected a number > 0 (N s/m), found 0", 3},
+    {"fuzzy_d_medium_negative", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    d_medium: -15\n"), "controller.fuzzy.d_medium",
+     "expected a number > 0 (N s/m), found -15", 3},
+    {"fuzzy_d_big_nan", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    d_big: .nan\n"), "controller.fuzzy.d_big",
+     "expected a finite number > 0 (N s/m), found .nan", 3},
+    {"fuzzy_d_big_string", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    d_big: big\n"), "controller.fuzzy.d_big", "found 'big'",
+     3},
+    {"fuzzy_lambda_zero", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    lambda: 0\n"), "controller.fuzzy.lambda",
+     "expected a number > 0 (1/s), found 0", 3},
+    {"fuzzy_lambda_misspelt", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    lamda: 5\n"), "controller.fuzzy.lamda",
+     "(did you mean 'lambda'?)", 3},
+    {"fuzzy_k_p_string", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    d_small: 5\n    k_p: one\n"), "controller.fuzzy.k_p",
+     "expected a number > 0, found 'one'", 4},
+    {"fuzzy_k_n_negative", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    k_n: -1\n"), "controller.fuzzy.k_n",
+     "expected a number > 0, found -1", 3},
+    {"fuzzy_k_small_zero", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    k_small: 0\n"), "controller.fuzzy.k_small",
+     "expected a number > 0, found 0", 3},
+    {"fuzzy_k_medium_inf", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    k_medium: .inf\n"), "controller.fuzzy.k_medium",
+     "expected a finite number > 0, found .inf", 3},
+    {"fuzzy_k_big_negative", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    k_big: -0.5\n"), "controller.fuzzy.k_big", "found -0.5",
+     3},
+    {"fuzzy_km_on_rule_set_2", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_unidirectional", "    km_small: 25\n"), "controller.fuzzy.km_small",
+     "('km_small' applies to controller type fuzzy_rule_set_1, not fuzzy_unidirectional)", 3},
+    {"fuzzy_km_medium_zero", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_rule_set_1", "    km_medium: 0\n"), "controller.fuzzy.km_medium",
+     "expected a number > 0 (N/m), found 0", 3},
+    {"fuzzy_km_big_nan", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_rule_set_1", "    km_big: .nan\n"), "controller.fuzzy.km_big",
+     "expected a finite number > 0 (N/m), found .nan", 3},
+    {"fuzzy_km_misspelt", "controller", kImpedanceBlock,
+     FF_FUZZY("fuzzy_rule_set_1", "    km_smal: 1\n"), "controller.fuzzy.km_smal",
+     "(did you mean 'km_small'?)", 3},
+    // initial
+    {"initial_list", "initial", "*", "initial: [reference]\n", "initial",
+     "expected a map with at, elbow, velocity (or q, dq), found a list of 1 item"},
+    {"initial_at_bad", "initial", "at: reference", "at: elsewhere", "initial.at",
+     "expected one of reference, found 'elsewhere'"},
+    {"initial_elbow_bad", "initial", "elbow: positive", "elbow: up", "initial.elbow",
+     "expected one of positive, negative, found 'up'"},
+    {"initial_elbow_misspelt", "initial", "elbow:", "elbw:", "initial.elbw",
+     "unknown key, expected one of at, elbow, velocity, q, dq (did you mean 'elbow'?)"},
+    {"initial_velocity_bad", "initial", "velocity: zero", "velocity: moving", "initial.velocity",
+     "expected one of zero, found 'moving'"},
+    {"initial_q_with_at", "initial", "  elbow: positive\n  velocity: zero\n", "  q: [0.1, 0.2]\n",
+     "initial.at",
+     "expected either at: reference (with elbow, velocity) or an explicit q (with dq), found at "
+     "together with q",
+     kSection},
+    {"initial_q_with_elbow", "initial", "  at: reference\n  elbow: positive\n  velocity: zero\n",
+     "  q: [0.1, 0.2]\n  elbow: positive\n", "initial.elbow", "found elbow together with q", 1},
+    {"initial_q_short", "initial", "  at: reference\n  elbow: positive\n  velocity: zero\n",
+     "  q: [0.1]\n", "initial.q", "expected a list of 2 numbers (rad), found a list of 1 item"},
+    {"initial_q_nan", "initial", "  at: reference\n  elbow: positive\n  velocity: zero\n",
+     "  q: [.nan, 0.2]\n", "initial.q[0]", "expected a finite number (rad), found .nan"},
+    {"initial_dq_long", "initial", "  at: reference\n  elbow: positive\n  velocity: zero\n",
+     "  q: [0.1, 0.2]\n  dq: [1, 2, 3]\n", "initial.dq",
+     "expected a list of 2 numbers (rad/s), found a list of 3 items", 1},
+    {"initial_dq_without_q", "initial", "velocity: zero", "velocity: zero\n  dq: [0, 0]",
+     "initial.dq", "expected dq only together with an explicit q, found dq without q", 1},
+    // simulation
+    {"simulation_missing", "simulation", "*", "", "simulation", "found nothing (missing key)",
+     kRoot},
+    {"duration_missing", "simulation", "  duration: 10.0\n", "", "simulation.duration",
+     "expected a number > 0 (s), found nothing (missing key)", kSection},
+    {"duration_zero", "simulation", "duration: 10.0", "duration: 0", "simulation.duration",
+     "expected a number > 0 (s), found 0"},
+    {"duration_inf", "simulation", "duration: 10.0", "duration: .inf", "simulation.duration",
+     "expected a finite number > 0 (s), found .inf"},
+    {"duration_string", "simulation", "duration: 10.0", "duration: long", "simulation.duration",
+     "found 'long'"},
+    {"dt_missing", "simulation", "  dt: 1.0e-4\n", "", "simulation.dt",
+     "found nothing (missing key)", kSection},
+    {"dt_zero", "simulation", "dt: 1.0e-4", "dt: 0", "simulation.dt",
+     "expected a number > 0 and <= simulation.duration = 10 (s), found 0"},
+    {"dt_above_duration", "simulation", "dt: 1.0e-4", "dt: 20", "simulation.dt",
+     "expected a number > 0 and <= simulation.duration = 10 (s), found 20"},
+    {"dt_nan", "simulation", "dt: 1.0e-4", "dt: .nan", "simulation.dt",
+     "expected a finite number > 0 and <= simulation.duration = 10 (s), found .nan"},
+    {"dt_misspelt", "simulation", "dt:", "dtt:", "simulation.dtt", "(did you mean 'dt'?)"},
+    {"integrator_bad", "simulation", "integrator: rk4", "integrator: euler",
+     "simulation.integrator", "expected one of rk4, semi_implicit_euler, found 'euler'"},
+    {"integrator_misspelt", "simulation", "integrator:", "integrater:", "simulation.integrater",
+     "(did you mean 'integrator'?)"},
+    {"control_period_negative", "simulation", "control_period: 0.0", "control_period: -1",
+     "simulation.control_period", "expected a number >= 0 (s), found -1"},
+    {"control_period_not_multiple", "simulation", "control_period: 0.0", "control_period: 1.5e-4",
+     "simulation.control_period",
+     "expected 0 or a positive integer multiple of simulation.dt = 0.0001 (s), found 1.5e-4"},
+    {"control_period_below_dt", "simulation", "control_period: 0.0", "control_period: 5e-5",
+     "simulation.control_period", "integer multiple of simulation.dt"},
+    {"control_period_nan", "simulation", "control_period: 0.0", "control_period: .nan",
+     "simulation.control_period", "expected a finite number >= 0 (s), found .nan"},
+    {"control_period_misspelt", "simulation", "control_period:", "controlperiod:",
+     "simulation.controlperiod", "(did you mean 'control_period'?)"},
+    // output
+    {"output_list", "output", "*", "output: [1]\n", "output", "expected a map with sample_period"},
+    {"sample_period_below_dt", "output", "sample_period: 1.0e-3", "sample_period: 5e-5",
+     "output.sample_period", "expected a number >= simulation.dt = 0.0001 (s), found 5e-5"},
+    {"sample_period_not_multiple", "output", "sample_period: 1.0e-3", "sample_period: 1.5e-4",
+     "output.sample_period",
+     "expected an integer multiple of simulation.dt = 0.0001 (s), found "
+     "1.5e-4"},
+    {"sample_period_nan", "output", "sample_period: 1.0e-3", "sample_period: .nan",
+     "output.sample_period", "expected a finite number >= simulation.dt"},
+    {"sample_period_string", "output", "sample_period: 1.0e-3", "sample_period: often",
+     "output.sample_period", "found 'often'"},
+    {"sample_period_misspelt", "output", "sample_period:", "sampleperiod:", "output.sampleperiod",
+     "(did you mean 'sample_period'?)"},
+    {"sample_period_default_bad", "output", "*", "", "output.sample_period",
+     "found the default 0.001 (key not given)", kRoot},
+    // metrics
+    {"metrics_scalar", "metrics", "*", "metrics: 0.5\n", "metrics",
+     "expected a map with from, found 0.5"},
+    {"metrics_from_at_end", "metrics", "from: 0.5", "from: 10", "metrics.from",
+     "expected a number in [0, simulation.duration) = [0, 10) (s), found 10"},
+    {"metrics_from_negative", "metrics", "from: 0.5", "from: -1", "metrics.from", "found -1"},
+    {"metrics_from_nan", "metrics", "from: 0.5", "from: .nan", "metrics.from",
+     "expected a finite number in [0, simulation.duration) = [0, 10) (s), found .nan"},
+    {"metrics_from_string", "metrics", "from: 0.5", "from: start", "metrics.from", "found 'start'"},
+    {"metrics_from_misspelt", "metrics", "from:", "form:", "metrics.form",
+     "unknown key, expected one of from (did you mean 'from'?)"},
+};
+
+class MutationTest : public ::testing::TestWithParam<Mutation> {};
+
+TEST_P(MutationTest, NamesFileLineAndKey) {
+  const Mutation& m = GetParam();
+  Applied a = apply(m);
+  if (std::string(m.name) == "sample_period_default_bad") {
+    // the default sample period 1e-3 is no multiple of this dt
+    a.text = replace_once(a.text, "dt: 1.0e-4", "dt: 3.0e-4");
+  }
+  const std::string error = error_of(a.text);
+  const std::string prefix = kSource + ":" + std::to_string(a.line) + ": " + m.path + ": ";
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_EQ(error.rfind(prefix, 0), 0u)
+      << "expected prefix: " << prefix << "\n got: " << error << "\n text:\n"
+      << a.text;
+  EXPECT_NE(error.find(m.message), std::string::npos)
+      << "expected: " << m.message << "\n got: " << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(Keys, MutationTest, ::testing::ValuesIn(kMutations),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// ---- valid scenarios ---------------------------------------------------------------------------
+
+std::string scenario_path(const std::string& name) {
+  return std::string(FF_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+void expect_paper_common(const Scenario& s) {
+  EXPECT_EQ(s.robot.type, "planar_2link");
+  EXPECT_EQ(s.robot.link_lengths, (std::vector<double>{0.6, 0.6}));
+  EXPECT_EQ(s.robot.masses, (std::vector<double>{0.1, 0.1}));
+  EXPECT_EQ(s.robot.com, (std::vector<double>{0.3, 0.3}));
+  EXPECT_EQ(s.robot.inertias, (std::vector<double>{0.3, 0.3}));
+  EXPECT_EQ(s.robot.gravity, (std::array<double, 2>{0.0, -9.81}));
+  EXPECT_EQ(s.surface.type, "circle");
+  EXPECT_EQ(s.surface.center, (std::array<double, 2>{0.8, -0.4}));
+  EXPECT_DOUBLE_EQ(s.surface.radius, 0.3);
+  EXPECT_EQ(s.surface.solid, Solid::kInside);
+  EXPECT_EQ(s.contact.model, ContactModelType::kKelvinVoigt);
+  EXPECT_DOUBLE_EQ(s.contact.stiffness, 1.0e4);
+  EXPECT_DOUBLE_EQ(s.contact.damping, 0.0);
+  EXPECT_EQ(s.trajectory.type, TrajectoryType::kCircle);
+  EXPECT_EQ(s.trajectory.center, (std::array<double, 2>{0.8, -0.4}));
+  EXPECT_DOUBLE_EQ(s.trajectory.radius, 0.3);
+  EXPECT_DOUBLE_EQ(s.trajectory.angular_velocity, 1.0);
+  EXPECT_DOUBLE_EQ(s.trajectory.phase, 0.0);
+  EXPECT_DOUBLE_EQ(s.force.desired, 10.0);
+  EXPECT_DOUBLE_EQ(s.force.max, 12.0);
+  EXPECT_DOUBLE_EQ(s.force.min, 1.0);
+  ASSERT_EQ(s.disturbances.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].start, 2.0);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].duration, 0.06);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].magnitude, 2.0);
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kOutwardNormal);
+  EXPECT_DOUBLE_EQ(s.controller.inertia, 1.2);
+  EXPECT_TRUE(s.initial.at_reference);
+  EXPECT_TRUE(s.initial.elbow_positive);
+  EXPECT_TRUE(s.initial.q.empty());
+  EXPECT_DOUBLE_EQ(s.simulation.duration, 10.0);
+  EXPECT_DOUBLE_EQ(s.simulation.dt, 1.0e-4);
+  EXPECT_EQ(s.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_DOUBLE_EQ(s.simulation.control_period, 0.0);
+  EXPECT_DOUBLE_EQ(s.output.sample_period, 1.0e-3);
+  EXPECT_DOUBLE_EQ(s.metrics.from, 0.5);
+}
+
+TEST(ShippedScenarios, ImpedanceHasThePaperValues) {
+  const std::string path = scenario_path("huang2003-impedance.yaml");
+  const Scenario s = load_scenario(path);
+  EXPECT_EQ(s.name, "huang2003-impedance");
+  EXPECT_EQ(s.source, path);
+  expect_paper_common(s);
+  EXPECT_EQ(s.controller.type, "impedance");
+  EXPECT_FALSE(s.plant_given);
+  EXPECT_EQ(s.plant.masses, s.robot.masses);
+  EXPECT_EQ(s.plant.link_lengths, s.robot.link_lengths);
+  EXPECT_DOUBLE_EQ(s.controller.damping, 15.0);
+  EXPECT_DOUBLE_EQ(s.controller.stiffness, 60.0);
+}
+
+TEST(ShippedScenarios, FuzzyHasThePaperValues) {
+  const Scenario s = load_scenario(scenario_path("huang2003-fuzzy.yaml"));
+  EXPECT_EQ(s.name, "huang2003-fuzzy");
+  expect_paper_common(s);
+  EXPECT_EQ(s.controller.type, "fuzzy_unidirectional");
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_small, 5.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_medium, 15.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_big, 25.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.lambda, 5.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.k_p, 1.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.k_n, 1.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.km_small, -1.0);
+}
+
+TEST(ValidScenarios, BaseLoads) {
+  EXPECT_EQ(error_of(kBase), "(no error)");
+  expect_paper_common(load_scenario_from_string(kBase, kSource));
+}
+
+TEST(ValidScenarios, OptionalKeysTakeTheDocumentedDefaults) {
+  std::string text = kBase;
+  for (const char* cut : {"  gravity: [0.0, -9.81]\n", "  damping: 0.0\n", "  phase: 0.0\n",
+                          "  integrator: rk4\n", "  control_period: 0.0\n"}) {
+    text = replace_once(text, cut, "");
+  }
+  for (const char* section : {"disturbances:", "initial:", "output:", "metrics:"}) {
+    const std::size_t begin = text.find(std::string("\n") + section) + 1;
+    std::size_t end = text.find('\n', begin);
+    while (end + 1 < text.size() && text[end + 1] == ' ') end = text.find('\n', end + 1);
+    text.erase(begin, end + 1 - begin);
+  }
+  const Scenario s = load_scenario_from_string(text, kSource);
+  const Scenario defaults;
+  EXPECT_EQ(s.robot.gravity, RobotSpec{}.gravity);
+  EXPECT_EQ(s.contact.damping, ContactSpec{}.damping);
+  EXPECT_EQ(s.trajectory.phase, 0.0);
+  EXPECT_EQ(s.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(s.simulation.control_period, 0.0);
+  EXPECT_TRUE(s.disturbances.empty());
+  EXPECT_TRUE(s.initial.at_reference);
+  EXPECT_TRUE(s.initial.elbow_positive);
+  EXPECT_EQ(s.output.sample_period, defaults.output.sample_period);
+  EXPECT_EQ(s.metrics.from, defaults.metrics.from);
+}
+
+TEST(ValidScenarios, FlowStyleIntegersAndEmptyDisturbances) {
+  const std::string text =
+      "name: flow\n"
+      "robot: {type: planar_2link, link_lengths: [1, 1], masses: [1, 2], com: [0, 1], "
+      "inertias: [0, 0]}\n"
+      "surface: {type: line, point: [0, -1], normal: [0, 2], solid: outside}\n"
+      "contact: {model: hunt_crossley, stiffness: 100000, exponent: 1.5, damping: 0.2}\n"
+      "trajectory: {type: line, start: [1, 0], velocity: [0, 0.1]}\n"
+      "force: {desired: 5, max: 10, min: 0}\n"
+      "disturbances: []\n"
+      "controller: {type: fuzzy_rule_set_1, inertia: 1, fuzzy: {km_small: 30, k_small: 0.5}}\n"
+      "initial: {q: [0.1, 0.2]}\n"
+      "simulation: {duration: 1, dt: 0.001, integrator: semi_implicit_euler, "
+      "control_period: 0.002}\n"
+      "output: {sample_period: 0.01}\n";
+  const Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.robot.masses, (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(s.surface.type, "line");
+  EXPECT_EQ(s.surface.normal, (std::array<double, 2>{0.0, 2.0}));
+  EXPECT_EQ(s.surface.solid, Solid::kOutside);
+  EXPECT_EQ(s.contact.model, ContactModelType::kHuntCrossley);
+  EXPECT_DOUBLE_EQ(s.contact.stiffness, 1e5);
+  EXPECT_DOUBLE_EQ(s.contact.exponent, 1.5);
+  EXPECT_EQ(s.trajectory.type, TrajectoryType::kLine);
+  EXPECT_EQ(s.trajectory.velocity, (std::array<double, 2>{0.0, 0.1}));
+  EXPECT_TRUE(s.disturbances.empty());
+  EXPECT_EQ(s.controller.type, "fuzzy_rule_set_1");
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.km_small, 30.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.km_medium, -1.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.k_small, 0.5);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_big, 25.0);
+  EXPECT_FALSE(s.initial.at_reference);
+  EXPECT_EQ(s.initial.q, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(s.initial.dq, (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(s.simulation.integrator, IntegratorType::kSemiImplicitEuler);
+  EXPECT_DOUBLE_EQ(s.simulation.control_period, 0.002);
+  EXPECT_DOUBLE_EQ(s.output.sample_period, 0.01);
+  EXPECT_DOUBLE_EQ(s.metrics.from, 0.0);
+}
+
+TEST(ValidScenarios, OtherVariants) {
+  std::string text = replace_once(kBase, "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
+                                  "type: ellipse\n  center: [0.8, -0.4]\n  semi_axes: [0.3, 0.2]\n"
+                                  "  angle: 0.5");
+  text = replace_once(text, "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
+                      "model: rigid_unilateral\n  restitution: 0.5\n  baumgarte_frequency: 20");
+  text = replace_once(text, "direction: outward_normal", "direction: [3, -4]");
+  text = replace_once(text, "elbow: positive", "elbow: negative");
+  Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.surface.type, "ellipse");
+  EXPECT_EQ(s.surface.semi_axes, (std::array<double, 2>{0.3, 0.2}));
+  EXPECT_DOUBLE_EQ(s.surface.angle, 0.5);
+  EXPECT_EQ(s.contact.model, ContactModelType::kRigidUnilateral);
+  EXPECT_DOUBLE_EQ(s.contact.restitution, 0.5);
+  EXPECT_DOUBLE_EQ(s.contact.baumgarte_frequency, 20.0);
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kFixed);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].vector[0], 0.6);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].vector[1], -0.8);
+  EXPECT_FALSE(s.initial.elbow_positive);
+
+  text = replace_once(kBase, "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
+                      "model: rigid_bilateral");
+  text = replace_once(text,
+                      "trajectory:\n  type: circle\n  center: [0.8, -0.4]\n  radius: 0.3\n"
+                      "  angular_velocity: 1.0\n  phase: 0.0",
+                      "trajectory:\n  type: hold\n  point: [0.8, -0.1]");
+  s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.contact.model, ContactModelType::kRigidBilateral);
+  EXPECT_DOUBLE_EQ(s.contact.baumgarte_frequency, ContactSpec{}.baumgarte_frequency);
+  EXPECT_EQ(s.trajectory.type, TrajectoryType::kHold);
+  EXPECT_EQ(s.trajectory.point, (std::array<double, 2>{0.8, -0.1}));
+}
+
+TEST(ValidScenarios, MultiplesToleratePeriodRounding) {
+  std::string text = replace_once(kBase, "control_period: 0.0", "control_period: 0.0003");
+  text = replace_once(text, "sample_period: 1.0e-3", "sample_period: 0.0007");
+  const Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_DOUBLE_EQ(s.simulation.control_period, 3e-4);
+  EXPECT_DOUBLE_EQ(s.output.sample_period, 7e-4);
+}
+
+// ---- document-level errors -------------------------------------------------------------------
+
+TEST(DocumentErrors, EmptyAndCommentOnly) {
+  for (const std::string text : {"", "   \n\n", "# only a comment\n", "---\n", "~\n"}) {
+    const std::string error = error_of(text);
+    EXPECT_TRUE(one_line(error)) << error;
+    EXPECT_EQ(error.rfind("test.yaml:1: expected a map of scenario keys", 0), 0u) << error;
+    EXPECT_NE(error.find("found an empty document"), std::string::npos) << error;
+  }
+}
+
+TEST(DocumentErrors, NotYaml) {
+  const std::string error = error_of("name: test\nrobot: [0.6,\n  0.6\nsurface: {\n");
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_EQ(error.rfind("test.yaml:", 0), 0u) << error;
+  EXPECT_NE(error.find("expected valid YAML, found a syntax error"), std::string::npos) << error;
+
+  const std::string tab = error_of("name: test\nrobot:\n  type: x\n bad: [\n");
+  EXPECT_NE(tab.find("expected valid YAML"), std::string::npos) << tab;
+  EXPECT_EQ(tab.rfind("test.yaml:4: ", 0), 0u) << tab;
+}
+
+TEST(DocumentErrors, TopLevelNotAMap) {
+  EXPECT_EQ(error_of("- name\n- robot\n"),
+            "test.yaml:1: expected a map of scenario keys (name, robot, surface, ...) at the top "
+            "level, found a list of 2 items");
+  EXPECT_NE(error_of("just a sentence\n").find("at the top level, found 'just a sentence'"),
+            std::string::npos);
+  EXPECT_NE(error_of("42\n").find("found 42"), std::string::npos);
+}
+
+TEST(DocumentErrors, SeveralDocuments) {
+  const std::string error = error_of(kBase + "---\nname: again\n");
+  EXPECT_EQ(error, "test.yaml:52: expected one YAML document, found a second one");
+}
+
+TEST(DocumentErrors, DuplicateKeys) {
+  const std::string nested =
+      error_of(replace_once(kBase, "  damping: 0.0\n", "  damping: 0.0\n  stiffness: 2.0e4\n"));
+  EXPECT_EQ(nested,
+            "test.yaml:18: contact.stiffness: duplicate key, expected each key once in a map "
+            "(first at line 16)");
+  const std::string top = error_of(kBase + "name: twice\n");
+  EXPECT_EQ(top,
+            "test.yaml:51: name: duplicate key, expected each key once in a map (first at "
+            "line 1)");
+  const std::string flow =
+      error_of(replace_once(kBase, "from: 0.5", "from: 0.5\n  nested: {a: 1, a: 2}"));
+  EXPECT_EQ(flow.rfind("test.yaml:51: metrics.nested.a: duplicate key", 0), 0u) << flow;
+  const std::string in_list =
+      error_of(replace_once(kBase, "    magnitude: 2.0\n", "    magnitude: 2.0\n    start: 1.0\n"));
+  EXPECT_EQ(in_list.rfind("test.yaml:32: disturbances[0].start: duplicate key", 0), 0u) << in_list;
+}
+
+TEST(DocumentErrors, NonScalarKey) {
+  const std::string error = error_of(replace_once(kBase, "name: test", "? [a, b]\n: 1\nname: t"));
+  EXPECT_EQ(error.rfind("test.yaml:1: expected a key name, found a list of 2 items as a key", 0),
+            0u)
+      << error;
+}
+
+TEST(DocumentErrors, DeepNestingAndRecursiveAliases) {
+  const std::string deep = "name: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
+  std::string error = error_of(deep);
+  EXPECT_TRUE(one_line(error)) << error.substr(0, 200);
+  EXPECT_EQ(error.rfind("test.yaml:1: ", 0), 0u) << error.substr(0, 200);
+
+  error = error_of("name: &a [*a]\n");
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_EQ(error.rfind("test.yaml:1: ", 0), 0u) << error;
+
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i) {
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) laughs += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  error = error_of(laughs);
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_NE(error.find("expected at most"), std::string::npos) << error;
+}
+
+TEST(DocumentErrors, UnknownKeyWithoutCloseMatchHasNoSuggestion) {
+  const std::string error = error_of(kBase + "zzzzzz: 1\n");
+  EXPECT_EQ(error.rfind("test.yaml:51: zzzzzz: unknown key, expected one of name,", 0), 0u)
+      << error;
+  EXPECT_EQ(error.find("did you mean"), std::string::npos) << error;
+}
+
+TEST(DocumentErrors, MessageIsOneLineEvenForHostileText) {
+  const std::string error = error_of(replace_once(kBase, "name: test", "name: \"a\\nb\""));
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_NE(error.find("control characters"), std::string::npos) << error;
+  const std::string key = error_of(kBase + "\"bad\\nkey\": 1\n");
+  EXPECT_TRUE(one_line(key)) << key;
+  EXPECT_NE(key.find("bad\\nkey: unknown key"), std::string::npos) << key;
+}
+
+// ---- file errors -------------------------------------------------------------------------------
+
+TEST(FileErrors, NonexistentPath) {
+  const TempDir dir;
+  const std::string path = (dir.path() / "nope.yaml").string();
+  EXPECT_EQ(file_error_of(path),
+            path + ": expected a scenario file, found no such file or directory");
+  EXPECT_EQ(file_error_of(""),
+            "(empty path): expected a scenario file path, found an empty string");
+}
+
+TEST(FileErrors, Directory) {
+  const TempDir dir;
+  EXPECT_EQ(file_error_of(dir.path().string()),
+            dir.path().string() + ": expected a scenario file, found a directory");
+}
+
+TEST(FileErrors, EmptyFile) {
+  const TempDir dir;
+  const std::string path = dir.write("empty.yaml", "");
+  const std::string error = file_error_of(path);
+  EXPECT_EQ(error.rfind(path + ":1: expected a map of scenario keys", 0), 0u) << error;
+}
+
+TEST(FileErrors, TenMegabyteFile) {
+  const TempDir dir;
+  std::string big = kBase;
+  big.reserve(10u << 20);
+  while (big.size() < (10u << 20)) big += "# padding padding padding padding padding padding\n";
+  const std::string path = dir.write("big.yaml", big);
+  const std::string error = file_error_of(path);
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_EQ(error, path + ": expected a scenario file of at most 1048576 bytes, found " +
+                       std::to_string(big.size()) + " bytes");
+  EXPECT_NE(error_of(big).find("expected a scenario of at most 1048576 bytes"), std::string::npos);
+}
+
+TEST(FileErrors, BinaryGarbage) {
+  const TempDir dir;
+  std::mt19937 rng(12345);
+  std::string garbage(4096, '\0');
+  for (char& c : garbage) c = static_cast<char>(rng() & 0xff);
+  const std::string path = dir.write("garbage.yaml", garbage);
+  const std::string error = file_error_of(path);
+  EXPECT_TRUE(one_line(error)) << error;
+  EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
+  EXPECT_NE(error.find("found binary data (byte 0x"), std::string::npos) << error;
+
+  // a nul byte on line 3
+  constexpr char kNul[] = "name: test\nrobot:\n  type: \0x\n";
+  const std::string nul = error_of(std::string(kNul, sizeof kNul - 1));
+  EXPECT_EQ(nul, "test.yaml:3: expected a YAML text file, found binary data (byte 0x00)");
+  // invalid utf-8 on line 2
+  EXPECT_EQ(error_of("name: test\nrobot: \xff\xfe\n"),
+            "test.yaml:2: expected a UTF-8 text file, found binary data (byte 0xff)");
+  // valid utf-8 is fine in a name
+  EXPECT_EQ(error_of(replace_once(kBase, "name: test", "name: t\xc3\xa9st")), "(no error)");
+}
+
+TEST(FileErrors, RandomInputNeverEscapesAsAnotherException) {
+  std::mt19937 rng(7);
+  const std::string alphabet = "abcxyz019 .:-[]{},&*!|>'\"#%@`?\n\t";
+  for (int round = 0; round < 400; ++round) {
+    std::string text;
+    const std::size_t n = rng() % 200;
+    for (std::size_t i = 0; i < n; ++i) {
+      text += round % 2 ? static_cast<char>(rng() & 0xff) : alphabet[rng() % alphabet.size()];
+    }
+    const std::string error = error_of(text);
+    ASSERT_TRUE(one_line(error)) << error;
+    ASSERT_EQ(error.rfind("test.yaml", 0), 0u) << error;
+  }
+}
+
+// ---- overrides -------------------------------------------------------------------------------
+
+TEST(Overrides, ParseSplitsAtTheFirstEquals) {
+  const Override o = parse_override("controller.fuzzy.k_p=a=b");
+  EXPECT_EQ(o.path, "controller.fuzzy.k_p");
+  EXPECT_EQ(o.value, "a=b");
+  EXPECT_EQ(parse_override("disturbances[0].magnitude=3").path, "disturbances[0].magnitude");
+  EXPECT_EQ(parse_override("contact.damping=").value, "");
+}
+
+TEST(Overrides, ParseRejectsMalformedText) {
+  const auto error = [](const std::string& text) {
+    try {
+      parse_override(text);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(error("contact.stiffness").find("found no '='"), std::string::npos);
+  EXPECT_NE(error("=5").find("found an empty key path"), std::string::npos);
+  for (const char* bad : {"a..b=1", "a.=1", "[0]=1", "a[x]=1", "a[0=1", "a b=1", ".a=1"}) {
+    const std::string e = error(bad);
+    EXPECT_EQ(e.rfind(std::string("--set '") + bad + "': expected key.path=value", 0), 0u) << e;
+    EXPECT_NE(e.find("malformed key path"), std::string::npos) << e;
+  }
+}
+
+TEST(Overrides, ApplyBeforeValidation) {
+  const Scenario s = load_scenario_from_string(
+      kBase, kSource,
+      {parse_override("contact.stiffness=1e5"), parse_override("disturbances[0].magnitude=3"),
+       parse_override("disturbances[0].direction=[1, 0]"), parse_override("name=swept"),
+       parse_override("simulation.integrator=semi_implicit_euler"),
+       parse_override("contact.stiffness=2e5")});
+  EXPECT_DOUBLE_EQ(s.contact.stiffness, 2e5);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].magnitude, 3.0);
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kFixed);
+  EXPECT_EQ(s.disturbances[0].vector, (std::array<double, 2>{1.0, 0.0}));
+  EXPECT_EQ(s.name, "swept");
+  EXPECT_EQ(s.simulation.integrator, IntegratorType::kSemiImplicitEuler);
+}
+
+TEST(Overrides, OnShippedFuzzyScenario) {
+  const Scenario s = load_scenario(scenario_path("huang2003-fuzzy.yaml"),
+                                   {parse_override("controller.fuzzy.k_p=2"),
+                                    parse_override("disturbances[0].direction=tangent"),
+                                    parse_override("controller.fuzzy.k_small=0.25")});
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.k_p, 2.0);
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.k_small, 0.25);
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kTangent);
+}
+
+TEST(Overrides, NewKeysAndWholeMaps) {
+  std::string text = kBase;
+  const std::size_t begin = text.find("initial:");
+  text.erase(begin, text.find("simulation:") - begin);
+  Scenario s = load_scenario_from_string(text, kSource, {parse_override("initial.q=[0.1, 0.2]")});
+  EXPECT_FALSE(s.initial.at_reference);
+  EXPECT_EQ(s.initial.q, (std::vector<double>{0.1, 0.2}));
+  s = load_scenario_from_string(
+      kBase, kSource,
+      {parse_override("controller={type: fuzzy_unidirectional, inertia: 2, fuzzy: {lambda: 3}}")});
+  EXPECT_EQ(s.controller.type, "fuzzy_unidirectional");
+  EXPECT_DOUBLE_EQ(s.controller.fuzzy.lambda, 3.0);
+  s = load_scenario_from_string(kBase, kSource, {parse_override("disturbances=[]")});
+  EXPECT_TRUE(s.disturbances.empty());
+}
+
+TEST(Overrides, ErrorsNameThePathAndTheOrigin) {
+  EXPECT_EQ(error_of(kBase, {parse_override("contact.stiffness=-5")}),
+            "test.yaml: contact.stiffness (from --set): expected a number > 0 (N/m), found -5");
+  EXPECT_EQ(error_of(kBase, {parse_override("contact.stiffness=.nan")}),
+            "test.yaml: contact.stiffness (from --set): expected a finite number > 0 (N/m), "
+            "found .nan");
+  EXPECT_EQ(error_of(kBase, {parse_override("contact.stifness=1")}),
+            "test.yaml: contact.stifness (from --set): unknown key, expected one of model, "
+            "stiffness, damping (did you mean 'stiffness'?)");
+  EXPECT_EQ(error_of(kBase, {parse_override("disturbances[3].magnitude=1")}),
+            "test.yaml: disturbances[3] (from --set): expected an index below 1 (the list has 1 "
+            "item), found 3");
+  EXPECT_EQ(error_of(kBase, {parse_override("contact[0]=1")}),
+            "test.yaml: contact (from --set): expected a list to take item [0] of, found a map");
+  EXPECT_EQ(error_of(kBase, {parse_override("name.first=1")}),
+            "test.yaml: name (from --set): expected a map to set 'first' in, found 'test'");
+  EXPECT_EQ(error_of(kBase, {parse_override("surface.center[2]=1")}),
+            "test.yaml: surface.center[2] (from --set): expected an index below 2 (the list has "
+            "2 items), found 2");
+  const std::string yaml = error_of(kBase, {parse_override("contact.stiffness=[1")});
+  EXPECT_EQ(yaml.rfind("test.yaml: contact.stiffness (from --set): expected valid YAML", 0), 0u)
+      << yaml;
+  EXPECT_EQ(error_of(kBase, {parse_override("controller={type: impedance, inertia: 1}")}),
+            "test.yaml: controller.damping (from --set): expected a number >= 0 (N s/m), found "
+            "nothing (missing key)");
+  EXPECT_EQ(error_of(kBase, {parse_override("controller.fuzzy={d_small: 1}")}),
+            "test.yaml: controller.fuzzy (from --set): unknown key, expected one of type, "
+            "inertia, damping, stiffness ('fuzzy' applies to type fuzzy_unidirectional, "
+            "fuzzy_rule_set_1, not impedance)");
+  EXPECT_EQ(error_of(kBase, {parse_override("force={a: 1, a: 2}")}),
+            "test.yaml: force.a (from --set): duplicate key, expected each key once in a map");
+  const std::string bad_path = error_of(kBase, {Override{"a..b", "1"}});
+  EXPECT_NE(bad_path.find("found a malformed path"), std::string::npos) << bad_path;
+}
+
+TEST(Overrides, FileErrorsComeBeforeOverrides) {
+  const TempDir dir;
+  const std::string path = (dir.path() / "none.yaml").string();
+  EXPECT_NE(file_error_of(path, {parse_override("a=1")}).find("no such file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fuzzyforce
