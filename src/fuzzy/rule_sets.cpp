@@ -83,18 +83,39 @@ RuleBase make_rule_set_2(const RuleSetParams& params) {
                   {d_output(params)}, to_rules(rule_set_2::kTable));
 }
 
+namespace {
+
+// positive(x, k_p) and negative(x, k_n); with k_p == k_n (the paper's case) both come from one
+// exp, bit for bit equal to the two separate calls (the cost of the closed form is its exps)
+inline void membership_pair(double x, double k_p, double k_n, double& pos, double& neg) noexcept {
+  if (k_p != k_n) {
+    pos = positive(x, k_p);
+    neg = negative(x, k_n);
+    return;
+  }
+  const double z = k_p * x;
+  if (std::isnan(z)) {
+    pos = neg = 0.0;
+    return;
+  }
+  const double e = std::exp(-std::abs(z));
+  const double big = 1.0 / (1.0 + e), small = e / (1.0 + e);
+  pos = z >= 0.0 ? big : small;
+  neg = z > 0.0 ? small : big;
+}
+
+}  // namespace
+
 RuleSet2ClosedForm rule_set_2_closed_form(double s, double a, double b,
                                           const RuleSetParams& params) noexcept {
   RuleSet2ClosedForm r;
   r.nan_input = std::isnan(s) || std::isnan(a) || std::isnan(b);
   const double kp_f = params.force_k_p.value_or(params.k_p);
   const double kn_f = params.force_k_n.value_or(params.k_n);
-  const double ps = positive(s, params.k_p);
-  const double ns = negative(s, params.k_n);
-  const double pa = positive(a, kp_f);
-  const double na = negative(a, kn_f);
-  const double pb = positive(b, kp_f);
-  const double nb = negative(b, kn_f);
+  double ps, ns, pa, na, pb, nb;
+  membership_pair(s, params.k_p, params.k_n, ps, ns);
+  membership_pair(a, kp_f, kn_f, pa, na);
+  membership_pair(b, kp_f, kn_f, pb, nb);
 
   const double small = ps * pa + ns * nb;
   const double big = ps * nb + ns * pa;

@@ -35,8 +35,9 @@ void Planar2Link::compute(const VectorQ& q, const VectorQ& dq, RobotData& d) con
   const double m1 = p_.m[0], m2 = p_.m[1];
   const double lc1 = p_.lc[0], lc2 = p_.lc[1];
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-  const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
   const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+  // angle addition instead of a third sincos (a quarter of the step's cost went to libm)
+  const double s12 = s1 * c2 + c1 * s2, c12 = c1 * c2 - s1 * s2;
   const double dq1 = dq[0], dq2 = dq[1], dq12 = dq1 + dq2;
 
   // inertia (Spong, Hutchinson, Vidyasagar, Sect. 7.4, with I about each centre of mass)

@@ -79,6 +79,20 @@ Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double w_min,
     return Status::kSingular;
   }
   ts.det_J = det;
+  if (d.J.rows() == 2) {
+    // the planar case with fixed-size products (a third of the cost of the bounded-dynamic ones)
+    const Eigen::Matrix2d Ji = ts.Jinv;
+    const Eigen::Matrix2d M = d.M;
+    const Eigen::Matrix2d Mr = Ji.transpose() * M * Ji;
+    const Eigen::Vector2d Cr =
+        Ji.transpose() * Eigen::Vector2d(d.c[0], d.c[1]) - Mr * Eigen::Vector2d(d.Jdot_dq[0], d.Jdot_dq[1]);
+    const Eigen::Vector2d Gr = Ji.transpose() * Eigen::Vector2d(d.g[0], d.g[1]);
+    ts.Mr = Mr;
+    ts.Cr_rdot = Cr;
+    ts.Gr = Gr;
+    if (!Mr.allFinite() || !Cr.allFinite() || !Gr.allFinite()) return Status::kNonFinite;
+    return Status::kOk;
+  }
   // M_r = J^-T M J^-1 (eq. 4)
   ts.Mr.noalias() = ts.Jinv.transpose() * d.M * ts.Jinv;
   // C_r r_dot = J^-T C dq - M_r Jdot dq, because d(J^-1)/dt r_dot = -J^-1 Jdot dq

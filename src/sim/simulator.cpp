@@ -298,7 +298,16 @@ void Simulator::accelerations(SimSample& s) noexcept {
   // eq. 1 with the disturbance of Section 4: M qdd = tau + J^T (f + f_dist) - C dq - G
   VectorQ rhs = s.tau - pd_.c - pd_.g;
   rhs.noalias() += pd_.J.transpose() * (s.force + s.fdist);
-  s.qdd = llt_.solve(rhs);
+  if (rhs.size() == 2) {
+    // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate)
+    const double m00 = pd_.M(0, 0), m01 = pd_.M(0, 1), m11 = pd_.M(1, 1);
+    const double det = m00 * m11 - m01 * m01;
+    s.qdd.resize(2);
+    s.qdd[0] = (m11 * rhs[0] - m01 * rhs[1]) / det;
+    s.qdd[1] = (m00 * rhs[1] - m01 * rhs[0]) / det;
+  } else {
+    s.qdd = llt_.solve(rhs);
+  }
   s.xddot = pd_.Jdot_dq;
   s.xddot.noalias() += pd_.J * s.qdd;
 }
@@ -309,8 +318,13 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
   out.q = q;
   out.dq = dq;
   plant_->compute(q, dq, pd_);
-  llt_.compute(pd_.M);
-  if (llt_.info() != Eigen::Success) return Status::kSingular;
+  if (pd_.M.rows() == 2) {
+    const double det = pd_.M(0, 0) * pd_.M(1, 1) - pd_.M(0, 1) * pd_.M(1, 0);
+    if (!(pd_.M(0, 0) > 0.0 && det > 0.0)) return Status::kSingular;
+  } else {
+    llt_.compute(pd_.M);
+    if (llt_.info() != Eigen::Success) return Status::kSingular;
+  }
   out.x = pd_.x;
   out.xdot = pd_.xdot;
   surface_->query(pd_.x, sq_);
