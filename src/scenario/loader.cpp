@@ -66,6 +66,47 @@ bool is_multiple(double value, double step) {
   return k >= 1.0 && std::abs(value - k * step) <= kMultipleTolerance * value;
 }
 
+constexpr std::size_t kLinks = 2;  // planar_2link, the only robot type
+
+// the lists and gravity of an arm; `partial` (plant): every key optional, `spec` (a copy of robot)
+// keeps what is not given
+void read_arm(const Reader& r, const Field& f, bool partial, RobotSpec& spec) {
+  const auto read_list = [&](std::string_view key, const Range& range, std::vector<double>& out) {
+    const Field field = r.child(f, key);
+    if (!partial || field.node) out = r.numbers(field, kLinks, range);
+    return field;
+  };
+  const Field lengths = read_list("link_lengths", positive("m"), spec.link_lengths);
+  read_list("masses", positive("kg"), spec.masses);
+  const Field com = read_list("com", non_negative("m"), spec.com);
+  // the lengths the centres of mass must fit in, named by the section that set them
+  const std::string lengths_from = lengths.node ? f.path : std::string("robot");
+  if (com.node) {
+    const std::vector<Field> com_items = r.items(com, "a list");
+    for (std::size_t i = 0; i < kLinks; ++i) {
+      const double length = spec.link_lengths[i];
+      r.number(com_items[i], between(0.0, false, length, false, "m",
+                                     fmt::format("in [0, {}.link_lengths[{}]] = [0, {}]",
+                                                 lengths_from, i, show(length))));
+    }
+  } else if (lengths.node) {
+    // plant: new lengths, robot's centres of mass
+    const std::vector<Field> length_items = r.items(lengths, "a list");
+    for (std::size_t i = 0; i < kLinks; ++i) {
+      if (spec.link_lengths[i] < spec.com[i]) {
+        r.expected(length_items[i],
+                   fmt::format("a number >= robot.com[{}] = {} (m), the centre of mass {} takes "
+                               "from robot (or set {}.com too)",
+                               i, show(spec.com[i]), f.path, f.path),
+                   detail::describe(*length_items[i].node));
+      }
+    }
+  }
+  read_list("inertias", non_negative("kg m^2"), spec.inertias);
+  const Field gravity = r.child(f, "gravity");
+  if (gravity.node) spec.gravity = r.vec2(gravity, detail::any_number("m/s^2"));
+}
+
 RobotSpec read_robot(const Reader& r, const Field& f) {
   static const std::vector<KeySet> kSets{
       {"planar_2link", {"type", "link_lengths", "masses", "com", "inertias", "gravity"}}};
@@ -73,21 +114,37 @@ RobotSpec read_robot(const Reader& r, const Field& f) {
   RobotSpec spec;
   read_variant(r, f, "type", kSets);
   spec.type = "planar_2link";
-  constexpr std::size_t kLinks = 2;
-  spec.link_lengths = r.numbers(r.child(f, "link_lengths"), kLinks, positive("m"));
-  spec.masses = r.numbers(r.child(f, "masses"), kLinks, positive("kg"));
-  const Field com = r.child(f, "com");
-  spec.com = r.numbers(com, kLinks, non_negative("m"));
-  const std::vector<Field> com_items = r.items(com, "a list");
-  for (std::size_t i = 0; i < kLinks; ++i) {
-    const double length = spec.link_lengths[i];
-    r.number(com_items[i],
-             between(0.0, false, length, false, "m",
-                     fmt::format("in [0, robot.link_lengths[{}]] = [0, {}]", i, show(length))));
+  read_arm(r, f, false, spec);
+  return spec;
+}
+
+// plant: the true arm (paper Remark 3), robot with the given keys replaced
+RobotSpec read_plant(const Reader& r, const Field& f, const RobotSpec& robot) {
+  static const std::vector<std::string_view> kKeys{"link_lengths", "masses", "com", "inertias",
+                                                   "gravity"};
+  r.require_map(f, "a map with any of link_lengths, masses, com, inertias, gravity");
+  for (const auto& e : f.node->entries) {
+    if (e.key == "type") {
+      r.fail(Field{&e.value, f.path + ".type", e.where}, "unknown key, expected one of " +
+                                                             detail::join(kKeys) +
+                                                             " (the plant always has robot.type)");
+    }
   }
-  spec.inertias = r.numbers(r.child(f, "inertias"), kLinks, non_negative("kg m^2"));
-  const Field gravity = r.child(f, "gravity");
-  if (gravity.node) spec.gravity = r.vec2(gravity, detail::any_number("m/s^2"));
+  r.check_keys(f, kKeys);
+  if (f.node->entries.empty()) {
+    r.expected(f, "at least one of " + detail::join(kKeys) + " (the robot keys to change)");
+  }
+  RobotSpec spec = robot;
+  read_arm(r, f, true, spec);
+  return spec;
+}
+
+ActuatorSpec read_actuators(const Reader& r, const Field& f, std::size_t joints) {
+  r.require_map(f, "a map with torque_limits");
+  r.check_keys(f, {"torque_limits"});
+  ActuatorSpec spec;
+  const Field limits = r.child(f, "torque_limits");
+  if (limits.node) spec.torque_limits = r.numbers(limits, joints, positive("N m"));
   return spec;
 }
 
@@ -212,7 +269,7 @@ std::vector<DisturbanceSpec> read_disturbances(const Reader& r, const Field& f) 
                                    "a list of disturbances (maps with start, duration, "
                                    "magnitude, direction)")) {
     r.require_map(item, kItem);
-    r.check_keys(item, {"start", "duration", "magnitude", "direction"});
+    r.check_keys(item, {"start", "duration", "magnitude", "direction", "angle"});
     DisturbanceSpec spec;
     spec.start = r.number(r.child(item, "start"), non_negative("s"));
     spec.duration = r.number(r.child(item, "duration"), positive("s"));
@@ -227,11 +284,25 @@ std::vector<DisturbanceSpec> read_disturbances(const Reader& r, const Field& f) 
       spec.direction = DisturbanceDirection::kFixed;
       spec.vector = {v[0] / norm, v[1] / norm};
     } else {
-      static const DisturbanceDirection kDirections[] = {DisturbanceDirection::kOutwardNormal,
-                                                         DisturbanceDirection::kInwardNormal,
-                                                         DisturbanceDirection::kTangent};
+      static const DisturbanceDirection kDirections[] = {
+          DisturbanceDirection::kOutwardNormal, DisturbanceDirection::kInwardNormal,
+          DisturbanceDirection::kTangent, DisturbanceDirection::kNormalAngle};
       spec.direction = kDirections[r.choice(
-          direction, {"outward_normal", "inward_normal", "tangent"}, " or a vector [fx, fy]")];
+          direction, {"outward_normal", "inward_normal", "tangent", "normal_angle"},
+          " or a vector [fx, fy]")];
+    }
+    // degrees from the outward normal towards the tangent; only for normal_angle, so that
+    // setting an angle alone (e.g. by --set) cannot be silently ignored
+    const Field angle = r.child(item, "angle");
+    if (spec.direction == DisturbanceDirection::kNormalAngle) {
+      spec.angle = r.number(angle, detail::any_number("degrees"));
+    } else if (angle.node) {
+      r.expected(angle,
+                 fmt::format("angle only with direction normal_angle (set {}=normal_angle too)",
+                             direction.path),
+                 spec.direction == DisturbanceDirection::kFixed
+                     ? std::string("it with a vector direction")
+                     : fmt::format("it with direction {}", direction.node->text));
     }
     out.push_back(spec);
   }
@@ -273,9 +344,17 @@ FuzzySpec read_fuzzy(const Reader& r, const Field& f, bool rule_set_1) {
 }
 
 ControllerSpec read_controller(const Reader& r, const Field& f) {
-  static const std::vector<KeySet> kSets{{"impedance", {"type", "inertia", "damping", "stiffness"}},
-                                         {"fuzzy_unidirectional", {"type", "inertia", "fuzzy"}},
-                                         {"fuzzy_rule_set_1", {"type", "inertia", "fuzzy"}}};
+  // normal, normal_min_force, singular_threshold and singular_damping apply to every type
+  static const std::vector<KeySet> kSets{
+      {"impedance",
+       {"type", "inertia", "damping", "stiffness", "normal", "normal_min_force",
+        "singular_threshold", "singular_damping"}},
+      {"fuzzy_unidirectional",
+       {"type", "inertia", "fuzzy", "normal", "normal_min_force", "singular_threshold",
+        "singular_damping"}},
+      {"fuzzy_rule_set_1",
+       {"type", "inertia", "fuzzy", "normal", "normal_min_force", "singular_threshold",
+        "singular_damping"}}};
   r.require_map(f,
                 "a map with type (impedance, fuzzy_unidirectional or fuzzy_rule_set_1) and "
                 "its parameters");
@@ -290,6 +369,18 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
     const Field fuzzy = r.child(f, "fuzzy");
     if (fuzzy.node) spec.fuzzy = read_fuzzy(r, fuzzy, type == 2);
   }
+  const Field normal = r.child(f, "normal");
+  if (normal.node) {
+    spec.normal = r.choice(normal, {"geometry", "measured_force"}) == 0
+                      ? NormalSource::kGeometry
+                      : NormalSource::kMeasuredForce;
+  }
+  spec.normal_min_force =
+      r.number_or(r.child(f, "normal_min_force"), positive("N"), spec.normal_min_force);
+  spec.singular_threshold =
+      r.number_or(r.child(f, "singular_threshold"), non_negative("m^2"), spec.singular_threshold);
+  spec.singular_damping =
+      r.number_or(r.child(f, "singular_damping"), non_negative("m"), spec.singular_damping);
   return spec;
 }
 
@@ -325,8 +416,11 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
 }
 
 SimulationSpec read_simulation(const Reader& r, const Field& f) {
-  r.require_map(f, "a map with duration, dt and optionally integrator, control_period");
-  r.check_keys(f, {"duration", "dt", "integrator", "control_period"});
+  r.require_map(f,
+                "a map with duration, dt and optionally integrator, control_period, "
+                "max_penetration, max_kinetic_energy");
+  r.check_keys(f, {"duration", "dt", "integrator", "control_period", "max_penetration",
+                   "max_kinetic_energy"});
   SimulationSpec spec;
   spec.duration = r.number(r.child(f, "duration"), positive("s"));
   spec.dt =
@@ -345,6 +439,44 @@ SimulationSpec read_simulation(const Reader& r, const Field& f) {
     r.expected(period, fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)",
                                    show(spec.dt)));
   }
+  spec.max_penetration =
+      r.number_or(r.child(f, "max_penetration"), positive("m"), spec.max_penetration);
+  spec.max_kinetic_energy =
+      r.number_or(r.child(f, "max_kinetic_energy"), positive("J"), spec.max_kinetic_energy);
+  return spec;
+}
+
+// sensor: the controller's measurements (paper Remarks 2-3); needs simulation.dt
+SensorSpec read_sensor(const Reader& r, const Field& f, const SimulationSpec& sim) {
+  r.require_map(f,
+                "a map with any of force_noise, force_bias, force_cutoff, force_delay, "
+                "position_noise, velocity_noise, seed");
+  r.check_keys(f, {"force_noise", "force_bias", "force_cutoff", "force_delay", "position_noise",
+                   "velocity_noise", "seed"});
+  SensorSpec spec;
+  spec.force_noise = r.number_or(r.child(f, "force_noise"), non_negative("N"), spec.force_noise);
+  const Field bias = r.child(f, "force_bias");
+  if (bias.node) spec.force_bias = r.vec2(bias, detail::any_number("N"));
+  // a first-order low-pass discretised with dt: 0 (off) or below the Nyquist frequency
+  const double nyquist = 1.0 / (2.0 * sim.dt);
+  spec.force_cutoff =
+      r.number_or(r.child(f, "force_cutoff"),
+                  between(0.0, false, nyquist, true, "Hz",
+                          fmt::format("in [0, 1/(2 simulation.dt)) = [0, {})", show(nyquist))),
+                  spec.force_cutoff);
+  // the delay line holds whole steps
+  const Field delay = r.child(f, "force_delay");
+  spec.force_delay = r.number_or(delay, non_negative("s"), spec.force_delay);
+  if (spec.force_delay > 0.0 && !is_multiple(spec.force_delay, sim.dt)) {
+    r.expected(delay, fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)",
+                                  show(sim.dt)));
+  }
+  spec.position_noise =
+      r.number_or(r.child(f, "position_noise"), non_negative("rad"), spec.position_noise);
+  spec.velocity_noise =
+      r.number_or(r.child(f, "velocity_noise"), non_negative("rad/s"), spec.velocity_noise);
+  const Field seed = r.child(f, "seed");
+  if (seed.node) spec.seed = r.unsigned_integer(seed, "an integer in [0, 2^64)");
   return spec;
 }
 
@@ -384,15 +516,16 @@ MetricsSpec read_metrics(const Reader& r, const Field& f, const SimulationSpec& 
 
 Scenario build(const Reader& r, const detail::TreeNode& root_node) {
   const Field root{&root_node, "", root_node.where};
-  r.check_keys(root, {"name", "robot", "surface", "contact", "trajectory", "force", "disturbances",
-                      "controller", "initial", "simulation", "output", "metrics"});
+  r.check_keys(
+      root, {"name", "robot", "plant", "surface", "contact", "trajectory", "force", "disturbances",
+             "controller", "sensor", "actuators", "initial", "simulation", "output", "metrics"});
   Scenario s;
   s.source = r.source();
   s.name = r.text(r.child(root, "name"), "a scenario name (a non-empty string)");
   s.robot = read_robot(r, r.child(root, "robot"));
-  // no plant key in the schema yet: the true arm is the nominal one
-  s.plant = s.robot;
-  s.plant_given = false;
+  const Field plant = r.child(root, "plant");
+  s.plant_given = plant.node != nullptr;
+  s.plant = s.plant_given ? read_plant(r, plant, s.robot) : s.robot;
   s.surface = read_surface(r, r.child(root, "surface"));
   s.contact = read_contact(r, r.child(root, "contact"));
   s.trajectory = read_trajectory(r, r.child(root, "trajectory"));
@@ -402,7 +535,11 @@ Scenario build(const Reader& r, const detail::TreeNode& root_node) {
   s.controller = read_controller(r, r.child(root, "controller"));
   const Field initial = r.child(root, "initial");
   if (initial.node) s.initial = read_initial(r, initial, s.robot.link_lengths.size());
+  const Field actuators = r.child(root, "actuators");
+  if (actuators.node) s.actuators = read_actuators(r, actuators, s.robot.link_lengths.size());
   s.simulation = read_simulation(r, r.child(root, "simulation"));
+  const Field sensor = r.child(root, "sensor");
+  if (sensor.node) s.sensor = read_sensor(r, sensor, s.simulation);
   s.output = read_output(r, r.child(root, "output"), s.simulation);
   s.metrics = read_metrics(r, r.child(root, "metrics"), s.simulation);
   return s;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 
 namespace fuzzyforce::detail {
@@ -213,6 +214,18 @@ std::vector<double> Reader::numbers(const Field& field, std::size_t count,
 std::array<double, 2> Reader::vec2(const Field& field, const Range& range) const {
   const std::vector<double> v = numbers(field, 2, range);
   return {v[0], v[1]};
+}
+
+unsigned long long Reader::unsigned_integer(const Field& field, std::string_view what) const {
+  if (field.node == nullptr || field.node->kind != TreeNode::Kind::kScalar || !field.node->plain) {
+    expected(field, what);
+  }
+  std::string_view s = field.node->text;
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  unsigned long long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) expected(field, what);
+  return v;
 }
 
 std::array<double, 2> Reader::nonzero_vec2(const Field& field, std::string_view unit) const {

@@ -1,6 +1,7 @@
 // scenario loader: shipped scenarios, every key's failure modes, file-level errors, overrides
 #include "fuzzyforce/scenario/loader.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,6 +58,10 @@ controller:
   inertia: 1.2
   damping: 15.0
   stiffness: 60.0
+  normal: geometry
+  normal_min_force: 0.5
+  singular_threshold: 1.0e-3
+  singular_damping: 0.02
 initial:
   at: reference
   elbow: positive
@@ -66,11 +71,29 @@ simulation:
   dt: 1.0e-4
   integrator: rk4
   control_period: 0.0
+  max_penetration: 0.05
+  max_kinetic_energy: 1.0e3
 output:
   sample_period: 1.0e-3
 metrics:
   from: 0.5
+plant:
+  masses: [0.12, 0.1]
+  inertias: [0.3, 0.3]
+sensor:
+  force_noise: 0.0
+  force_bias: [0.0, 0.0]
+  force_cutoff: 0.0
+  force_delay: 0.0
+  position_noise: 0.0
+  velocity_noise: 0.0
+  seed: 1
+actuators:
+  torque_limits: [20.0, 20.0]
 )";
+
+// the line just past kBase, where text appended to it starts
+const int kAfterBase = 1 + static_cast<int>(std::count(kBase.begin(), kBase.end(), '\n'));
 
 // the controller block replaced by a fuzzy one whose `fuzzy:` map starts on the edit line + 3
 const char* const kImpedanceBlock =
@@ -196,8 +219,9 @@ const Mutation kMutations[] = {
     {"name_list", "", "name: test", "name: [a]", "name", "found a list of 1 item"},
     {"name_empty", "", "name: test", "name: ''", "name", "found the string ''"},
     {"name_misspelt", "", "name: test", "nme: test", "nme",
-     "unknown key, expected one of name, robot, surface, contact, trajectory, force, "
-     "disturbances, controller, initial, simulation, output, metrics (did you mean 'name'?)"},
+     "unknown key, expected one of name, robot, plant, surface, contact, trajectory, force, "
+     "disturbances, controller, sensor, actuators, initial, simulation, output, metrics (did you "
+     "mean 'name'?)"},
     {"top_unknown", "", "name: test", "name: test\ncolour: red", "colour",
      "unknown key, expected one of name, robot", 1},
     // robot
@@ -272,6 +296,66 @@ const Mutation kMutations[] = {
      "found a list of 3 items"},
     {"gravity_misspelt", "robot", "gravity:", "gravty:", "robot.gravty",
      "(did you mean 'gravity'?)"},
+    // plant: any subset of robot's keys, the rest taken from robot
+    {"plant_scalar", "plant", "*", "plant: 5\n", "plant",
+     "expected a map with any of link_lengths, masses, com, inertias, gravity, found 5"},
+    {"plant_null", "plant", "*", "plant:\n", "plant", "found nothing (null)"},
+    {"plant_list", "plant", "*", "plant: [0.1, 0.1]\n", "plant", "found a list of 2 items"},
+    {"plant_empty", "plant", "*", "plant: {}\n", "plant",
+     "expected at least one of link_lengths, masses, com, inertias, gravity (the robot keys to "
+     "change), found an empty map"},
+    {"plant_misspelt", "plant", "plant:", "plnat:", "plnat", "(did you mean 'plant'?)"},
+    {"plant_type", "plant", "  masses:", "  type: planar_2link\n  masses:", "plant.type",
+     "unknown key, expected one of link_lengths, masses, com, inertias, gravity (the plant always "
+     "has robot.type)"},
+    {"plant_unknown_key", "plant", "  masses:", "  mass: [1, 1]\n  masses:", "plant.mass",
+     "unknown key, expected one of link_lengths, masses, com, inertias, gravity (did you mean "
+     "'masses'?)"},
+    {"plant_masses_zero", "plant", "masses: [0.12, 0.1]", "masses: [0.12, 0]", "plant.masses[1]",
+     "expected a number > 0 (kg), found 0"},
+    {"plant_masses_nan", "plant", "masses: [0.12, 0.1]", "masses: [.nan, 0.1]", "plant.masses[0]",
+     "expected a finite number > 0 (kg), found .nan"},
+    {"plant_masses_string", "plant", "masses: [0.12, 0.1]", "masses: heavy", "plant.masses",
+     "expected a list of 2 numbers > 0 (kg), found 'heavy'"},
+    {"plant_masses_short", "plant", "masses: [0.12, 0.1]", "masses: [0.12]", "plant.masses",
+     "expected a list of 2 numbers > 0 (kg), found a list of 1 item"},
+    {"plant_masses_null", "plant", "masses: [0.12, 0.1]", "masses:", "plant.masses",
+     "expected a list of 2 numbers > 0 (kg), found nothing (null)"},
+    {"plant_masses_misspelt", "plant", "masses:", "masess:", "plant.masess",
+     "(did you mean 'masses'?)"},
+    {"plant_links_zero", "plant", "  masses:", "  link_lengths: [0.6, 0]\n  masses:",
+     "plant.link_lengths[1]", "expected a number > 0 (m), found 0"},
+    {"plant_links_inf", "plant", "  masses:", "  link_lengths: [.inf, 0.6]\n  masses:",
+     "plant.link_lengths[0]", "expected a finite number > 0 (m), found .inf"},
+    {"plant_links_long", "plant", "  masses:", "  link_lengths: [0.6, 0.6, 0.6]\n  masses:",
+     "plant.link_lengths", "expected a list of 2 numbers > 0 (m), found a list of 3 items"},
+    {"plant_links_below_robot_com", "plant",
+     "  masses:", "  link_lengths: [0.6, 0.2]\n  masses:", "plant.link_lengths[1]",
+     "expected a number >= robot.com[1] = 0.3 (m), the centre of mass plant takes from robot (or "
+     "set plant.com too), found 0.2"},
+    {"plant_com_beyond_robot_link", "plant", "  masses:", "  com: [0.3, 0.7]\n  masses:",
+     "plant.com[1]", "expected a number in [0, robot.link_lengths[1]] = [0, 0.6] (m), found 0.7"},
+    {"plant_com_beyond_plant_link", "plant",
+     "  masses:", "  link_lengths: [0.6, 0.5]\n  com: [0.3, 0.55]\n  masses:", "plant.com[1]",
+     "expected a number in [0, plant.link_lengths[1]] = [0, 0.5] (m), found 0.55", 1},
+    {"plant_com_negative", "plant", "  masses:", "  com: [-0.1, 0.3]\n  masses:", "plant.com[0]",
+     "expected a number >= 0 (m), found -0.1"},
+    {"plant_com_string", "plant", "  masses:", "  com: middle\n  masses:", "plant.com",
+     "expected a list of 2 numbers >= 0 (m), found 'middle'"},
+    {"plant_inertias_negative", "plant", "inertias: [0.3, 0.3]", "inertias: [0.3, -1]",
+     "plant.inertias[1]", "expected a number >= 0 (kg m^2), found -1"},
+    {"plant_inertias_nan", "plant", "inertias: [0.3, 0.3]", "inertias: [.nan, 0.3]",
+     "plant.inertias[0]", "expected a finite number >= 0 (kg m^2), found .nan"},
+    {"plant_inertias_map", "plant", "inertias: [0.3, 0.3]", "inertias: {a: 1}", "plant.inertias",
+     "found a map"},
+    {"plant_inertias_misspelt", "plant", "inertias:", "inertia:", "plant.inertia",
+     "(did you mean 'inertias'?)"},
+    {"plant_gravity_inf", "plant", "  masses:", "  gravity: [0.0, -.inf]\n  masses:",
+     "plant.gravity[1]", "expected a finite number (m/s^2), found -.inf"},
+    {"plant_gravity_string", "plant", "  masses:", "  gravity: down\n  masses:", "plant.gravity",
+     "expected a list of 2 numbers (m/s^2), found 'down'"},
+    {"plant_gravity_misspelt", "plant",
+     "  masses:", "  gravty: [0, -9.81]\n  masses:", "plant.gravty", "(did you mean 'gravity'?)"},
     // surface
     {"surface_missing", "surface", "*", "", "surface", "found nothing (missing key)", kRoot},
     {"surface_list", "surface", "*", "surface: [circle]\n", "surface", "found a list of 1 item"},
@@ -488,12 +572,13 @@ const Mutation kMutations[] = {
      "magnitude:", "magnitud:", "disturbances[0].magnitud", "(did you mean 'magnitude'?)"},
     {"disturbance_direction_missing", "disturbances", "    direction: outward_normal\n", "",
      "disturbances[0].direction",
-     "expected one of outward_normal, inward_normal, tangent or a vector [fx, fy], found "
-     "nothing (missing key)",
+     "expected one of outward_normal, inward_normal, tangent, normal_angle or a vector [fx, fy], "
+     "found nothing (missing key)",
      kSection},
     {"disturbance_direction_bad", "disturbances", "direction: outward_normal", "direction: up",
      "disturbances[0].direction",
-     "expected one of outward_normal, inward_normal, tangent or a vector [fx, fy], found 'up'"},
+     "expected one of outward_normal, inward_normal, tangent, normal_angle or a vector [fx, fy], "
+     "found 'up'"},
     {"disturbance_direction_typo", "disturbances", "direction: outward_normal",
      "direction: tangnet", "disturbances[0].direction", "(did you mean 'tangent'?)"},
     {"disturbance_direction_zero", "disturbances", "direction: outward_normal", "direction: [0, 0]",
@@ -505,6 +590,53 @@ const Mutation kMutations[] = {
     {"second_disturbance", "disturbances", "direction: outward_normal",
      "direction: outward_normal\n  - {start: 3, duration: 0.1, magnitude: -1, direction: tangent}",
      "disturbances[1].magnitude", "expected a number >= 0 (N), found -1", 1},
+    // disturbances: direction normal_angle with its angle (degrees)
+    {"direction_normal_angle_typo", "disturbances", "direction: outward_normal",
+     "direction: normal_angel", "disturbances[0].direction", "(did you mean 'normal_angle'?)"},
+    {"normal_angle_without_angle", "disturbances", "direction: outward_normal",
+     "direction: normal_angle", "disturbances[0].angle",
+     "expected a number (degrees), found nothing (missing key)", kSection},
+    {"normal_angle_angle_string", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle: steep", "disturbances[0].angle",
+     "expected a number (degrees), found 'steep'", 1},
+    {"normal_angle_angle_quoted", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle: '30'", "disturbances[0].angle",
+     "expected a number (degrees), found the string '30'", 1},
+    {"normal_angle_angle_list", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle: [30]", "disturbances[0].angle",
+     "expected a number (degrees), found a list of 1 item", 1},
+    {"normal_angle_angle_null", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle:", "disturbances[0].angle",
+     "expected a number (degrees), found nothing (null)", 1},
+    {"normal_angle_angle_nan", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle: .nan", "disturbances[0].angle",
+     "expected a finite number (degrees), found .nan", 1},
+    {"normal_angle_angle_inf", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle: -.inf", "disturbances[0].angle",
+     "expected a finite number (degrees), found -.inf", 1},
+    {"normal_angle_angle_huge", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angle: 1e999", "disturbances[0].angle",
+     "expected a finite number (degrees), found 1e999", 1},
+    {"angle_with_outward_normal", "disturbances", "direction: outward_normal",
+     "direction: outward_normal\n    angle: 30", "disturbances[0].angle",
+     "expected angle only with direction normal_angle (set disturbances[0].direction=normal_angle "
+     "too), found it with direction outward_normal",
+     1},
+    {"angle_with_tangent", "disturbances", "direction: outward_normal",
+     "angle: 90\n    direction: tangent", "disturbances[0].angle",
+     "found it with direction tangent"},
+    {"angle_with_vector", "disturbances", "direction: outward_normal",
+     "direction: [1, 0]\n    angle: 30", "disturbances[0].angle",
+     "found it with a vector direction", 1},
+    {"angle_misspelt", "disturbances", "direction: outward_normal",
+     "direction: normal_angle\n    angel: 30", "disturbances[0].angel",
+     "unknown key, expected one of start, duration, magnitude, direction, angle (did you mean "
+     "'angle'?)",
+     1},
+    {"second_disturbance_angle", "disturbances", "direction: outward_normal",
+     "direction: outward_normal\n  - {start: 3, duration: 0.1, magnitude: 1, direction: "
+     "normal_angle}",
+     "disturbances[1].angle", "expected a number (degrees), found nothing (missing key)", 1},
     // controller
     {"controller_missing", "controller", "*", "", "controller", "found nothing (missing key)",
      kRoot},
@@ -538,8 +670,9 @@ const Mutation kMutations[] = {
      "(did you mean 'stiffness'?)"},
     {"impedance_with_fuzzy", "controller", "stiffness: 60.0",
      "stiffness: 60.0\n  fuzzy: {d_small: 5}", "controller.fuzzy",
-     "unknown key, expected one of type, inertia, damping, stiffness ('fuzzy' applies to type "
-     "fuzzy_unidirectional, fuzzy_rule_set_1, not impedance)",
+     "unknown key, expected one of type, inertia, damping, stiffness, normal, normal_min_force, "
+     "singular_threshold, singular_damping ('fuzzy' applies to type fuzzy_unidirectional, "
+     "fuzzy_rule_set_1, not impedance)",
      1},
     {"fuzzy_with_damping", "controller", kImpedanceBlock,
      "  type: fuzzy_unidirectional\n  inertia: 1.2\n  damping: 15.0\n", "controller.damping",
@@ -592,6 +725,51 @@ const Mutation kMutations[] = {
     {"fuzzy_km_misspelt", "controller", kImpedanceBlock,
      FF_FUZZY("fuzzy_rule_set_1", "    km_smal: 1\n"), "controller.fuzzy.km_smal",
      "(did you mean 'km_small'?)", 3},
+    // controller: normal source and singularity handling, for every type
+    {"normal_bad", "controller", "normal: geometry", "normal: camera", "controller.normal",
+     "expected one of geometry, measured_force, found 'camera'"},
+    {"normal_typo", "controller", "normal: geometry", "normal: measured_forces",
+     "controller.normal", "found 'measured_forces' (did you mean 'measured_force'?)"},
+    {"normal_list", "controller", "normal: geometry", "normal: [0, 1]", "controller.normal",
+     "expected one of geometry, measured_force, found a list of 2 items"},
+    {"normal_null", "controller", "normal: geometry", "normal:", "controller.normal",
+     "found nothing (null)"},
+    {"normal_misspelt", "controller", "normal: geometry", "nromal: geometry", "controller.nromal",
+     "unknown key, expected one of type, inertia, damping, stiffness, normal, normal_min_force, "
+     "singular_threshold, singular_damping (did you mean 'normal'?)"},
+    {"normal_bad_on_fuzzy", "controller",
+     "  type: impedance\n  inertia: 1.2\n  damping: 15.0\n  stiffness: 60.0\n  normal: geometry\n",
+     "  type: fuzzy_rule_set_1\n  inertia: 1.2\n  normal: force\n", "controller.normal",
+     "expected one of geometry, measured_force, found 'force'", 2},
+    {"normal_min_force_zero", "controller", "normal_min_force: 0.5", "normal_min_force: 0",
+     "controller.normal_min_force", "expected a number > 0 (N), found 0"},
+    {"normal_min_force_negative", "controller", "normal_min_force: 0.5", "normal_min_force: -1",
+     "controller.normal_min_force", "expected a number > 0 (N), found -1"},
+    {"normal_min_force_inf", "controller", "normal_min_force: 0.5", "normal_min_force: .inf",
+     "controller.normal_min_force", "expected a finite number > 0 (N), found .inf"},
+    {"normal_min_force_string", "controller", "normal_min_force: 0.5", "normal_min_force: small",
+     "controller.normal_min_force", "expected a number > 0 (N), found 'small'"},
+    {"normal_min_force_misspelt", "controller", "normal_min_force:", "normal_min_forse:",
+     "controller.normal_min_forse", "(did you mean 'normal_min_force'?)"},
+    {"singular_threshold_negative", "controller", "singular_threshold: 1.0e-3",
+     "singular_threshold: -1e-3", "controller.singular_threshold",
+     "expected a number >= 0 (m^2), found -1e-3"},
+    {"singular_threshold_nan", "controller", "singular_threshold: 1.0e-3",
+     "singular_threshold: .nan", "controller.singular_threshold",
+     "expected a finite number >= 0 (m^2), found .nan"},
+    {"singular_threshold_string", "controller", "singular_threshold: 1.0e-3",
+     "singular_threshold: off", "controller.singular_threshold",
+     "expected a number >= 0 (m^2), found 'off'"},
+    {"singular_threshold_misspelt", "controller", "singular_threshold:", "singular_treshold:",
+     "controller.singular_treshold", "(did you mean 'singular_threshold'?)"},
+    {"singular_damping_negative", "controller", "singular_damping: 0.02", "singular_damping: -0.02",
+     "controller.singular_damping", "expected a number >= 0 (m), found -0.02"},
+    {"singular_damping_inf", "controller", "singular_damping: 0.02", "singular_damping: .inf",
+     "controller.singular_damping", "expected a finite number >= 0 (m), found .inf"},
+    {"singular_damping_list", "controller", "singular_damping: 0.02", "singular_damping: [0.02]",
+     "controller.singular_damping", "found a list of 1 item"},
+    {"singular_damping_misspelt", "controller", "singular_damping:", "singular_dampng:",
+     "controller.singular_dampng", "(did you mean 'singular_damping'?)"},
     // initial
     {"initial_list", "initial", "*", "initial: [reference]\n", "initial",
      "expected a map with at, elbow, velocity (or q, dq), found a list of 1 item"},
@@ -654,6 +832,30 @@ const Mutation kMutations[] = {
      "simulation.control_period", "expected a finite number >= 0 (s), found .nan"},
     {"control_period_misspelt", "simulation", "control_period:", "controlperiod:",
      "simulation.controlperiod", "(did you mean 'control_period'?)"},
+    {"max_penetration_zero", "simulation", "max_penetration: 0.05", "max_penetration: 0",
+     "simulation.max_penetration", "expected a number > 0 (m), found 0"},
+    {"max_penetration_negative", "simulation", "max_penetration: 0.05", "max_penetration: -0.05",
+     "simulation.max_penetration", "expected a number > 0 (m), found -0.05"},
+    {"max_penetration_inf", "simulation", "max_penetration: 0.05", "max_penetration: .inf",
+     "simulation.max_penetration", "expected a finite number > 0 (m), found .inf"},
+    {"max_penetration_string", "simulation", "max_penetration: 0.05", "max_penetration: deep",
+     "simulation.max_penetration", "expected a number > 0 (m), found 'deep'"},
+    {"max_penetration_misspelt", "simulation",
+     "max_penetration:", "max_penetraton:", "simulation.max_penetraton",
+     "unknown key, expected one of duration, dt, integrator, control_period, max_penetration, "
+     "max_kinetic_energy (did you mean 'max_penetration'?)"},
+    {"max_kinetic_energy_zero", "simulation", "max_kinetic_energy: 1.0e3", "max_kinetic_energy: 0",
+     "simulation.max_kinetic_energy", "expected a number > 0 (J), found 0"},
+    {"max_kinetic_energy_negative", "simulation", "max_kinetic_energy: 1.0e3",
+     "max_kinetic_energy: -1", "simulation.max_kinetic_energy",
+     "expected a number > 0 (J), found -1"},
+    {"max_kinetic_energy_nan", "simulation", "max_kinetic_energy: 1.0e3",
+     "max_kinetic_energy: .nan", "simulation.max_kinetic_energy",
+     "expected a finite number > 0 (J), found .nan"},
+    {"max_kinetic_energy_map", "simulation", "max_kinetic_energy: 1.0e3", "max_kinetic_energy: {}",
+     "simulation.max_kinetic_energy", "found an empty map"},
+    {"max_kinetic_energy_misspelt", "simulation", "max_kinetic_energy:", "max_kinetic_enrgy:",
+     "simulation.max_kinetic_enrgy", "(did you mean 'max_kinetic_energy'?)"},
     // output
     {"output_list", "output", "*", "output: [1]\n", "output", "expected a map with sample_period"},
     {"sample_period_below_dt", "output", "sample_period: 1.0e-3", "sample_period: 5e-5",
@@ -681,6 +883,137 @@ const Mutation kMutations[] = {
     {"metrics_from_string", "metrics", "from: 0.5", "from: start", "metrics.from", "found 'start'"},
     {"metrics_from_misspelt", "metrics", "from:", "form:", "metrics.form",
      "unknown key, expected one of from (did you mean 'from'?)"},
+    // sensor (needs simulation.dt = 1e-4: Nyquist 5000 Hz)
+    {"sensor_scalar", "sensor", "*", "sensor: 0.1\n", "sensor",
+     "expected a map with any of force_noise, force_bias, force_cutoff, force_delay, "
+     "position_noise, velocity_noise, seed, found 0.1"},
+    {"sensor_list", "sensor", "*", "sensor: [0.1]\n", "sensor", "found a list of 1 item"},
+    {"sensor_null", "sensor", "*", "sensor:\n", "sensor", "found nothing (null)"},
+    {"sensor_misspelt", "sensor", "sensor:", "sensors:", "sensors",
+     "unknown key, expected one of name, robot, plant, surface, contact, trajectory, force, "
+     "disturbances, controller, sensor, actuators, initial, simulation, output, metrics (did you "
+     "mean 'sensor'?)"},
+    {"force_noise_negative", "sensor", "force_noise: 0.0", "force_noise: -0.1",
+     "sensor.force_noise", "expected a number >= 0 (N), found -0.1"},
+    {"force_noise_nan", "sensor", "force_noise: 0.0", "force_noise: .nan", "sensor.force_noise",
+     "expected a finite number >= 0 (N), found .nan"},
+    {"force_noise_string", "sensor", "force_noise: 0.0", "force_noise: loud", "sensor.force_noise",
+     "expected a number >= 0 (N), found 'loud'"},
+    {"force_noise_list", "sensor", "force_noise: 0.0", "force_noise: [0.1, 0.1]",
+     "sensor.force_noise", "found a list of 2 items"},
+    {"force_noise_misspelt", "sensor", "force_noise:", "force_nosie:", "sensor.force_nosie",
+     "unknown key, expected one of force_noise, force_bias, force_cutoff, force_delay, "
+     "position_noise, velocity_noise, seed (did you mean 'force_noise'?)"},
+    {"force_bias_scalar", "sensor", "force_bias: [0.0, 0.0]", "force_bias: 0.1",
+     "sensor.force_bias", "expected a list of 2 numbers (N), found 0.1"},
+    {"force_bias_short", "sensor", "force_bias: [0.0, 0.0]", "force_bias: [0.1]",
+     "sensor.force_bias", "expected a list of 2 numbers (N), found a list of 1 item"},
+    {"force_bias_inf", "sensor", "force_bias: [0.0, 0.0]", "force_bias: [0.0, .inf]",
+     "sensor.force_bias[1]", "expected a finite number (N), found .inf"},
+    {"force_bias_nan", "sensor", "force_bias: [0.0, 0.0]", "force_bias: [.NaN, 0]",
+     "sensor.force_bias[0]", "expected a finite number (N), found .NaN"},
+    {"force_bias_string", "sensor", "force_bias: [0.0, 0.0]", "force_bias: [0.0, up]",
+     "sensor.force_bias[1]", "expected a number (N), found 'up'"},
+    {"force_bias_misspelt", "sensor", "force_bias:", "force_bais:", "sensor.force_bais",
+     "(did you mean 'force_bias'?)"},
+    {"force_cutoff_negative", "sensor", "force_cutoff: 0.0", "force_cutoff: -1",
+     "sensor.force_cutoff",
+     "expected a number in [0, 1/(2 simulation.dt)) = [0, 5000) (Hz), found -1"},
+    {"force_cutoff_at_nyquist", "sensor", "force_cutoff: 0.0", "force_cutoff: 5000",
+     "sensor.force_cutoff",
+     "expected a number in [0, 1/(2 simulation.dt)) = [0, 5000) (Hz), found 5000"},
+    {"force_cutoff_above_nyquist", "sensor", "force_cutoff: 0.0", "force_cutoff: 1.0e4",
+     "sensor.force_cutoff",
+     "expected a number in [0, 1/(2 simulation.dt)) = [0, 5000) (Hz), found 1.0e4"},
+    {"force_cutoff_inf", "sensor", "force_cutoff: 0.0", "force_cutoff: .inf", "sensor.force_cutoff",
+     "expected a finite number in [0, 1/(2 simulation.dt)) = [0, 5000) (Hz), found .inf"},
+    {"force_cutoff_string", "sensor", "force_cutoff: 0.0", "force_cutoff: low",
+     "sensor.force_cutoff", "found 'low'"},
+    {"force_cutoff_misspelt", "sensor", "force_cutoff:", "force_cutof:", "sensor.force_cutof",
+     "(did you mean 'force_cutoff'?)"},
+    {"force_delay_negative", "sensor", "force_delay: 0.0", "force_delay: -0.001",
+     "sensor.force_delay", "expected a number >= 0 (s), found -0.001"},
+    {"force_delay_not_multiple", "sensor", "force_delay: 0.0", "force_delay: 1.5e-4",
+     "sensor.force_delay",
+     "expected 0 or a positive integer multiple of simulation.dt = 0.0001 (s), found 1.5e-4"},
+    {"force_delay_below_dt", "sensor", "force_delay: 0.0", "force_delay: 5e-5",
+     "sensor.force_delay",
+     "expected 0 or a positive integer multiple of simulation.dt = 0.0001 (s), found 5e-5"},
+    {"force_delay_nan", "sensor", "force_delay: 0.0", "force_delay: .nan", "sensor.force_delay",
+     "expected a finite number >= 0 (s), found .nan"},
+    {"force_delay_string", "sensor", "force_delay: 0.0", "force_delay: 2ms", "sensor.force_delay",
+     "expected a number >= 0 (s), found '2ms'"},
+    {"force_delay_misspelt", "sensor", "force_delay:", "force_dealy:", "sensor.force_dealy",
+     "(did you mean 'force_delay'?)"},
+    {"position_noise_negative", "sensor", "position_noise: 0.0", "position_noise: -1e-4",
+     "sensor.position_noise", "expected a number >= 0 (rad), found -1e-4"},
+    {"position_noise_inf", "sensor", "position_noise: 0.0", "position_noise: .inf",
+     "sensor.position_noise", "expected a finite number >= 0 (rad), found .inf"},
+    {"position_noise_string", "sensor", "position_noise: 0.0", "position_noise: some",
+     "sensor.position_noise", "found 'some'"},
+    {"position_noise_misspelt", "sensor", "position_noise:", "positon_noise:",
+     "sensor.positon_noise", "(did you mean 'position_noise'?)"},
+    {"velocity_noise_negative", "sensor", "velocity_noise: 0.0", "velocity_noise: -1",
+     "sensor.velocity_noise", "expected a number >= 0 (rad/s), found -1"},
+    {"velocity_noise_nan", "sensor", "velocity_noise: 0.0", "velocity_noise: .nan",
+     "sensor.velocity_noise", "expected a finite number >= 0 (rad/s), found .nan"},
+    {"velocity_noise_map", "sensor", "velocity_noise: 0.0", "velocity_noise: {a: 1}",
+     "sensor.velocity_noise", "found a map"},
+    {"velocity_noise_misspelt", "sensor", "velocity_noise:", "velocity_nosie:",
+     "sensor.velocity_nosie", "(did you mean 'velocity_noise'?)"},
+    {"seed_float", "sensor", "seed: 1", "seed: 1.5", "sensor.seed",
+     "expected an integer in [0, 2^64), found 1.5"},
+    {"seed_integral_float", "sensor", "seed: 1", "seed: 2.0", "sensor.seed",
+     "expected an integer in [0, 2^64), found 2.0"},
+    {"seed_exponent", "sensor", "seed: 1", "seed: 1e3", "sensor.seed",
+     "expected an integer in [0, 2^64), found 1e3"},
+    {"seed_negative", "sensor", "seed: 1", "seed: -1", "sensor.seed",
+     "expected an integer in [0, 2^64), found -1"},
+    {"seed_too_big", "sensor", "seed: 1", "seed: 18446744073709551616", "sensor.seed",
+     "expected an integer in [0, 2^64), found 18446744073709551616"},
+    {"seed_nan", "sensor", "seed: 1", "seed: .nan", "sensor.seed",
+     "expected an integer in [0, 2^64), found .nan"},
+    {"seed_inf", "sensor", "seed: 1", "seed: .inf", "sensor.seed",
+     "expected an integer in [0, 2^64), found .inf"},
+    {"seed_string", "sensor", "seed: 1", "seed: lucky", "sensor.seed",
+     "expected an integer in [0, 2^64), found 'lucky'"},
+    {"seed_quoted", "sensor", "seed: 1", "seed: \"7\"", "sensor.seed",
+     "expected an integer in [0, 2^64), found the string '7'"},
+    {"seed_null", "sensor", "seed: 1", "seed:", "sensor.seed",
+     "expected an integer in [0, 2^64), found nothing (null)"},
+    {"seed_list", "sensor", "seed: 1", "seed: [1]", "sensor.seed",
+     "expected an integer in [0, 2^64), found a list of 1 item"},
+    {"seed_misspelt", "sensor", "seed:", "sed:", "sensor.sed", "(did you mean 'seed'?)"},
+    // actuators
+    {"actuators_scalar", "actuators", "*", "actuators: 20\n", "actuators",
+     "expected a map with torque_limits, found 20"},
+    {"actuators_null", "actuators", "*", "actuators:\n", "actuators",
+     "expected a map with torque_limits, found nothing (null)"},
+    {"actuators_misspelt", "actuators", "actuators:", "actuator:", "actuator",
+     "(did you mean 'actuators'?)"},
+    {"torque_limits_scalar", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: 20",
+     "actuators.torque_limits", "expected a list of 2 numbers > 0 (N m), found 20"},
+    {"torque_limits_short", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: [20]",
+     "actuators.torque_limits", "expected a list of 2 numbers > 0 (N m), found a list of 1 item"},
+    {"torque_limits_long", "actuators", "torque_limits: [20.0, 20.0]",
+     "torque_limits: [20, 20, 20]", "actuators.torque_limits", "found a list of 3 items"},
+    {"torque_limits_empty", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: []",
+     "actuators.torque_limits", "expected a list of 2 numbers > 0 (N m), found an empty list"},
+    {"torque_limits_zero", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: [20, 0]",
+     "actuators.torque_limits[1]", "expected a number > 0 (N m), found 0"},
+    {"torque_limits_negative", "actuators", "torque_limits: [20.0, 20.0]",
+     "torque_limits: [-5, 20]", "actuators.torque_limits[0]",
+     "expected a number > 0 (N m), found -5"},
+    {"torque_limits_inf", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: [.inf, 20]",
+     "actuators.torque_limits[0]", "expected a finite number > 0 (N m), found .inf"},
+    {"torque_limits_nan", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: [20, .nan]",
+     "actuators.torque_limits[1]", "expected a finite number > 0 (N m), found .nan"},
+    {"torque_limits_string", "actuators", "torque_limits: [20.0, 20.0]",
+     "torque_limits: [20, strong]", "actuators.torque_limits[1]",
+     "expected a number > 0 (N m), found 'strong'"},
+    {"torque_limits_misspelt", "actuators",
+     "torque_limits:", "torque_limit:", "actuators.torque_limit",
+     "unknown key, expected one of torque_limits (did you mean 'torque_limits'?)"},
 };
 
 class MutationTest : public ::testing::TestWithParam<Mutation> {};
@@ -709,6 +1042,29 @@ INSTANTIATE_TEST_SUITE_P(Keys, MutationTest, ::testing::ValuesIn(kMutations),
 
 std::string scenario_path(const std::string& name) {
   return std::string(FF_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+// the shipped files set none of the sensor, actuator, plant or fault keys
+void expect_new_keys_default(const Scenario& s) {
+  const SensorSpec sensor;
+  EXPECT_FALSE(s.sensor.active());
+  EXPECT_EQ(s.sensor.seed, sensor.seed);
+  EXPECT_TRUE(s.actuators.torque_limits.empty());
+  EXPECT_FALSE(s.plant_given);
+  EXPECT_EQ(s.plant.link_lengths, s.robot.link_lengths);
+  EXPECT_EQ(s.plant.masses, s.robot.masses);
+  EXPECT_EQ(s.plant.com, s.robot.com);
+  EXPECT_EQ(s.plant.inertias, s.robot.inertias);
+  EXPECT_EQ(s.plant.gravity, s.robot.gravity);
+  const ControllerSpec controller;
+  EXPECT_EQ(s.controller.normal, NormalSource::kGeometry);
+  EXPECT_EQ(s.controller.normal_min_force, controller.normal_min_force);
+  EXPECT_EQ(s.controller.singular_threshold, controller.singular_threshold);
+  EXPECT_EQ(s.controller.singular_damping, controller.singular_damping);
+  const SimulationSpec simulation;
+  EXPECT_EQ(s.simulation.max_penetration, simulation.max_penetration);
+  EXPECT_EQ(s.simulation.max_kinetic_energy, simulation.max_kinetic_energy);
+  for (const DisturbanceSpec& d : s.disturbances) EXPECT_EQ(d.angle, 0.0);
 }
 
 void expect_paper_common(const Scenario& s) {
@@ -757,9 +1113,7 @@ TEST(ShippedScenarios, ImpedanceHasThePaperValues) {
   EXPECT_EQ(s.source, path);
   expect_paper_common(s);
   EXPECT_EQ(s.controller.type, "impedance");
-  EXPECT_FALSE(s.plant_given);
-  EXPECT_EQ(s.plant.masses, s.robot.masses);
-  EXPECT_EQ(s.plant.link_lengths, s.robot.link_lengths);
+  expect_new_keys_default(s);
   EXPECT_DOUBLE_EQ(s.controller.damping, 15.0);
   EXPECT_DOUBLE_EQ(s.controller.stiffness, 60.0);
 }
@@ -769,6 +1123,7 @@ TEST(ShippedScenarios, FuzzyHasThePaperValues) {
   EXPECT_EQ(s.name, "huang2003-fuzzy");
   expect_paper_common(s);
   EXPECT_EQ(s.controller.type, "fuzzy_unidirectional");
+  expect_new_keys_default(s);
   EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_small, 5.0);
   EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_medium, 15.0);
   EXPECT_DOUBLE_EQ(s.controller.fuzzy.d_big, 25.0);
@@ -780,7 +1135,20 @@ TEST(ShippedScenarios, FuzzyHasThePaperValues) {
 
 TEST(ValidScenarios, BaseLoads) {
   EXPECT_EQ(error_of(kBase), "(no error)");
-  expect_paper_common(load_scenario_from_string(kBase, kSource));
+  const Scenario s = load_scenario_from_string(kBase, kSource);
+  expect_paper_common(s);
+  // kBase's plant changes the masses and restates the inertias; the rest comes from robot
+  EXPECT_TRUE(s.plant_given);
+  EXPECT_EQ(s.plant.type, "planar_2link");
+  EXPECT_EQ(s.plant.masses, (std::vector<double>{0.12, 0.1}));
+  EXPECT_EQ(s.plant.inertias, s.robot.inertias);
+  EXPECT_EQ(s.plant.link_lengths, s.robot.link_lengths);
+  EXPECT_EQ(s.plant.com, s.robot.com);
+  EXPECT_EQ(s.plant.gravity, s.robot.gravity);
+  EXPECT_EQ(s.robot.masses, (std::vector<double>{0.1, 0.1}));
+  EXPECT_EQ(s.actuators.torque_limits, (std::vector<double>{20.0, 20.0}));
+  EXPECT_FALSE(s.sensor.active());
+  EXPECT_EQ(s.sensor.seed, 1u);
 }
 
 TEST(ValidScenarios, OptionalKeysTakeTheDocumentedDefaults) {
@@ -789,7 +1157,13 @@ TEST(ValidScenarios, OptionalKeysTakeTheDocumentedDefaults) {
                           "  integrator: rk4\n", "  control_period: 0.0\n"}) {
     text = replace_once(text, cut, "");
   }
-  for (const char* section : {"disturbances:", "initial:", "output:", "metrics:"}) {
+  for (const char* cut : {"  normal: geometry\n", "  normal_min_force: 0.5\n",
+                          "  singular_threshold: 1.0e-3\n", "  singular_damping: 0.02\n",
+                          "  max_penetration: 0.05\n", "  max_kinetic_energy: 1.0e3\n"}) {
+    text = replace_once(text, cut, "");
+  }
+  for (const char* section :
+       {"disturbances:", "initial:", "output:", "metrics:", "plant:", "sensor:", "actuators:"}) {
     const std::size_t begin = text.find(std::string("\n") + section) + 1;
     std::size_t end = text.find('\n', begin);
     while (end + 1 < text.size() && text[end + 1] == ' ') end = text.find('\n', end + 1);
@@ -807,6 +1181,141 @@ TEST(ValidScenarios, OptionalKeysTakeTheDocumentedDefaults) {
   EXPECT_TRUE(s.initial.elbow_positive);
   EXPECT_EQ(s.output.sample_period, defaults.output.sample_period);
   EXPECT_EQ(s.metrics.from, defaults.metrics.from);
+  expect_new_keys_default(s);
+}
+
+TEST(ValidScenarios, EmptySensorAndActuatorMapsAreTheDefaults) {
+  std::string text = replace_once(kBase,
+                                  "sensor:\n  force_noise: 0.0\n  force_bias: [0.0, 0.0]\n"
+                                  "  force_cutoff: 0.0\n  force_delay: 0.0\n  position_noise: 0.0\n"
+                                  "  velocity_noise: 0.0\n  seed: 1\n",
+                                  "sensor: {}\n");
+  text = replace_once(text, "actuators:\n  torque_limits: [20.0, 20.0]\n", "actuators: {}\n");
+  const Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_FALSE(s.sensor.active());
+  EXPECT_EQ(s.sensor.seed, SensorSpec{}.seed);
+  EXPECT_TRUE(s.actuators.torque_limits.empty());
+}
+
+TEST(ValidScenarios, NewKeysLandInTheStruct) {
+  std::string text = replace_once(kBase, "plant:\n  masses: [0.12, 0.1]\n  inertias: [0.3, 0.3]\n",
+                                  "plant:\n  link_lengths: [0.55, 0.65]\n  masses: [0.2, 0.15]\n"
+                                  "  com: [0.25, 0.35]\n  inertias: [0.25, 0.2]\n"
+                                  "  gravity: [0.5, -9.7]\n");
+  text = replace_once(text, "force_noise: 0.0", "force_noise: 0.2");
+  text = replace_once(text, "force_bias: [0.0, 0.0]", "force_bias: [0.1, -0.3]");
+  text = replace_once(text, "force_cutoff: 0.0", "force_cutoff: 4999.5");
+  text = replace_once(text, "force_delay: 0.0", "force_delay: 0.0003");
+  text = replace_once(text, "position_noise: 0.0", "position_noise: 1.0e-4");
+  text = replace_once(text, "velocity_noise: 0.0", "velocity_noise: 2.0e-3");
+  text = replace_once(text, "seed: 1", "seed: 18446744073709551615");
+  text = replace_once(text, "torque_limits: [20.0, 20.0]", "torque_limits: [5, 2.5]");
+  text = replace_once(text, "normal: geometry", "normal: measured_force");
+  text = replace_once(text, "normal_min_force: 0.5", "normal_min_force: 1.5");
+  text = replace_once(text, "singular_threshold: 1.0e-3", "singular_threshold: 0");
+  text = replace_once(text, "singular_damping: 0.02", "singular_damping: 0");
+  text = replace_once(text, "max_penetration: 0.05", "max_penetration: 0.01");
+  text = replace_once(text, "max_kinetic_energy: 1.0e3", "max_kinetic_energy: 50");
+  text = replace_once(text, "direction: outward_normal",
+                      "direction: normal_angle\n    angle: -30\n"
+                      "  - {start: 3, duration: 0.1, magnitude: 1, direction: normal_angle, "
+                      "angle: 450}");
+  const Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_TRUE(s.plant_given);
+  EXPECT_EQ(s.plant.link_lengths, (std::vector<double>{0.55, 0.65}));
+  EXPECT_EQ(s.plant.masses, (std::vector<double>{0.2, 0.15}));
+  EXPECT_EQ(s.plant.com, (std::vector<double>{0.25, 0.35}));
+  EXPECT_EQ(s.plant.inertias, (std::vector<double>{0.25, 0.2}));
+  EXPECT_EQ(s.plant.gravity, (std::array<double, 2>{0.5, -9.7}));
+  // the nominal model is untouched
+  EXPECT_EQ(s.robot.link_lengths, (std::vector<double>{0.6, 0.6}));
+  EXPECT_EQ(s.robot.masses, (std::vector<double>{0.1, 0.1}));
+  EXPECT_EQ(s.robot.gravity, (std::array<double, 2>{0.0, -9.81}));
+  EXPECT_TRUE(s.sensor.active());
+  EXPECT_DOUBLE_EQ(s.sensor.force_noise, 0.2);
+  EXPECT_EQ(s.sensor.force_bias, (std::array<double, 2>{0.1, -0.3}));
+  EXPECT_DOUBLE_EQ(s.sensor.force_cutoff, 4999.5);
+  EXPECT_DOUBLE_EQ(s.sensor.force_delay, 3e-4);
+  EXPECT_DOUBLE_EQ(s.sensor.position_noise, 1e-4);
+  EXPECT_DOUBLE_EQ(s.sensor.velocity_noise, 2e-3);
+  EXPECT_EQ(s.sensor.seed, 18446744073709551615ull);
+  EXPECT_EQ(s.actuators.torque_limits, (std::vector<double>{5.0, 2.5}));
+  EXPECT_EQ(s.controller.normal, NormalSource::kMeasuredForce);
+  EXPECT_DOUBLE_EQ(s.controller.normal_min_force, 1.5);
+  EXPECT_EQ(s.controller.singular_threshold, 0.0);
+  EXPECT_EQ(s.controller.singular_damping, 0.0);
+  EXPECT_DOUBLE_EQ(s.simulation.max_penetration, 0.01);
+  EXPECT_DOUBLE_EQ(s.simulation.max_kinetic_energy, 50.0);
+  ASSERT_EQ(s.disturbances.size(), 2u);
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kNormalAngle);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].angle, -30.0);
+  EXPECT_EQ(s.disturbances[1].direction, DisturbanceDirection::kNormalAngle);
+  EXPECT_DOUBLE_EQ(s.disturbances[1].angle, 450.0);
+}
+
+TEST(ValidScenarios, PlantTakesWhatItDoesNotSetFromRobot) {
+  // only gravity: every list is robot's
+  std::string text = replace_once(kBase, "  masses: [0.12, 0.1]\n  inertias: [0.3, 0.3]\n",
+                                  "  gravity: [0, -9.7]\n");
+  Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_TRUE(s.plant_given);
+  EXPECT_EQ(s.plant.masses, s.robot.masses);
+  EXPECT_EQ(s.plant.com, s.robot.com);
+  EXPECT_EQ(s.plant.gravity, (std::array<double, 2>{0.0, -9.7}));
+  // shorter links that still hold robot's centres of mass (0.3): the bound is inclusive
+  text = replace_once(kBase, "  masses: [0.12, 0.1]\n", "  link_lengths: [0.3, 0.45]\n");
+  s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.plant.link_lengths, (std::vector<double>{0.3, 0.45}));
+  EXPECT_EQ(s.plant.com, s.robot.com);
+  EXPECT_EQ(s.plant.masses, s.robot.masses);
+  // a com beyond robot's link but within the plant's
+  text = replace_once(kBase, "  masses: [0.12, 0.1]\n",
+                      "  link_lengths: [0.6, 0.8]\n  com: [0.3, 0.7]\n");
+  s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.plant.com, (std::vector<double>{0.3, 0.7}));
+  EXPECT_EQ(s.robot.com, (std::vector<double>{0.3, 0.3}));
+}
+
+TEST(ValidScenarios, NewControllerKeysOnEveryType) {
+  for (const char* type : {"fuzzy_unidirectional", "fuzzy_rule_set_1"}) {
+    const std::string text =
+        replace_once(kBase, kImpedanceBlock,
+                     std::string("  type: ") + type + "\n  inertia: 1.2\n  fuzzy: {lambda: 4}\n");
+    const Scenario s =
+        load_scenario_from_string(text, kSource,
+                                  {parse_override("controller.normal=measured_force"),
+                                   parse_override("controller.singular_damping=0.05")});
+    EXPECT_EQ(s.controller.type, type);
+    EXPECT_EQ(s.controller.normal, NormalSource::kMeasuredForce);
+    EXPECT_DOUBLE_EQ(s.controller.normal_min_force, 0.5);
+    EXPECT_DOUBLE_EQ(s.controller.singular_threshold, 1e-3);
+    EXPECT_DOUBLE_EQ(s.controller.singular_damping, 0.05);
+    EXPECT_DOUBLE_EQ(s.controller.fuzzy.lambda, 4.0);
+  }
+}
+
+TEST(ValidScenarios, SensorLimitsAreRelativeToDt) {
+  // dt = 1e-3: Nyquist 500 Hz, delays in whole milliseconds
+  std::string text = replace_once(kBase, "dt: 1.0e-4", "dt: 1.0e-3");
+  text = replace_once(text, "force_cutoff: 0.0", "force_cutoff: 499.9");
+  text = replace_once(text, "force_delay: 0.0", "force_delay: 0.007");
+  const Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_DOUBLE_EQ(s.sensor.force_cutoff, 499.9);
+  EXPECT_DOUBLE_EQ(s.sensor.force_delay, 0.007);
+  EXPECT_EQ(error_of(replace_once(text, "force_cutoff: 499.9", "force_cutoff: 500")),
+            fmt::format("test.yaml:{}: sensor.force_cutoff: expected a number in [0, 1/(2 "
+                        "simulation.dt)) = [0, 500) (Hz), found 500",
+                        line_at(text, text.find("force_cutoff:"))));
+  EXPECT_NE(error_of(replace_once(text, "force_delay: 0.007", "force_delay: 0.0075"))
+                .find("sensor.force_delay: expected 0 or a positive integer multiple of "
+                      "simulation.dt = 0.001 (s), found 0.0075"),
+            std::string::npos);
+  // seeds: 0 and an explicit '+'
+  EXPECT_EQ(
+      load_scenario_from_string(replace_once(text, "seed: 1", "seed: 0"), kSource).sensor.seed, 0u);
+  EXPECT_EQ(
+      load_scenario_from_string(replace_once(text, "seed: 1", "seed: +42"), kSource).sensor.seed,
+      42u);
 }
 
 TEST(ValidScenarios, FlowStyleIntegersAndEmptyDisturbances) {
@@ -923,7 +1432,8 @@ TEST(DocumentErrors, TopLevelNotAMap) {
 
 TEST(DocumentErrors, SeveralDocuments) {
   const std::string error = error_of(kBase + "---\nname: again\n");
-  EXPECT_EQ(error, "test.yaml:52: expected one YAML document, found a second one");
+  EXPECT_EQ(error, fmt::format("test.yaml:{}: expected one YAML document, found a second one",
+                               kAfterBase + 1));
 }
 
 TEST(DocumentErrors, DuplicateKeys) {
@@ -933,12 +1443,15 @@ TEST(DocumentErrors, DuplicateKeys) {
             "test.yaml:18: contact.stiffness: duplicate key, expected each key once in a map "
             "(first at line 16)");
   const std::string top = error_of(kBase + "name: twice\n");
-  EXPECT_EQ(top,
-            "test.yaml:51: name: duplicate key, expected each key once in a map (first at "
-            "line 1)");
+  EXPECT_EQ(top, fmt::format("test.yaml:{}: name: duplicate key, expected each key once in a map "
+                             "(first at line 1)",
+                             kAfterBase));
   const std::string flow =
       error_of(replace_once(kBase, "from: 0.5", "from: 0.5\n  nested: {a: 1, a: 2}"));
-  EXPECT_EQ(flow.rfind("test.yaml:51: metrics.nested.a: duplicate key", 0), 0u) << flow;
+  const int nested_line = line_at(kBase, kBase.find("from: 0.5")) + 1;
+  EXPECT_EQ(
+      flow.rfind(fmt::format("test.yaml:{}: metrics.nested.a: duplicate key", nested_line), 0), 0u)
+      << flow;
   const std::string in_list =
       error_of(replace_once(kBase, "    magnitude: 2.0\n", "    magnitude: 2.0\n    start: 1.0\n"));
   EXPECT_EQ(in_list.rfind("test.yaml:32: disturbances[0].start: duplicate key", 0), 0u) << in_list;
@@ -974,7 +1487,10 @@ TEST(DocumentErrors, DeepNestingAndRecursiveAliases) {
 
 TEST(DocumentErrors, UnknownKeyWithoutCloseMatchHasNoSuggestion) {
   const std::string error = error_of(kBase + "zzzzzz: 1\n");
-  EXPECT_EQ(error.rfind("test.yaml:51: zzzzzz: unknown key, expected one of name,", 0), 0u)
+  EXPECT_EQ(
+      error.rfind(
+          fmt::format("test.yaml:{}: zzzzzz: unknown key, expected one of name,", kAfterBase), 0),
+      0u)
       << error;
   EXPECT_EQ(error.find("did you mean"), std::string::npos) << error;
 }
@@ -1158,12 +1674,79 @@ TEST(Overrides, ErrorsNameThePathAndTheOrigin) {
             "nothing (missing key)");
   EXPECT_EQ(error_of(kBase, {parse_override("controller.fuzzy={d_small: 1}")}),
             "test.yaml: controller.fuzzy (from --set): unknown key, expected one of type, "
-            "inertia, damping, stiffness ('fuzzy' applies to type fuzzy_unidirectional, "
-            "fuzzy_rule_set_1, not impedance)");
+            "inertia, damping, stiffness, normal, normal_min_force, singular_threshold, "
+            "singular_damping ('fuzzy' applies to type fuzzy_unidirectional, fuzzy_rule_set_1, "
+            "not impedance)");
   EXPECT_EQ(error_of(kBase, {parse_override("force={a: 1, a: 2}")}),
             "test.yaml: force.a (from --set): duplicate key, expected each key once in a map");
   const std::string bad_path = error_of(kBase, {Override{"a..b", "1"}});
   EXPECT_NE(bad_path.find("found a malformed path"), std::string::npos) << bad_path;
+}
+
+TEST(Overrides, NormalAngleNeedsItsDirection) {
+  // an angle alone would be ignored by an outward_normal pulse: the message says what to add
+  EXPECT_EQ(error_of(kBase, {parse_override("disturbances[0].angle=30")}),
+            "test.yaml: disturbances[0].angle (from --set): expected angle only with direction "
+            "normal_angle (set disturbances[0].direction=normal_angle too), found it with "
+            "direction outward_normal");
+  const int item_line = line_at(kBase, kBase.find("  - start: 2.0"));
+  EXPECT_EQ(error_of(kBase, {parse_override("disturbances[0].direction=normal_angle")}),
+            fmt::format("test.yaml:{}: disturbances[0].angle: expected a number (degrees), found "
+                        "nothing (missing key)",
+                        item_line));
+  const Scenario s =
+      load_scenario_from_string(kBase, kSource,
+                                {parse_override("disturbances[0].direction=normal_angle"),
+                                 parse_override("disturbances[0].angle=30")});
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kNormalAngle);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].angle, 30.0);
+  EXPECT_EQ(error_of(kBase, {parse_override("disturbances[0].direction=normal_angle"),
+                             parse_override("disturbances[0].angle=.nan")}),
+            "test.yaml: disturbances[0].angle (from --set): expected a finite number (degrees), "
+            "found .nan");
+}
+
+TEST(Overrides, NewSectionsOnShippedScenario) {
+  const Scenario s = load_scenario(
+      scenario_path("huang2003-fuzzy.yaml"),
+      {parse_override("sensor.force_noise=0.1"), parse_override("sensor.seed=7"),
+       parse_override("sensor.force_delay=2e-4"), parse_override("actuators.torque_limits=[8, 8]"),
+       parse_override("plant.masses=[0.12, 0.12]"),
+       parse_override("controller.normal=measured_force"),
+       parse_override("simulation.max_penetration=0.02"),
+       parse_override("disturbances[0].direction=normal_angle"),
+       parse_override("disturbances[0].angle=45")});
+  EXPECT_DOUBLE_EQ(s.sensor.force_noise, 0.1);
+  EXPECT_EQ(s.sensor.seed, 7u);
+  EXPECT_DOUBLE_EQ(s.sensor.force_delay, 2e-4);
+  EXPECT_EQ(s.actuators.torque_limits, (std::vector<double>{8.0, 8.0}));
+  EXPECT_TRUE(s.plant_given);
+  EXPECT_EQ(s.plant.masses, (std::vector<double>{0.12, 0.12}));
+  EXPECT_EQ(s.plant.inertias, s.robot.inertias);
+  EXPECT_EQ(s.controller.normal, NormalSource::kMeasuredForce);
+  EXPECT_DOUBLE_EQ(s.simulation.max_penetration, 0.02);
+  EXPECT_EQ(s.disturbances[0].direction, DisturbanceDirection::kNormalAngle);
+  EXPECT_DOUBLE_EQ(s.disturbances[0].angle, 45.0);
+
+  const std::string path = scenario_path("huang2003-impedance.yaml");
+  EXPECT_EQ(file_error_of(path, {parse_override("sensor.seed=1.5")}),
+            path + ": sensor.seed (from --set): expected an integer in [0, 2^64), found 1.5");
+  EXPECT_EQ(file_error_of(path, {parse_override("sensor.force_cutoff=6000")}),
+            path +
+                ": sensor.force_cutoff (from --set): expected a number in [0, 1/(2 "
+                "simulation.dt)) = [0, 5000) (Hz), found 6000");
+  EXPECT_EQ(file_error_of(path, {parse_override("plant={}")}),
+            path +
+                ": plant (from --set): expected at least one of link_lengths, masses, com, "
+                "inertias, gravity (the robot keys to change), found an empty map");
+  EXPECT_EQ(file_error_of(path, {parse_override("plant.type=planar_2link")}),
+            path +
+                ": plant.type (from --set): unknown key, expected one of link_lengths, masses, "
+                "com, inertias, gravity (the plant always has robot.type)");
+  EXPECT_EQ(file_error_of(path, {parse_override("actuators.torque_limits=[8]")}),
+            path +
+                ": actuators.torque_limits (from --set): expected a list of 2 numbers > 0 (N "
+                "m), found a list of 1 item");
 }
 
 TEST(Overrides, FileErrorsComeBeforeOverrides) {

@@ -1,0 +1,108 @@
+// The command line end to end: exit codes, one-line errors, files written or not.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(FF_BINARY_DIR) + "/fuzzyforce " + args + " 2>&1";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string scenario(const std::string& name) {
+  return std::string(FF_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, RunPrintsASummaryAndWritesNoFilesWithoutOut) {
+  const fs::path cwd = fs::temp_directory_path() / "ff_cli_nofiles";
+  fs::remove_all(cwd);
+  fs::create_directories(cwd);
+  const Result r = run(scenario("huang2003-impedance.yaml") + " --set simulation.duration=0.6");
+  // run is a subcommand: the line above lacks it on purpose, check the error first
+  EXPECT_EQ(r.code, 2);
+  const Result ok = run("run " + scenario("huang2003-impedance.yaml") +
+                        " --set simulation.duration=0.6");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("min_normal_force_N"), std::string::npos);
+  EXPECT_TRUE(fs::is_empty(cwd));
+}
+
+TEST(Cli, RunWritesCsvAndMetricsAndRefusesToOverwrite) {
+  const fs::path out = fs::temp_directory_path() / "ff_cli_out";
+  fs::remove_all(out);
+  const std::string base =
+      "run " + scenario("huang2003-fuzzy.yaml") + " --set simulation.duration=0.6 --out " +
+      out.string();
+  const Result first = run(base);
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  const auto size = fs::file_size(out / "timeseries.csv");
+  const Result again = run(base);
+  EXPECT_EQ(again.code, 2);
+  EXPECT_EQ(count_lines(again.out), 1) << again.out;
+  EXPECT_EQ(again.out.rfind("error: ", 0), 0u);
+  EXPECT_EQ(fs::file_size(out / "timeseries.csv"), size);  // nothing already written is lost
+  EXPECT_EQ(run(base + " --force").code, 0);
+  fs::remove_all(out);
+}
+
+TEST(Cli, BadInputIsOneErrorLineAndExitTwo) {
+  for (const std::string& args :
+       {std::string("run /nonexistent/x.yaml"), "run " + std::string(FF_SOURCE_DIR),
+        "run " + scenario("huang2003-fuzzy.yaml") + " --set contact.stifness=1",
+        "run " + scenario("huang2003-fuzzy.yaml") + " --set simulation.dt=-1",
+        "run " + scenario("huang2003-fuzzy.yaml") + " --set disturbances[4].magnitude=1",
+        std::string("reproduce nothing"), std::string("frobnicate")}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_EQ(count_lines(r.out), 1) << args << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("error: ", 0), 0u) << r.out;
+  }
+}
+
+TEST(Cli, NumericalFailureKeepsAValidCsvAndSaysFailed) {
+  const fs::path out = fs::temp_directory_path() / "ff_cli_fail";
+  fs::remove_all(out);
+  const Result r = run("run " + scenario("huang2003-impedance.yaml") +
+                       " --set contact.stiffness=1e9 --set simulation.dt=1e-3 --out " +
+                       out.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("warning: "), std::string::npos);
+  EXPECT_NE(r.out.find("dt too large for contact stiffness"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(out / "metrics.json"));
+  std::FILE* f = std::fopen((out / "metrics.json").c_str(), "r");
+  std::string json;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), f)) json += buf.data();
+  std::fclose(f);
+  EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  fs::remove_all(out);
+}
+
+}  // namespace
