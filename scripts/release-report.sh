@@ -2,9 +2,10 @@
 # Regenerate the committed copy of the reproduction report (docs/huang2003/) from a Release build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export BUILD_DIR="${BUILD_DIR:-build-release}"
 scripts/build.sh -DFUZZYFORCE_BUILD_TESTS=OFF
 tmp="$(mktemp -d)"
-build/fuzzyforce reproduce huang2003 --out "$tmp"
+"$BUILD_DIR"/fuzzyforce reproduce huang2003 --out "$tmp"
 rm -rf docs/huang2003
 mkdir -p docs/huang2003
 cp "$tmp"/report.md "$tmp"/*.png docs/huang2003/
