@@ -1,0 +1,138 @@
+// MuJoCo peers of BM_Dynamics_Ours and BM_SimStep_Ours, on the MJCF arm of mujoco_arm.hpp
+// (tests/model/mujoco_check.cpp proves its M, C dq + G and J equal to ours).
+
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <exception>
+#include <vector>
+
+#include "bench_inputs.hpp"
+#include "mujoco_arm.hpp"
+
+namespace fuzzyforce::bench {
+namespace {
+
+// the goal row: mj_forward (the whole forward pipeline: it computes more than we do, e.g. the
+// factorised inertia, actuation, passive forces, constraints, qacc) + mj_fullM + mj_jacSite
+void BM_Dynamics_Mujoco(benchmark::State& state) {
+  MjModelPtr m;
+  try {
+    m = load_mjcf(mjcf_arm(Planar2LinkParams{}, false, 1e-4));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  MjDataPtr d(mj_makeData(m.get()));
+  const int tip = mj_name2id(m.get(), mjOBJ_SITE, "tip");
+  const std::vector<JointState> s = joint_states();
+  std::array<mjtNum, 4> full_m{};
+  std::array<mjtNum, 6> jacp{};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    d->qpos[0] = s[i].q[0];
+    d->qpos[1] = s[i].q[1];
+    d->qvel[0] = s[i].dq[0];
+    d->qvel[1] = s[i].dq[1];
+    mj_forward(m.get(), d.get());
+    mj_fullM(m.get(), full_m.data(), d->qM);
+    mj_jacSite(m.get(), d.get(), jacp.data(), nullptr, tip);
+    benchmark::DoNotOptimize(full_m.data());
+    benchmark::DoNotOptimize(jacp.data());
+    benchmark::DoNotOptimize(d->qfrc_bias);
+    benchmark::ClobberMemory();
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_Dynamics_Mujoco);
+
+// informative: only the MuJoCo stages that produce what we compute (kinematics, com frames,
+// composite rigid body inertia, com velocities, RNE bias forces), + mj_fullM + mj_jacSite
+void BM_Dynamics_MujocoMinimal(benchmark::State& state) {
+  MjModelPtr m;
+  try {
+    m = load_mjcf(mjcf_arm(Planar2LinkParams{}, false, 1e-4));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  MjDataPtr d(mj_makeData(m.get()));
+  const int tip = mj_name2id(m.get(), mjOBJ_SITE, "tip");
+  const std::vector<JointState> s = joint_states();
+  std::array<mjtNum, 4> full_m{};
+  std::array<mjtNum, 6> jacp{};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    d->qpos[0] = s[i].q[0];
+    d->qpos[1] = s[i].q[1];
+    d->qvel[0] = s[i].dq[0];
+    d->qvel[1] = s[i].dq[1];
+    mj_kinematics(m.get(), d.get());
+    mj_comPos(m.get(), d.get());
+    mj_crb(m.get(), d.get());
+    mj_comVel(m.get(), d.get());
+    mj_rne(m.get(), d.get(), 0, d->qfrc_bias);
+    mj_fullM(m.get(), full_m.data(), d->qM);
+    mj_jacSite(m.get(), d.get(), jacp.data(), nullptr, tip);
+    benchmark::DoNotOptimize(full_m.data());
+    benchmark::DoNotOptimize(jacp.data());
+    benchmark::DoNotOptimize(d->qfrc_bias);
+    benchmark::ClobberMemory();
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_Dynamics_MujocoMinimal);
+
+// one mj_step with the RK4 integrator at dt = 1e-4 s, the tool sphere pressed onto the
+// workpiece sphere (one frictionless contact) by a joint PD with gravity compensation, updated
+// once per step
+void BM_SimStep_Mujoco(benchmark::State& state) {
+  MjModelPtr m;
+  try {
+    m = load_mjcf(mjcf_arm(Planar2LinkParams{}, true, 1e-4));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  MjDataPtr d(mj_makeData(m.get()));
+  const Planar2Link arm{Planar2LinkParams{}};
+  // start with the tool 1 mm into the workpiece at the top of the circle, aim 10 mm deeper
+  VectorX start(2), goal(2);
+  start << 0.8, -0.4 + 0.3 + kTipRadius - 0.001;
+  goal << 0.8, -0.4 + 0.3 + kTipRadius - 0.010;
+  VectorQ q0(2), qt(2);
+  if (!arm.inverse_kinematics(start, true, q0) || !arm.inverse_kinematics(goal, true, qt)) {
+    state.SkipWithError("inverse kinematics failed");
+    return;
+  }
+  d->qpos[0] = q0[0];
+  d->qpos[1] = q0[1];
+  constexpr double kp = 20.0, kd = 2.0;
+  auto control = [&] {
+    for (int j = 0; j < 2; ++j) {
+      d->qfrc_applied[j] = kp * (qt[j] - d->qpos[j]) - kd * d->qvel[j] + d->qfrc_bias[j];
+    }
+  };
+  mj_forward(m.get(), d.get());
+  for (int k = 0; k < 2000; ++k) {
+    control();
+    mj_step(m.get(), d.get());
+  }
+  long steps = 0, contacts = 0;
+  for (auto _ : state) {
+    control();
+    mj_step(m.get(), d.get());
+    contacts += d->ncon;
+    ++steps;
+    benchmark::DoNotOptimize(d->qacc);
+    benchmark::ClobberMemory();
+  }
+  // active contacts per step: 1 when the tool stays on the workpiece as intended
+  state.counters["contacts_per_step"] =
+      steps > 0 ? static_cast<double>(contacts) / static_cast<double>(steps) : 0.0;
+}
+BENCHMARK(BM_SimStep_Mujoco);
+
+}  // namespace
+}  // namespace fuzzyforce::bench
