@@ -14,7 +14,9 @@
 
 #include "fuzzyforce/report/reproduce.hpp"
 #include "fuzzyforce/report/robustness.hpp"
+#include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/run.hpp"
 
 namespace fs = std::filesystem;
@@ -111,6 +113,19 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   return 0;
 }
 
+int cmd_fll(const std::string& path) {
+  const Scenario sc = load_scenario(path);
+  fuzzy::RuleBase rb = [&] {
+    try {
+      return make_rule_base(sc.controller);
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(fmt::format("{}: {}", path, e.what()));
+    }
+  }();
+  fmt::print("{}", fuzzy::to_fll(rb, sc.name));
+  return 0;
+}
+
 int cmd_robustness(const std::string& out, const std::string& scenarios, int jobs) {
   RobustnessOptions opt;
   opt.out_file = out;
@@ -154,6 +169,10 @@ int main(int argc, char** argv) {
   rob->add_option("--scenarios", rob_scen, "folder with the shipped scenario files");
   rob->add_option("--jobs", rob_jobs, "worker threads (0: all cores)")->capture_default_str();
 
+  std::string fll_path;
+  auto* fll = app.add_subcommand("fll", "print the scenario's rule base in fuzzylite's FLL format");
+  fll->add_option("scenario", fll_path, "scenario YAML file with a fuzzy controller")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -167,6 +186,7 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);
     if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
+    if (*fll) return cmd_fll(fll_path);
   } catch (const ScenarioError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;

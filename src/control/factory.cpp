@@ -13,6 +13,30 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(const Controller
 
 }  // namespace
 
+fuzzy::RuleSetParams make_rule_set_params(const FuzzySpec& f) {
+  fuzzy::RuleSetParams p;
+  p.d_small = f.d_small;
+  p.d_medium = f.d_medium;
+  p.d_big = f.d_big;
+  p.lambda = f.lambda;
+  p.k_p = f.k_p;
+  p.k_n = f.k_n;
+  p.k_small = f.k_small;
+  p.k_medium = f.k_medium;
+  p.k_big = f.k_big;
+  if (f.km_small > 0.0) p.km_small = f.km_small;
+  if (f.km_medium > 0.0) p.km_medium = f.km_medium;
+  if (f.km_big > 0.0) p.km_big = f.km_big;
+  return p;
+}
+
+fuzzy::RuleBase make_rule_base(const ControllerSpec& spec) {
+  if (spec.type == "fuzzy_unidirectional") return fuzzy::make_rule_set_2(make_rule_set_params(spec.fuzzy));
+  if (spec.type == "fuzzy_rule_set_1") return fuzzy::make_rule_set_1(make_rule_set_params(spec.fuzzy));
+  throw std::invalid_argument("controller.type: expected fuzzy_unidirectional or fuzzy_rule_set_1 "
+                              "(a controller with a rule base), found " + spec.type);
+}
+
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const RobotModel& nominal,
                                             const ForceTargets& targets) {
   auto c = make_task_space_controller(spec, nominal, targets);
@@ -29,20 +53,7 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(const Controller
     return std::make_unique<ImpedanceController>(nominal, targets, spec.inertia, spec.damping,
                                                  spec.stiffness);
   }
-  fuzzy::RuleSetParams p;
-  p.d_small = spec.fuzzy.d_small;
-  p.d_medium = spec.fuzzy.d_medium;
-  p.d_big = spec.fuzzy.d_big;
-  p.lambda = spec.fuzzy.lambda;
-  p.k_p = spec.fuzzy.k_p;
-  p.k_n = spec.fuzzy.k_n;
-  p.k_small = spec.fuzzy.k_small;
-  p.k_medium = spec.fuzzy.k_medium;
-  p.k_big = spec.fuzzy.k_big;
-  // a negative centre in the spec means "lambda x the d centre" (the default)
-  if (spec.fuzzy.km_small > 0.0) p.km_small = spec.fuzzy.km_small;
-  if (spec.fuzzy.km_medium > 0.0) p.km_medium = spec.fuzzy.km_medium;
-  if (spec.fuzzy.km_big > 0.0) p.km_big = spec.fuzzy.km_big;
+  const fuzzy::RuleSetParams p = make_rule_set_params(spec.fuzzy);
   if (spec.type == "fuzzy_unidirectional") {
     return std::make_unique<FuzzyUnidirectionalController>(nominal, targets, spec.inertia, p);
   }

@@ -73,7 +73,8 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
   sq_.tangent = VectorX::Zero(m);
   sq_.hessian = MatrixX::Zero(m, m);
   cin_ = make_control_input(*plant_);
-  llt_ = Eigen::LLT<MatrixQ>(n);
+  // compute() rather than the size constructor: the latter leaves m_info uninitialised (UBSan)
+  llt_.compute(MatrixQ::Identity(n, n));
   held_tau_ = VectorQ::Zero(n);
   q_noise_ = VectorQ::Zero(n);
   dq_noise_ = VectorQ::Zero(n);
@@ -96,6 +97,25 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
     filter_alpha_ = dt_ / (tau_f + dt_);
   }
   controller_->activate();
+
+  // the whole reference must stay inside the arm's workspace: checked every millisecond (and at
+  // the end) by inverse kinematics, before anything runs
+  {
+    Reference r = make_reference();
+    VectorQ qt(n);
+    const double T = sc.simulation.duration;
+    const long samples = std::max(1L, std::lround(T / 1e-3));
+    for (long i = 0; i <= samples; ++i) {
+      const double t = T * static_cast<double>(i) / static_cast<double>(samples);
+      trajectory_.evaluate(t, r);
+      if (!plant_->inverse_kinematics(r.x, sc.initial.elbow_positive, qt)) {
+        throw ScenarioError(fmt::format(
+            "{}: trajectory: the reference leaves the arm's workspace at t = {:.4g} s, point "
+            "({:.6g}, {:.6g}) m",
+            src, t, r.x[0], r.x[1]));
+      }
+    }
+  }
 
   // start state
   VectorQ q(n), dq = VectorQ::Zero(n);

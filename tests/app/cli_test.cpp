@@ -85,6 +85,18 @@ TEST(Cli, BadInputIsOneErrorLineAndExitTwo) {
   }
 }
 
+TEST(Cli, FllExportsTheScenariosRuleBase) {
+  const Result r = run("fll " + scenario("huang2003-fuzzy.yaml"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("Engine: huang2003-fuzzy"), std::string::npos);
+  EXPECT_NE(r.out.find("RuleBlock"), std::string::npos);
+  EXPECT_NE(r.out.find("if s is positive and A is positive then d_m is small"), std::string::npos)
+      << r.out;
+  const Result bad = run("fll " + scenario("huang2003-impedance.yaml"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(count_lines(bad.out), 1) << bad.out;
+}
+
 TEST(Cli, NumericalFailureKeepsAValidCsvAndSaysFailed) {
   const fs::path out = fs::temp_directory_path() / "ff_cli_fail";
   fs::remove_all(out);

@@ -182,6 +182,21 @@ TEST(Simulator, SemiImplicitEulerAgreesWithRk4AtSmallSteps) {
   EXPECT_NEAR(sa.sample().fn, sb.sample().fn, 0.1);
 }
 
+TEST(Simulator, ATrajectoryLeavingTheWorkspaceIsRefusedWithTimeAndPoint) {
+  Scenario sc = paper_scenario();
+  sc.trajectory.type = TrajectoryType::kLine;
+  sc.trajectory.start = {0.8, -0.1};
+  sc.trajectory.velocity = {0.2, 0.0};  // |r| passes 1.2 m near t = 1.98 s
+  try {
+    Simulator sim(sc);
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("leaves the arm's workspace at t = 1.98"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("trajectory"), std::string::npos) << msg;
+  }
+}
+
 TEST(Simulator, UnreachableStartIsRefused) {
   Scenario sc = paper_scenario();
   sc.trajectory.center = {3.0, 0.0};
