@@ -60,9 +60,9 @@ PROFILE_PARTS = [
     ("compute", "Planar2Link::compute (plant and nominal model)", r"Planar2Link::compute\("),
     ("task_space", "compute_task_space (J^-1, M_r, C_r r_dot, G_r)", r"compute_task_space\("),
     ("closed_form", "rule_set_2_closed_form", r"rule_set_2_closed_form\("),
-    ("accelerations", "Simulator::accelerations (qdd from the LLT factor)",
+    ("accelerations", "Simulator::accelerations (the solve for qdd)",
      r"Simulator::accelerations\("),
-    ("llt", "Eigen::LLT::compute (factorising M at every stage)", r"Eigen::LLT<.*::compute<"),
+    ("llt", "Eigen::LLT::compute (the generic factorisation of M)", r"Eigen::LLT<.*::compute<"),
     ("sincos", "libm sincos", r":__sincos"),
     ("exp", "libm exp", r":__ieee754_exp|:__exp\b|:exp@"),
 ]
