@@ -14,6 +14,7 @@
 
 #include "fuzzyforce/report/reproduce.hpp"
 #include "fuzzyforce/report/robustness.hpp"
+#include "cmd_sweep.hpp"
 #include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
@@ -173,6 +174,9 @@ int main(int argc, char** argv) {
   auto* fll = app.add_subcommand("fll", "print the scenario's rule base in fuzzylite's FLL format");
   fll->add_option("scenario", fll_path, "scenario YAML file with a fuzzy controller")->required();
 
+  SweepCommands sweep_opts;
+  add_sweep_commands(app, sweep_opts);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -181,6 +185,10 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
   }
+
+  bool handled = false;
+  const int sweep_code = run_sweep_commands(sweep_opts, handled);
+  if (handled) return sweep_code;
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);

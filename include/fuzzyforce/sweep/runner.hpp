@@ -1,0 +1,94 @@
+#pragma once
+/// \file runner.hpp
+/// Running a sweep: every run is one task on a oneTBB arena of `jobs` threads, each building
+/// its own scenario (no shared mutable state but the results queue); rows are appended to
+/// results.csv as they finish and sorted by run index at the end, so the file does not depend
+/// on `jobs`. Bisect rows and merging shard folders live here too.
+
+#include <atomic>
+#include <cstddef>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fuzzyforce/sweep/spec.hpp"
+
+namespace fuzzyforce {
+
+enum class ProgressStyle {
+  kAuto,   ///< a bar when the stream is a terminal, else lines
+  kBar,    ///< one self-overwriting line: done/total, runs/s, ETA
+  kLines,  ///< a plain line every few seconds
+  kNone,
+};
+
+struct SweepOptions {
+  std::string out_dir;    ///< results.csv, sweep.json, plot files, runs/<index>/
+  int jobs = 0;           ///< threads (0: all cores)
+  std::size_t shard = 0;  ///< run the runs with index % shards == shard
+  std::size_t shards = 1;
+  bool resume = false;           ///< keep the rows of results.csv and run only the missing ones
+  bool force = false;            ///< start over when results.csv exists
+  bool plot = true;              ///< draw the figure (unsharded sweeps that finish)
+  bool keep_timeseries = false;  ///< runs/<index>/timeseries.csv and metrics.json
+  std::size_t max_runs = 0;      ///< stop after this many new runs (0: no limit)
+  /// Checked between runs (and between the trials of a bisect row): when it becomes true no
+  /// new run starts, running ones finish, and what finished is written.
+  const std::atomic<bool>* stop = nullptr;
+  ProgressStyle progress = ProgressStyle::kAuto;
+  std::FILE* progress_stream = stderr;
+  double flush_interval_s = 1.0;  ///< rows are appended and fsync'ed at least this often
+};
+
+struct SweepSummary {
+  std::size_t total = 0;        ///< runs of this shard
+  std::size_t done_before = 0;  ///< rows already in results.csv (--resume)
+  std::size_t done_now = 0;     ///< rows written by this call
+  std::size_t failed = 0;       ///< rows with status failed
+  std::size_t invalid = 0;      ///< rows whose drawn values the scenario rejected
+  std::size_t not_bracketed = 0;
+  bool interrupted = false;  ///< stopped by `stop` or max_runs before the end
+  std::string results;       ///< path of results.csv
+  std::vector<std::string> images;
+  std::vector<std::string> warnings;  ///< the first rejections of drawn values
+  double wall_s = 0.0;
+};
+
+/// Run a sweep. Throws std::invalid_argument for an --out folder that holds results (without
+/// resume or force) or belongs to another sweep, std::runtime_error for I/O and gnuplot.
+SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options);
+
+/// One row of results.csv.
+struct SweepRow {
+  std::string line;     ///< with '\n'
+  std::string status;   ///< ok | failed | not_bracketed | true_at_low | invalid
+  std::string message;  ///< invalid: the loader's message; failed: the failure
+};
+
+/// The row of run `index`, or nullopt when `stop` turned true before it was complete.
+/// `timeseries_dir` non-empty: the run (for a bisect row, a rerun at the found value) records
+/// timeseries.csv and metrics.json there. Throws std::runtime_error for I/O.
+std::optional<SweepRow> sweep_row(const SweepSpec& spec, std::size_t index,
+                                  const std::string& timeseries_dir = {},
+                                  const std::atomic<bool>* stop = nullptr);
+
+struct MergeOptions {
+  std::string out_dir;
+  std::vector<std::string> shard_dirs;
+  bool force = false;
+  bool plot = true;
+};
+
+struct MergeSummary {
+  std::size_t rows = 0;
+  std::string results;
+  std::vector<std::string> images;
+};
+
+/// Joins the results.csv of shard folders (each with its sweep.json) into out_dir, the same
+/// file an unsharded sweep writes. Throws std::invalid_argument when the folders are not the
+/// complete set of shards of one sweep or rows are missing.
+MergeSummary merge_sweep(const MergeOptions& options);
+
+}  // namespace fuzzyforce

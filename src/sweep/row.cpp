@@ -1,0 +1,161 @@
+// one row of results.csv: a run, or a bisection of one key to the turn of a condition
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "fuzzyforce/sim/run.hpp"
+#include "fuzzyforce/sweep/detail.hpp"
+#include "fuzzyforce/sweep/runner.hpp"
+
+namespace fuzzyforce {
+
+namespace {
+
+// what a row reports beyond its grid values
+struct Outcome {
+  std::optional<Metrics> metrics;
+  std::string status;
+  std::string message;
+  std::string value, below, runs;  // bisect: found value, largest value without the turn, runs
+};
+
+Metrics run_one(const SweepBase& base, const std::vector<Override>& overrides,
+                const std::string& dir, bool stop_on_separation) {
+  const Scenario sc = load_scenario_from_string(base.text, base.path, overrides);
+  RunOptions ro;
+  ro.stop_on_separation = stop_on_separation;
+  if (!dir.empty()) {
+    std::filesystem::create_directories(dir);
+    ro.out_dir = dir;
+  }
+  return run_scenario(sc, ro);
+}
+
+// smallest value in [low, high] at which `until` holds, to an absolute tolerance: it is known
+// false at `below` and true at `value`, and value - below <= tolerance
+std::optional<Outcome> bisect(const SweepBase& base, const RunDefinition& def,
+                              const SweepAxis& axis, const std::string& dir,
+                              const std::atomic<bool>* stop) {
+  const BisectSpec& b = axis.bisect;
+  const bool early = b.until.decided_by_first_separation();
+  Outcome out;
+  int runs = 0;
+  bool failed = false;
+  std::string failure;
+  const auto trial = [&](double x) {
+    std::vector<Override> o = def.overrides;
+    o.push_back({axis.key, format_number(x)});
+    ++runs;
+    Metrics m = run_one(base, o, {}, early);
+    if (!m.ok && !failed) {
+      failed = true;
+      failure = fmt::format("{} = {}: {}", axis.key, format_number(x), m.failure);
+    }
+    return m;
+  };
+  const auto stopped = [&] { return stop != nullptr && stop->load(); };
+  double lo = b.low, hi = b.high;
+  Metrics at_hi = trial(hi);
+  double shown = hi;
+  if (!b.until.holds(at_hi)) {
+    out.status = "not_bracketed";
+    out.below = format_number(hi);
+  } else {
+    if (stopped()) return std::nullopt;
+    Metrics at_lo = trial(lo);
+    if (b.until.holds(at_lo)) {
+      out.status = "true_at_low";
+      at_hi = at_lo;
+      shown = hi = lo;
+    } else {
+      while (hi - lo > b.tolerance) {
+        if (stopped()) return std::nullopt;
+        const double mid = lo + 0.5 * (hi - lo);
+        if (mid <= lo || mid >= hi) break;
+        Metrics m = trial(mid);
+        if (b.until.holds(m)) {
+          hi = mid;
+          at_hi = std::move(m);
+        } else {
+          lo = mid;
+        }
+      }
+      out.status = "ok";
+      out.below = format_number(lo);
+      shown = hi;
+    }
+    out.value = format_number(hi);
+  }
+  if (failed) {
+    out.status = "failed";
+    out.message = failure;
+  }
+  out.runs = fmt::format("{}", runs);
+  out.metrics = std::move(at_hi);
+  if (!dir.empty()) {
+    std::vector<Override> o = def.overrides;
+    o.push_back({axis.key, format_number(shown)});
+    run_one(base, o, dir, false);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<SweepRow> sweep_row(const SweepSpec& spec, std::size_t index,
+                                  const std::string& timeseries_dir,
+                                  const std::atomic<bool>* stop) {
+  const RunDefinition def = run_definition(spec, index);
+  const SweepBase& base = spec.bases[def.base];
+  const std::size_t b = spec.bisect_axis();
+  Outcome out;
+  try {
+    if (b < spec.axes.size()) {
+      std::optional<Outcome> r = bisect(base, def, spec.axes[b], timeseries_dir, stop);
+      if (!r) return std::nullopt;
+      out = std::move(*r);
+    } else {
+      out.metrics = run_one(base, def.overrides, timeseries_dir, false);
+      out.status = out.metrics->status;
+      out.message = out.metrics->failure;
+    }
+  } catch (const ScenarioError& e) {
+    out = Outcome{};
+    out.status = "invalid";
+    out.message = e.what();
+  }
+
+  std::vector<std::string> fields{fmt::format("{}", index), fmt::format("{}", def.seed)};
+  std::size_t label = 0;
+  for (std::size_t k = 0; k < spec.axes.size(); ++k) {
+    fields.push_back(k == b ? out.value : def.labels[label++]);
+  }
+  while (label < def.labels.size()) fields.push_back(def.labels[label++]);
+  if (b < spec.axes.size()) {
+    fields.push_back(out.below);
+    fields.push_back(out.runs);
+  }
+  if (out.metrics) {
+    const auto values = out.metrics->numeric();
+    for (const std::string& key : sweep_metric_keys()) {
+      for (const auto& [k, v] : values) {
+        if (k == key) fields.push_back(format_number(v));
+      }
+    }
+  } else {
+    fields.resize(fields.size() + sweep_metric_keys().size());
+  }
+  fields.push_back(out.status);
+  SweepRow row;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) row.line += ',';
+    row.line += sweep_detail::csv_field(fields[i]);
+  }
+  row.line += '\n';
+  row.status = std::move(out.status);
+  row.message = std::move(out.message);
+  return row;
+}
+
+}  // namespace fuzzyforce

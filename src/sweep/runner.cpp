@@ -1,0 +1,242 @@
+// running a sweep: a oneTBB arena of `jobs` workers pulling run indices, rows queued in order,
+// appended and fsync'ed by a monitor thread that also draws the progress
+#include "fuzzyforce/sweep/runner.hpp"
+
+#include <fmt/format.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "fuzzyforce/core/parallel.hpp"
+#include "fuzzyforce/io/recorder.hpp"
+#include "fuzzyforce/sweep/plot.hpp"
+#include "fuzzyforce/sweep/progress.hpp"
+#include "fuzzyforce/sweep/results.hpp"
+
+namespace fuzzyforce {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::size_t kMaxWarnings = 5;
+constexpr std::size_t kFlushRows = 100;
+
+// finished rows, released in the order of the to-do list; only rows waiting for an earlier,
+// still running one are held (a few per worker)
+class Collector {
+ public:
+  void add(std::size_t position, SweepRow row) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (row.status == "failed") ++failed_;
+    if (row.status == "not_bracketed") ++not_bracketed_;
+    if (row.status == "invalid") {
+      ++invalid_;
+      if (warnings_.size() < kMaxWarnings) warnings_.push_back(row.message);
+    }
+    pending_.emplace(position, std::move(row.line));
+    while (!pending_.empty() && pending_.begin()->first == next_) {
+      ready_ += pending_.begin()->second;
+      pending_.erase(pending_.begin());
+      ++next_;
+      ++ready_rows_;
+    }
+  }
+  std::size_t ready_rows() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return ready_rows_;
+  }
+  // the rows released so far (with everything still held when `all`)
+  std::string take(bool all) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string out;
+    out.swap(ready_);
+    ready_rows_ = 0;
+    if (all) {
+      for (auto& [pos, line] : pending_) out += line;
+      pending_.clear();
+    }
+    return out;
+  }
+  void summarize(SweepSummary& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s.failed = failed_;
+    s.invalid = invalid_;
+    s.not_bracketed = not_bracketed_;
+    s.warnings = warnings_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::size_t, std::string> pending_;
+  std::size_t next_ = 0, ready_rows_ = 0;
+  std::string ready_;
+  std::size_t failed_ = 0, invalid_ = 0, not_bracketed_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+// the to-do list: this shard's runs not yet in results.csv; prepares the folder
+std::vector<std::size_t> prepare(const SweepSpec& spec, const SweepOptions& opt,
+                                 SweepSummary& summary) {
+  const fs::path out(opt.out_dir);
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw std::invalid_argument(
+        fmt::format("{}: --out: expected a folder, found a file", opt.out_dir));
+  }
+  fs::create_directories(out, ec);
+  if (ec) {
+    throw std::runtime_error(
+        fmt::format("{}: cannot create folder ({})", opt.out_dir, ec.message()));
+  }
+  const SweepInfo info = sweep_info(spec, opt.shard, opt.shards);
+  const std::string info_path = (out / "sweep.json").string();
+  summary.results = (out / "results.csv").string();
+  const std::size_t n = spec.run_count();
+  std::vector<char> done(n, 0);
+  if (fs::exists(summary.results, ec) && opt.resume && !opt.force) {
+    if (fs::exists(info_path, ec)) {
+      const SweepInfo old = read_sweep_info(info_path);
+      if (old.fingerprint != info.fingerprint || old.shard != info.shard ||
+          old.shards != info.shards) {
+        throw std::invalid_argument(fmt::format(
+            "{}: --resume: expected the sweep that wrote this folder ({}, shard {}/{}), found "
+            "another sweep or shard ({}, shard {}/{}); use another --out or --force",
+            info_path, old.sweep, old.shard, old.shards, spec.source, opt.shard, opt.shards));
+      }
+    }
+    done = read_done_runs(summary.results, info.header, n);
+  } else if (fs::exists(summary.results, ec) && !opt.force) {
+    throw std::invalid_argument(fmt::format(
+        "{}: --out: the folder already holds results.csv; pass --resume to continue it or "
+        "--force to start over",
+        opt.out_dir));
+  } else {
+    write_file_atomic(summary.results, info.header + "\n");
+  }
+  write_file_atomic(info_path, sweep_info_json(info));
+  std::vector<std::size_t> todo;
+  for (std::size_t i = opt.shard; i < n; i += opt.shards) {
+    ++summary.total;
+    if (done[i]) {
+      ++summary.done_before;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  if (opt.max_runs > 0 && todo.size() > opt.max_runs) todo.resize(opt.max_runs);
+  return todo;
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (opt.shards == 0 || opt.shard >= opt.shards) {
+    throw std::invalid_argument(
+        fmt::format("--shard: expected K/N with 0 <= K < N, found {}/{}", opt.shard, opt.shards));
+  }
+  const bool plotting = opt.plot && opt.shards == 1 && spec.plot.kind != PlotSpec::Kind::kNone;
+  if (plotting) require_sweep_gnuplot();
+  SweepSummary summary;
+  const std::vector<std::size_t> todo = prepare(spec, opt, summary);
+
+  Collector collector;
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::atomic<bool> halt{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto fail = [&] {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (!error) error = std::current_exception();
+    halt = true;
+  };
+  const auto stopping = [&] { return halt.load() || (opt.stop != nullptr && opt.stop->load()); };
+
+  // the monitor: periodic append + fsync of released rows, and the progress
+  ResultsAppender appender(summary.results);
+  SweepProgress progress(opt.progress_stream, opt.progress, summary.total, summary.done_before);
+  std::mutex monitor_mutex;
+  std::condition_variable wake;
+  bool workers_done = false;
+  std::thread monitor([&] {
+    auto last_flush = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(monitor_mutex);
+    while (!workers_done) {
+      wake.wait_for(lock, std::chrono::milliseconds(100));
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_flush).count() >= opt.flush_interval_s ||
+          collector.ready_rows() >= kFlushRows) {
+        last_flush = now;
+        try {
+          const std::string rows = collector.take(false);
+          if (!rows.empty()) appender.append(rows);
+        } catch (...) {
+          fail();
+        }
+      }
+      progress.update(finished.load());
+    }
+  });
+
+  const auto worker = [&] {
+    while (!stopping()) {
+      const std::size_t p = next.fetch_add(1);
+      if (p >= todo.size()) return;
+      try {
+        const std::string dir =
+            opt.keep_timeseries
+                ? (fs::path(opt.out_dir) / "runs" / fmt::format("{}", todo[p])).string()
+                : std::string();
+        std::optional<SweepRow> row = sweep_row(spec, todo[p], dir, opt.stop);
+        if (!row) return;
+        collector.add(p, std::move(*row));
+        ++finished;
+      } catch (...) {
+        fail();
+      }
+    }
+  };
+  const int jobs = static_cast<int>(resolve_jobs(opt.jobs));
+  {
+    // more threads than cores only when asked for
+    std::optional<tbb::global_control> allow;
+    if (jobs > tbb::info::default_concurrency()) {
+      allow.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
+    }
+    tbb::task_arena arena(jobs);
+    arena.execute([&] {
+      tbb::task_group group;
+      for (int w = 0; w < jobs; ++w) group.run(worker);
+      group.wait();
+    });
+  }
+  {
+    std::lock_guard<std::mutex> lock(monitor_mutex);
+    workers_done = true;
+  }
+  wake.notify_all();
+  monitor.join();
+
+  // everything that finished, then the rows in run order
+  appender.append(collector.take(true));
+  sort_results(summary.results);
+  progress.finish(finished.load());
+  summary.done_now = finished.load();
+  collector.summarize(summary);
+  if (error) std::rethrow_exception(error);
+  summary.interrupted = summary.done_before + summary.done_now < summary.total;
+  if (plotting && !summary.interrupted) summary.images = plot_sweep(spec.plot, opt.out_dir);
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+}  // namespace fuzzyforce
