@@ -14,7 +14,7 @@ artifacts="$(mktemp -d)"
 cp scenarios/*.yaml "$corpus/"
 cp tests/fuzz_regressions/* "$corpus/" 2>/dev/null || true
 status=0
-"$BUILD_DIR/scenario_fuzz" -max_total_time="$SECONDS_BUDGET" -max_len=65536 -rss_limit_mb=2048 \
+"$BUILD_DIR/fuzz/scenario_fuzz" -max_total_time="$SECONDS_BUDGET" -max_len=65536 -rss_limit_mb=2048 \
   -artifact_prefix="$artifacts/" "$corpus" || status=$?
 if ls "$artifacts"/* > /dev/null 2>&1; then
   cp "$artifacts"/* tests/fuzz_regressions/
