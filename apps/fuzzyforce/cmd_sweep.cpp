@@ -1,5 +1,6 @@
 // fuzzyforce sweep and fuzzyforce merge
 #include "cmd_sweep.hpp"
+#include "exit_codes.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -19,8 +20,6 @@ using namespace fuzzyforce;
 
 namespace {
 
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT
 
 std::atomic<bool> sigint_received{false};
@@ -131,14 +130,7 @@ int run_sweep_commands(const SweepCommands& o, bool& handled) {
   if (!handled) return 0;
   try {
     return o.sweep->parsed() ? cmd_sweep(o) : cmd_merge(o);
-  } catch (const ScenarioError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitFailed;
+  } catch (...) {
+    return report_current_exception();
   }
 }

@@ -15,6 +15,7 @@
 #include "fuzzyforce/report/reproduce.hpp"
 #include "fuzzyforce/report/robustness.hpp"
 #include "cmd_sweep.hpp"
+#include "exit_codes.hpp"
 #include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
@@ -25,8 +26,6 @@ using namespace fuzzyforce;
 
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitFailed = 1;
 
 void print_summary(const Scenario& sc, const Metrics& m) {
   fmt::print("{}: {} controller, {} contact, {} steps in {:.3f} s ({:.1f}x real time)\n", sc.name,
@@ -195,15 +194,8 @@ int main(int argc, char** argv) {
     if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
-  } catch (const ScenarioError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kExitFailed;
+  } catch (...) {
+    return report_current_exception();
   }
   return 0;
 }
