@@ -31,10 +31,20 @@ fuzzy::RuleSetParams make_rule_set_params(const FuzzySpec& f) {
 }
 
 fuzzy::RuleBase make_rule_base(const ControllerSpec& spec) {
-  if (spec.type == "fuzzy_unidirectional") return fuzzy::make_rule_set_2(make_rule_set_params(spec.fuzzy));
-  if (spec.type == "fuzzy_rule_set_1") return fuzzy::make_rule_set_1(make_rule_set_params(spec.fuzzy));
-  throw std::invalid_argument("controller.type: expected fuzzy_unidirectional or fuzzy_rule_set_1 "
-                              "(a controller with a rule base), found " + spec.type);
+  if (spec.type == "fuzzy_unidirectional") {
+    return fuzzy::make_rule_set_2(make_rule_set_params(spec.fuzzy));
+  }
+  if (spec.type == "fuzzy_rule_set_1") {
+    return fuzzy::make_rule_set_1(make_rule_set_params(spec.fuzzy));
+  }
+  if (spec.type == "fuzzy_rule_base") {
+    const RuleBaseSpec& rb = spec.rule_base;
+    return fuzzy::RuleBase(rb.inputs, rb.outputs, rb.rules);
+  }
+  throw std::invalid_argument(
+      "controller.type: expected fuzzy_unidirectional, fuzzy_rule_set_1 or fuzzy_rule_base (a "
+      "controller with a rule base), found " +
+      spec.type);
 }
 
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const RobotModel& nominal,
@@ -60,8 +70,14 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(const Controller
   if (spec.type == "fuzzy_rule_set_1") {
     return std::make_unique<FuzzyRuleSet1Controller>(nominal, targets, spec.inertia, p);
   }
+  if (spec.type == "fuzzy_rule_base") {
+    return std::make_unique<FuzzyRuleBaseController>(nominal, targets, spec.inertia,
+                                                     make_rule_base(spec),
+                                                     spec.rule_base.signals, spec.rule_base.lambda);
+  }
   throw std::invalid_argument(
-      "controller.type: expected impedance, fuzzy_unidirectional or fuzzy_rule_set_1, got " +
+      "controller.type: expected impedance, fuzzy_unidirectional, fuzzy_rule_set_1 or "
+      "fuzzy_rule_base, got " +
       spec.type);
 }
 

@@ -1,10 +1,41 @@
 #include "fuzzyforce/control/fuzzy.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <span>
 #include <string>
+#include <utility>
 
 namespace fuzzyforce {
+
+namespace {
+
+// every signal of fuzzy/signals.hpp at this update (e, e_dot from prepare())
+fuzzy::SignalValues signals_of(const ControlInput& in, const VectorX& e, const VectorX& e_dot,
+                               const ForceTargets& t, double lambda) noexcept {
+  return fuzzy::signal_values(in.normal.dot(e_dot), in.normal.dot(e), lambda,
+                              in.normal.dot(in.force), t.f_dm, t.f_min, t.f_max);
+}
+
+// w_r / sum w on success, zeros on the fallback
+void normalise_strengths(const fuzzy::EvalResult& res, std::span<const double> w,
+                         ControlOutput& out) noexcept {
+  const double sum = res.ok() ? res.strength_sum : 1.0;
+  for (std::size_t r = 0; r < w.size(); ++r) out.strengths[r] = res.ok() ? w[r] / sum : 0.0;
+}
+
+// CSV names of the rule strengths: r1..rN
+std::vector<std::string> rule_names(std::size_t n) {
+  std::vector<std::string> names;
+  for (std::size_t r = 0; r < n; ++r) names.push_back(fmt::format("r{}", r + 1));
+  return names;
+}
+
+}  // namespace
 
 FuzzyUnidirectionalController::FuzzyUnidirectionalController(const RobotModel& nominal,
                                                              const ForceTargets& targets,
@@ -21,13 +52,12 @@ Status FuzzyUnidirectionalController::update(const ControlInput& in, ControlOutp
     return st;
   }
   // eq. 11-12 and 18
-  const double f_m = in.normal.dot(in.force);
-  const double e_fm = targets_.f_dm - f_m;
-  const double e_fmin = targets_.f_dm - targets_.f_max;
-  const double e_fmax = targets_.f_dm - targets_.f_min;
-  const double s = in.normal.dot(e_dot()) + params_.lambda * in.normal.dot(e());
+  using fuzzy::Signal;
+  const fuzzy::SignalValues v = signals_of(in, e(), e_dot(), targets_, params_.lambda);
+  const double s = value(v, Signal::kSlidingVariable);
   // eq. 20, then k_m = lambda d_m (eq. 19)
-  const auto cf = fuzzy::rule_set_2_closed_form(s, e_fm - e_fmax, e_fm - e_fmin, params_);
+  const auto cf = fuzzy::rule_set_2_closed_form(s, value(v, Signal::kForceBelowMin),
+                                                value(v, Signal::kForceAboveMax), params_);
   out.s = s;
   out.fuzzy_fallback = !cf.ok();
   out.strengths[0] = cf.w1;
@@ -44,11 +74,7 @@ FuzzyRuleSet1Controller::FuzzyRuleSet1Controller(const RobotModel& nominal,
       rules_(fuzzy::make_rule_set_1(params)) {}
 
 std::vector<std::string> FuzzyRuleSet1Controller::strength_names() const {
-  std::vector<std::string> names;
-  for (std::size_t r = 0; r < fuzzy::rule_set_1::kNumRules; ++r) {
-    names.push_back("r" + std::to_string(r + 1));
-  }
-  return names;
+  return rule_names(fuzzy::rule_set_1::kNumRules);
 }
 
 Status FuzzyRuleSet1Controller::update(const ControlInput& in, ControlOutput& out) noexcept {
@@ -58,23 +84,69 @@ Status FuzzyRuleSet1Controller::update(const ControlInput& in, ControlOutput& ou
     return st;
   }
   namespace rs1 = fuzzy::rule_set_1;
-  const double f_m = in.normal.dot(in.force);
-  const double e_fm = targets_.f_dm - f_m;
-  const double e_fmin = targets_.f_dm - targets_.f_max;
-  const double e_fmax = targets_.f_dm - targets_.f_min;
+  using fuzzy::Signal;
+  const fuzzy::SignalValues v = signals_of(in, e(), e_dot(), targets_, params_.lambda);
   std::array<double, rs1::kNumInputs> x{};
-  x[rs1::kDe] = in.normal.dot(e_dot());
-  x[rs1::kE] = in.normal.dot(e());
-  x[rs1::kA] = e_fm - e_fmax;
-  x[rs1::kB] = e_fm - e_fmin;
+  x[rs1::kDe] = value(v, Signal::kNormalVelocityError);
+  x[rs1::kE] = value(v, Signal::kNormalPositionError);
+  x[rs1::kA] = value(v, Signal::kForceBelowMin);
+  x[rs1::kB] = value(v, Signal::kForceAboveMax);
   std::array<double, rs1::kNumOutputs> y{};
   std::array<double, rs1::kNumRules> w{};
   const auto res = rules_.evaluate(x, y, w);
-  out.s = x[rs1::kDe] + params_.lambda * x[rs1::kE];
+  out.s = value(v, Signal::kSlidingVariable);
   out.fuzzy_fallback = !res.ok();
-  const double sum = res.ok() ? res.strength_sum : 1.0;
-  for (std::size_t r = 0; r < rs1::kNumRules; ++r) out.strengths[r] = res.ok() ? w[r] / sum : 0.0;
+  normalise_strengths(res, std::span<const double>(w), out);
   return torque(in, y[rs1::kDm], y[rs1::kKm], out);
+}
+
+FuzzyRuleBaseController::FuzzyRuleBaseController(const RobotModel& nominal,
+                                                 const ForceTargets& targets, double m_m,
+                                                 fuzzy::RuleBase rules,
+                                                 const std::vector<fuzzy::Signal>& signals,
+                                                 double lambda)
+    : TaskSpaceController(nominal, targets, m_m), rules_(std::move(rules)), lambda_(lambda) {
+  if (!std::isfinite(lambda) || !(lambda > 0.0)) {
+    throw std::invalid_argument(
+        fmt::format("fuzzy_rule_base: lambda must be finite and > 0, got {}", lambda));
+  }
+  if (signals.size() != rules_.n_inputs()) {
+    throw std::invalid_argument(fmt::format(
+        "fuzzy_rule_base: {} signals for a rule base with {} inputs", signals.size(),
+        rules_.n_inputs()));
+  }
+  if (rules_.n_outputs() < 1 || rules_.n_outputs() > 2) {
+    throw std::invalid_argument(fmt::format(
+        "fuzzy_rule_base: expected 1 output (d_m) or 2 (d_m, k_m), got {}", rules_.n_outputs()));
+  }
+  std::copy(signals.begin(), signals.end(), signals_.begin());
+}
+
+std::vector<std::string> FuzzyRuleBaseController::strength_names() const {
+  return rule_names(rules_.n_rules());
+}
+
+Status FuzzyRuleBaseController::update(const ControlInput& in, ControlOutput& out) noexcept {
+  const Status st = prepare(in);
+  if (st != Status::kOk) {
+    out.tau.setZero();
+    return st;
+  }
+  const fuzzy::SignalValues v = signals_of(in, e(), e_dot(), targets_, lambda_);
+  const std::size_t n_in = rules_.n_inputs();
+  std::array<double, fuzzy::kMaxInputs> x{};
+  for (std::size_t i = 0; i < n_in; ++i) x[i] = value(v, signals_[i]);
+  std::array<double, fuzzy::kMaxOutputs> y{};
+  std::array<double, fuzzy::kMaxRules> w{};
+  const std::span<double> strengths(w.data(), rules_.n_rules());
+  const auto res = rules_.evaluate(std::span<const double>(x.data(), n_in),
+                                   std::span<double>(y.data(), rules_.n_outputs()), strengths);
+  out.s = value(v, fuzzy::Signal::kSlidingVariable);
+  out.fuzzy_fallback = !res.ok();
+  normalise_strengths(res, strengths, out);
+  const double d_m = y[0];
+  const double k_m = rules_.n_outputs() > 1 ? y[1] : lambda_ * d_m;  // eq. 19
+  return torque(in, d_m, k_m, out);
 }
 
 }  // namespace fuzzyforce

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/scenario/detail/rule_base.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 
 namespace fuzzyforce {
@@ -354,10 +355,13 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
         "singular_damping"}},
       {"fuzzy_rule_set_1",
        {"type", "inertia", "fuzzy", "normal", "normal_min_force", "singular_threshold",
+        "singular_damping"}},
+      {"fuzzy_rule_base",
+       {"type", "inertia", "rule_base", "normal", "normal_min_force", "singular_threshold",
         "singular_damping"}}};
   r.require_map(f,
-                "a map with type (impedance, fuzzy_unidirectional or fuzzy_rule_set_1) and "
-                "its parameters");
+                "a map with type (impedance, fuzzy_unidirectional, fuzzy_rule_set_1 or "
+                "fuzzy_rule_base) and its parameters");
   ControllerSpec spec;
   const std::size_t type = read_variant(r, f, "type", kSets);
   spec.type = std::string(kSets[type].name);
@@ -365,6 +369,8 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
   if (type == 0) {
     spec.damping = r.number(r.child(f, "damping"), non_negative("N s/m"));
     spec.stiffness = r.number(r.child(f, "stiffness"), non_negative("N/m"));
+  } else if (type == 3) {
+    spec.rule_base = detail::read_rule_base(r, r.child(f, "rule_base"));
   } else {
     const Field fuzzy = r.child(f, "fuzzy");
     if (fuzzy.node) spec.fuzzy = read_fuzzy(r, fuzzy, type == 2);

@@ -97,6 +97,19 @@ TEST(Cli, FllExportsTheScenariosRuleBase) {
   EXPECT_EQ(count_lines(bad.out), 1) << bad.out;
 }
 
+// the example that declares Rule Set 2 in YAML exports the same FLL as the built-in one, but
+// for the engine's name
+TEST(Cli, FllExportsADeclaredRuleBase) {
+  const Result declared = run("fll " + scenario("huang2003-rule-base.yaml"));
+  const Result builtin = run("fll " + scenario("huang2003-fuzzy.yaml"));
+  ASSERT_EQ(declared.code, 0) << declared.out;
+  ASSERT_EQ(builtin.code, 0) << builtin.out;
+  EXPECT_EQ(declared.out.rfind("Engine: huang2003-rule-base\n", 0), 0u) << declared.out;
+  const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
+  EXPECT_EQ(body(declared.out), body(builtin.out));
+  EXPECT_GT(count_lines(declared.out), 30);
+}
+
 TEST(Cli, NumericalFailureKeepsAValidCsvAndSaysFailed) {
   const fs::path out = fs::temp_directory_path() / "ff_cli_fail";
   fs::remove_all(out);

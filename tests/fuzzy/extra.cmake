@@ -7,6 +7,7 @@ if(FUZZYLITE_FOUND)
   add_executable(test_fuzzylite_check ${CMAKE_CURRENT_LIST_DIR}/fuzzylite_check.cpp)
   target_link_libraries(test_fuzzylite_check PRIVATE fuzzyforce GTest::gtest_main
     PkgConfig::FUZZYLITE)
+  target_compile_definitions(test_fuzzylite_check PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_fuzzylite_check DISCOVERY_TIMEOUT 60)
 else()
   message(STATUS "fuzzylite not found by pkg-config: test_fuzzylite_check is not built")

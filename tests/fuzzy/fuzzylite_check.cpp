@@ -15,8 +15,13 @@
 #include <string>
 #include <vector>
 
+#include <fstream>
+#include <sstream>
+
 #include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/fuzzy/rule_sets.hpp"
+#include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sim/build.hpp"
 
 namespace fuzzyforce::fuzzy {
 namespace {
@@ -263,6 +268,77 @@ TEST_F(FuzzyliteCheck, FllRoundTrip) {
     compare<3, 1>(rs2, *e2, 10000, seed++);
     compare<4, 2>(rs1, *e1, 10000, seed++);
   }
+}
+
+// a rule base of one's own, declared in a scenario file: loaded, exported to FLL, imported by
+// fuzzylite, and compared on 10^4 seeded inputs (the rules are typed here, not generated)
+TEST_F(FuzzyliteCheck, RuleBaseDeclaredInAScenarioMatchesFuzzylite) {
+  std::ifstream in(std::string(FF_SOURCE_DIR) + "/scenarios/huang2003-rule-base.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto begin = text.find("\ncontroller:") + 1;
+  const auto end = text.find("\ninitial:");
+  text.replace(begin, end - begin, R"(controller:
+  type: fuzzy_rule_base
+  inertia: 1.2
+  rule_base:
+    lambda: 2.5
+    inputs:
+      B: {k_p: 0.4, k_n: 1.9}
+      n_e: {k_p: 300, k_n: 250}
+      n_de: {k_p: 20}
+      A: {}
+    outputs:
+      d_m: {small: 4, medium: 12.5, big: 33}
+      k_m: {small: 0, medium: 60, big: 180, k_big: 0.01}
+    rules:
+      - {if: {B: negative}, then: {d_m: big, k_m: small}}
+      - {if: {A: positive, n_e: positive}, then: {d_m: small, k_m: big}}
+      - {if: {A: positive, n_e: negative}, then: {d_m: medium, k_m: big}}
+      - {if: {A: negative, B: positive, n_de: positive}, then: {d_m: small, k_m: medium}}
+      - {if: {A: negative, B: positive, n_de: negative}, then: {d_m: big, k_m: medium}}
+      - {if: {n_de: positive, n_e: positive, B: positive}, then: {d_m: medium, k_m: small}}
+      - {if: {n_de: negative, n_e: negative, A: negative, B: negative}, then: {d_m: big, k_m: big}}
+)");
+  const Scenario sc = load_scenario_from_string(text, "declared.yaml");
+  const RuleBase ours = make_rule_base(sc.controller);
+  ASSERT_EQ(ours.n_rules(), 7u);
+  std::unique_ptr<fl::Engine> theirs(fl::FllImporter().fromString(to_fll(ours, sc.name)));
+  ASSERT_EQ(theirs->getRuleBlock(0)->numberOfRules(), 7u);
+  for (const fl::Rule* r : theirs->getRuleBlock(0)->rules()) {
+    EXPECT_TRUE(r->isLoaded()) << r->getText();
+  }
+  // the FLL rule text names the scenario's terms, antecedents in input order
+  EXPECT_EQ(theirs->getRuleBlock(0)->getRule(3)->getText(),
+            "if B is positive and n_de is positive and A is negative then d_m is small and k_m "
+            "is medium");
+  compare<4, 2>(ours, *theirs, 10000, 500);
+
+  // and fuzzylite built by hand from the same rules, independently of the FLL export
+  auto hand = std::make_unique<fl::Engine>("hand");
+  add_input(*hand, "B", 0.4, 1.9);
+  add_input(*hand, "n_e", 300, 250);
+  add_input(*hand, "n_de", 20, 1);
+  add_input(*hand, "A", 1, 1);
+  add_output(*hand, "d_m", 4, 12.5, 33, {});
+  add_output(*hand, "k_m", 0, 60, 180, {});
+  add_rules(*hand,
+            {
+                "if B is negative then d_m is big and k_m is small",
+                "if A is positive and n_e is positive then d_m is small and k_m is big",
+                "if A is positive and n_e is negative then d_m is medium and k_m is big",
+                "if A is negative and B is positive and n_de is positive "
+                "then d_m is small and k_m is medium",
+                "if A is negative and B is positive and n_de is negative "
+                "then d_m is big and k_m is medium",
+                "if n_de is positive and n_e is positive and B is positive "
+                "then d_m is medium and k_m is small",
+                "if n_de is negative and n_e is negative and A is negative and B is negative "
+                "then d_m is big and k_m is big",
+            },
+            {});
+  compare<4, 2>(ours, *hand, 10000, 501);
 }
 
 // why SetUp sets macheps to 0: with fuzzylite's default 1e-6, rules 3 and 4 (strength

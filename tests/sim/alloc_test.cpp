@@ -32,6 +32,7 @@
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
 #include "fuzzyforce/model/planar_2link.hpp"
+#include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 #include "support/paper_scenario.hpp"
 
@@ -386,6 +387,11 @@ const char* to_string(Variant v) {
 Scenario scenario(const char* controller, ContactModelType cm, Variant v) {
   Scenario sc = paper_scenario(cm, static_cast<double>(kSteps) * 1e-4);
   sc.controller.type = controller;
+  if (sc.controller.type == "fuzzy_rule_base") {
+    // a rule base declared as data: Rule Set 1 over all four of its signals
+    sc.controller.rule_base = fuzzyforce::testing::declared_rule_base(
+        fuzzy::make_rule_set_1(make_rule_set_params(sc.controller.fuzzy)), 5.0);
+  }
   if (cm == ContactModelType::kHuntCrossley) {
     sc.contact.stiffness = 1e6;  // N/m^1.5
     sc.contact.damping = 0.5;    // s/m
@@ -449,8 +455,8 @@ std::string case_name(const ::testing::TestParamInfo<StepCase>& info) {
   return std::string(info.param.controller) + "_" + fuzzyforce::to_string(info.param.contact);
 }
 
-constexpr std::array<const char*, 3> kControllers = {"impedance", "fuzzy_unidirectional",
-                                                     "fuzzy_rule_set_1"};
+constexpr std::array<const char*, 4> kControllers = {"impedance", "fuzzy_unidirectional",
+                                                     "fuzzy_rule_set_1", "fuzzy_rule_base"};
 constexpr std::array<ContactModelType, 4> kContacts = {
     ContactModelType::kKelvinVoigt, ContactModelType::kHuntCrossley,
     ContactModelType::kRigidBilateral, ContactModelType::kRigidUnilateral};

@@ -1,6 +1,11 @@
 #pragma once
 // The paper's Section 4 scenario as a struct, so simulator tests do not depend on the loader.
 
+#include <stdexcept>
+#include <string>
+
+#include "fuzzyforce/fuzzy/rule_base.hpp"
+#include "fuzzyforce/fuzzy/signals.hpp"
 #include "fuzzyforce/scenario/scenario.hpp"
 
 namespace fuzzyforce::testing {
@@ -34,6 +39,22 @@ inline Scenario paper_scenario(ContactModelType contact = ContactModelType::kKel
   sc.output.sample_period = 1e-3;
   sc.metrics.from = 0.5;
   return sc;
+}
+
+/// A rule base as controller.rule_base would declare it; every input must be named after a
+/// signal (the built-in rule sets are: n_de, n_e, s, A, B).
+inline RuleBaseSpec declared_rule_base(const fuzzy::RuleBase& rb, double lambda) {
+  RuleBaseSpec spec;
+  spec.lambda = lambda;
+  for (const auto& in : rb.inputs()) {
+    const auto signal = fuzzy::parse_signal(in.name);
+    if (!signal) throw std::invalid_argument("not a signal: " + in.name);
+    spec.signals.push_back(*signal);
+  }
+  spec.inputs = rb.inputs();
+  spec.outputs = rb.outputs();
+  spec.rules = rb.rules();
+  return spec;
 }
 
 }  // namespace fuzzyforce::testing

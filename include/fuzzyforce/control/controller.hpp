@@ -40,8 +40,9 @@ struct ControlInput {
   VectorX a_d;      ///< reference acceleration (task_dim), m/s^2
 };
 
-/// Most rules any built-in rule base has (Rule Set 1: 9).
-inline constexpr int kMaxRuleStrengths = 16;
+/// Most rule strengths a controller reports: the rule capacity of the engine (fuzzy::kMaxRules;
+/// Rule Set 1 has 9, a rule base declared in a scenario up to 32).
+inline constexpr int kMaxRuleStrengths = 32;
 
 /// What the controller writes at one update.
 struct ControlOutput {

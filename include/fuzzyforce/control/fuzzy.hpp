@@ -8,14 +8,20 @@
 ///   A = e_fm - e_fmax = f_min - f_m,  B = e_fm - e_fmin = f_max - f_m,
 ///   s = n^T e_dot + lambda n^T e.
 
+#include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/fuzzy/rule_base.hpp"
 #include "fuzzyforce/fuzzy/rule_sets.hpp"
+#include "fuzzyforce/fuzzy/signals.hpp"
 
 namespace fuzzyforce {
+
+static_assert(fuzzy::kMaxRules <= static_cast<std::size_t>(kMaxRuleStrengths),
+              "ControlOutput::strengths must hold one strength per rule");
 
 /// `fuzzy_unidirectional`: Rule Set 2 in the closed form of eq. 20 gives d_m, k_m = lambda d_m
 /// (eq. 19). Reports the normalised weights w1 (small), w2 (big), w3 (medium).
@@ -50,6 +56,32 @@ class FuzzyRuleSet1Controller final : public TaskSpaceController {
  private:
   fuzzy::RuleSetParams params_;
   fuzzy::RuleBase rules_;
+};
+
+/// `fuzzy_rule_base`: any rule base over the signals of fuzzy/signals.hpp (n_de, n_e, s, A, B),
+/// as declared in a scenario file. Output 0 is d_m; output 1, when present, is k_m, otherwise
+/// k_m = lambda d_m (eq. 19). Reports the normalised rule strengths r1..rN. Declared as Rule
+/// Set 1 (or 2) it runs the same engine on the same inputs as fuzzy_rule_set_1 (or the closed
+/// form of fuzzy_unidirectional), so the runs agree bit for bit (to rounding).
+class FuzzyRuleBaseController final : public TaskSpaceController {
+ public:
+  /// \param rules the rule base (1 or 2 outputs, at most fuzzy::kMaxRules rules)
+  /// \param signals the signal each input reads, one per input of `rules`
+  /// \param lambda eq. 18-19, finite and > 0
+  /// \throws std::invalid_argument on a size mismatch, a bad output count or a bad lambda
+  FuzzyRuleBaseController(const RobotModel& nominal, const ForceTargets& targets, double m_m,
+                          fuzzy::RuleBase rules, const std::vector<fuzzy::Signal>& signals,
+                          double lambda);
+  Status update(const ControlInput& in, ControlOutput& out) noexcept override;
+  const char* type_name() const noexcept override { return "fuzzy_rule_base"; }
+  std::vector<std::string> strength_names() const override;
+  const fuzzy::RuleBase& rule_base() const noexcept { return rules_; }
+  double lambda() const noexcept { return lambda_; }
+
+ private:
+  fuzzy::RuleBase rules_;
+  std::array<fuzzy::Signal, fuzzy::kMaxInputs> signals_{};
+  double lambda_;
 };
 
 }  // namespace fuzzyforce

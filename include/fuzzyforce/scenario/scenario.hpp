@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "fuzzyforce/fuzzy/rule_base.hpp"
+#include "fuzzyforce/fuzzy/signals.hpp"
 #include "fuzzyforce/geometry/surface.hpp"
 
 namespace fuzzyforce {
@@ -101,6 +103,18 @@ struct FuzzySpec {
   double km_big = -1.0;
 };
 
+/// controller.rule_base (type fuzzy_rule_base): a rule base declared in the scenario file, run
+/// by the engine of fuzzy/rule_base.hpp. Input i reads signals[i] (fuzzy/signals.hpp) and is
+/// named after it; outputs[0] is d_m, outputs[1] (optional) is k_m, else k_m = lambda d_m
+/// (eq. 19). Validated by the loader and again by the RuleBase constructor.
+struct RuleBaseSpec {
+  double lambda = 5.0;                     ///< eq. 18 (signal s) and eq. 19 (k_m), 1/s, > 0
+  std::vector<fuzzy::Signal> signals;      ///< one per input
+  std::vector<fuzzy::InputSpec> inputs;    ///< names = signal names, slopes k_p, k_n
+  std::vector<fuzzy::OutputSpec> outputs;  ///< "d_m", then optionally "k_m"
+  std::vector<fuzzy::RuleSpec> rules;
+};
+
 /// Where the controller takes the contact normal n from (paper Remark 2).
 enum class NormalSource {
   kGeometry,       ///< the known surface, at the end effector's closest point
@@ -110,11 +124,13 @@ enum class NormalSource {
 
 /// controller: paper eq. 7 with fixed (impedance) or fuzzy-tuned (eq. 18-20) d_m, k_m.
 struct ControllerSpec {
-  std::string type = "impedance";  ///< impedance | fuzzy_unidirectional | fuzzy_rule_set_1
+  /// impedance | fuzzy_unidirectional | fuzzy_rule_set_1 | fuzzy_rule_base
+  std::string type = "impedance";
   double inertia = 0.0;    ///< m_m, kg, > 0
   double damping = 0.0;    ///< d_m, N s/m (impedance)
   double stiffness = 0.0;  ///< k_m, N/m (impedance)
-  FuzzySpec fuzzy;
+  FuzzySpec fuzzy;         ///< fuzzy_unidirectional, fuzzy_rule_set_1
+  RuleBaseSpec rule_base;  ///< fuzzy_rule_base
   NormalSource normal = NormalSource::kGeometry;
   double normal_min_force = 0.5;  ///< N, below this the measured-force normal is not updated
   /// Below this manipulability |det J| (m^2 for a planar arm) J^-1 is replaced by the damped
