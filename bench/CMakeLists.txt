@@ -36,7 +36,9 @@ endif()
 
 add_executable(ff_bench ${FF_BENCH_SOURCES})
 target_link_libraries(ff_bench PRIVATE ${FF_BENCH_LIBS})
-target_include_directories(ff_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${FF_BENCH_INCLUDES})
+# the MJCF arm and the KDL chain are shared with the cross-check tests (tests/support/)
+target_include_directories(ff_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests
+  ${FF_BENCH_INCLUDES})
 target_compile_definitions(ff_bench PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(ff_bench PRIVATE -Wall -Wextra)
 

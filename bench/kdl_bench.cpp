@@ -1,5 +1,6 @@
 // Orocos KDL peer of BM_Dynamics_Ours: the same arm as a chain of two RotZ segments, inertia in
-// each segment's tip frame (tests/model/kdl_check.cpp proves the results equal).
+// each segment's tip frame (tests/support/kdl_chain.hpp; tests/model/kdl_check.cpp proves the
+// results equal).
 
 #include <benchmark/benchmark.h>
 
@@ -18,21 +19,12 @@
 #include <vector>
 
 #include "bench_inputs.hpp"
+#include "support/kdl_chain.hpp"
 
 namespace fuzzyforce::bench {
 namespace {
 
-KDL::Chain paper_chain() {
-  const Planar2LinkParams p;
-  KDL::Chain c;
-  for (int i = 0; i < 2; ++i) {
-    const KDL::RigidBodyInertia inertia(p.m[i], KDL::Vector(p.lc[i] - p.l[i], 0.0, 0.0),
-                                        KDL::RotationalInertia(0.0, 0.0, p.I[i]));
-    c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                              KDL::Frame(KDL::Vector(p.l[i], 0.0, 0.0)), inertia));
-  }
-  return c;
-}
+KDL::Chain paper_chain() { return testing::kdl_chain(Planar2LinkParams{}); }
 
 struct KdlStates {
   std::vector<KDL::JntArray> q, dq;

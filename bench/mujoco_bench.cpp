@@ -1,4 +1,5 @@
-// MuJoCo peers of BM_Dynamics_Ours and BM_SimStep_Ours, on the MJCF arm of mujoco_arm.hpp
+// MuJoCo peers of BM_Dynamics_Ours and BM_SimStep_Ours, on the MJCF arm of
+// tests/support/mujoco_arm.hpp
 // (tests/model/mujoco_check.cpp proves its M, C dq + G and J equal to ours).
 
 #include <benchmark/benchmark.h>
@@ -9,10 +10,16 @@
 #include <vector>
 
 #include "bench_inputs.hpp"
-#include "mujoco_arm.hpp"
+#include "support/mujoco_arm.hpp"
 
 namespace fuzzyforce::bench {
 namespace {
+
+using testing::kTipRadius;
+using testing::load_mjcf;
+using testing::mjcf_arm;
+using testing::MjDataPtr;
+using testing::MjModelPtr;
 
 // the goal row: mj_forward (the whole forward pipeline: it computes more than we do, e.g. the
 // factorised inertia, actuation, passive forces, constraints, qacc) + mj_fullM + mj_jacSite

@@ -28,6 +28,7 @@
 #include <string>
 
 #include "fuzzyforce/model/planar_2link.hpp"
+#include "support/kdl_chain.hpp"
 
 namespace fuzzyforce {
 namespace {
@@ -35,20 +36,7 @@ namespace {
 constexpr double kTol = 1e-10;
 constexpr int kStates = 1000;
 
-KDL::Segment link(const std::string& name, double l, double m, double lc, double izz) {
-  // inertia about the centre of mass; only Izz enters a motion about z
-  const KDL::RotationalInertia about_com(0.0, 0.0, izz);
-  const KDL::RigidBodyInertia in_tip_frame(m, KDL::Vector(lc - l, 0.0, 0.0), about_com);
-  return KDL::Segment(name, KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(l, 0.0, 0.0)),
-                      in_tip_frame);
-}
-
-KDL::Chain chain(const Planar2LinkParams& p) {
-  KDL::Chain c;
-  c.addSegment(link("link1", p.l[0], p.m[0], p.lc[0], p.I[0]));
-  c.addSegment(link("link2", p.l[1], p.m[1], p.lc[1], p.I[1]));
-  return c;
-}
+KDL::Chain chain(const Planar2LinkParams& p) { return testing::kdl_chain(p); }
 
 struct Worst {
   double M = 0.0, c = 0.0, g = 0.0, J = 0.0, Jdot_dq = 0.0, x = 0.0;

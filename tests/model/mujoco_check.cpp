@@ -19,6 +19,7 @@
 #include <string>
 
 #include "fuzzyforce/model/planar_2link.hpp"
+#include "support/mujoco_arm.hpp"
 
 namespace fuzzyforce {
 namespace {
@@ -26,68 +27,22 @@ namespace {
 constexpr double kTol = 1e-10;
 constexpr int kStates = 1000;
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const noexcept { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ModelPtr = testing::MjModelPtr;
+using DataPtr = testing::MjDataPtr;
 
-// MuJoCo needs a valid inertia triangle (Ixx + Iyy >= Izz, ...): the axes in the plane get
-// 0.6 Izz each (they never enter a motion about z); a zero Izz gets a tiny positive one
-std::string inertial(double lc, double m, double izz) {
-  const double in_plane = std::max(0.6 * izz, 1e-9);
-  std::ostringstream s;
-  s << std::setprecision(17) << "<inertial pos=\"" << lc << " 0 0\" mass=\"" << m
-    << "\" diaginertia=\"" << in_plane << ' ' << in_plane << ' ' << izz << "\"/>";
-  return s.str();
-}
-
-std::string mjcf(const Planar2LinkParams& p) {
-  std::ostringstream s;
-  s << std::setprecision(17);
-  s << "<mujoco model=\"planar_2link\">\n"
-    << "  <option gravity=\"" << p.gravity[0] << ' ' << p.gravity[1] << " 0\"/>\n"
-    << "  <worldbody>\n"
-    << "    <body name=\"link1\">\n"
-    << "      <joint name=\"q1\" type=\"hinge\" axis=\"0 0 1\" damping=\"0\" armature=\"0\""
-    << " frictionloss=\"0\"/>\n"
-    << "      " << inertial(p.lc[0], p.m[0], p.I[0]) << "\n"
-    << "      <body name=\"link2\" pos=\"" << p.l[0] << " 0 0\">\n"
-    << "        <joint name=\"q2\" type=\"hinge\" axis=\"0 0 1\" damping=\"0\" armature=\"0\""
-    << " frictionloss=\"0\"/>\n"
-    << "        " << inertial(p.lc[1], p.m[1], p.I[1]) << "\n"
-    << "        <site name=\"tip\" pos=\"" << p.l[1] << " 0 0\"/>\n"
-    << "      </body>\n"
-    << "    </body>\n"
-    << "  </worldbody>\n"
-    << "</mujoco>\n";
-  return s.str();
-}
-
-// compile MJCF text through MuJoCo's virtual file system (no file on disk)
-ModelPtr load(const std::string& xml, std::string& error) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "planar_2link.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    error = "mj_makeEmptyFileVFS failed";
+// the shared MJCF arm without contact; MuJoCo's timestep plays no part in these checks
+ModelPtr load(const Planar2LinkParams& p, std::string& error) {
+  try {
+    return testing::load_mjcf(testing::mjcf_arm(p, false, 1e-4));
+  } catch (const std::runtime_error& e) {
+    error = e.what();
     return nullptr;
   }
-  const int i = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
-  std::array<char, 1024> err{};
-  ModelPtr m(mj_loadXML(name, vfs.get(), err.data(), static_cast<int>(err.size())));
-  mj_deleteVFS(vfs.get());
-  error = err.data();
-  return m;
 }
 
 void check_against_mujoco(const Planar2LinkParams& p, std::uint64_t seed) {
   std::string error;
-  const ModelPtr m = load(mjcf(p), error);
+  const ModelPtr m = load(p, error);
   ASSERT_NE(m, nullptr) << error;
   ASSERT_EQ(m->nq, 2);
   ASSERT_EQ(m->nv, 2);
@@ -164,7 +119,7 @@ TEST(MujocoCheck, DetectsAWrongModel) {
   Planar2LinkParams wrong = p;
   wrong.lc[1] = 0.31;
   std::string error;
-  const ModelPtr m = load(mjcf(wrong), error);
+  const ModelPtr m = load(wrong, error);
   ASSERT_NE(m, nullptr) << error;
   DataPtr d(mj_makeData(m.get()));
   const Planar2Link arm(p);

@@ -1,8 +1,9 @@
 #pragma once
-// The paper's arm as MJCF, for the MuJoCo rows of the benchmarks. Same arm as
-// tests/model/mujoco_check.cpp (which proves it equal to Planar2Link): two hinges about z,
-// inertia at each centre of mass (in-plane axes 0.6 Izz to satisfy MuJoCo's inertia triangle),
-// a site at the tip, no damping, armature or friction loss.
+// The paper's arm as MJCF, shared by tests/model/mujoco_check.cpp (which proves it equal to
+// Planar2Link) and the MuJoCo rows of the benchmarks (bench/mujoco_bench.cpp): two hinges about
+// z, inertia at each centre of mass (in-plane axes 0.6 Izz, at least 1e-9, to satisfy MuJoCo's
+// inertia triangle; they never enter a motion about z), a site at the tip, no damping, armature
+// or friction loss.
 //
 // With `contact` set, the tip carries a small sphere and the workpiece is a fixed sphere of
 // radius 0.3 m centred at (0.8, -0.4, 0): its section by the plane z = 0 is the paper's circle
@@ -11,6 +12,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <iomanip>
@@ -21,7 +23,7 @@
 
 #include "fuzzyforce/model/planar_2link.hpp"
 
-namespace fuzzyforce::bench {
+namespace fuzzyforce::testing {
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
@@ -37,9 +39,10 @@ inline constexpr double kTipRadius = 0.005;
 
 inline std::string mjcf_arm(const Planar2LinkParams& p, bool contact, double timestep) {
   auto inertial = [](double lc, double m, double izz) {
+    const double in_plane = std::max(0.6 * izz, 1e-9);
     std::ostringstream s;
     s << std::setprecision(17) << "<inertial pos=\"" << lc << " 0 0\" mass=\"" << m
-      << "\" diaginertia=\"" << 0.6 * izz << ' ' << 0.6 * izz << ' ' << izz << "\"/>";
+      << "\" diaginertia=\"" << in_plane << ' ' << in_plane << ' ' << izz << "\"/>";
     return s.str();
   };
   std::ostringstream s;
@@ -88,4 +91,4 @@ inline MjModelPtr load_mjcf(const std::string& xml) {
   return m;
 }
 
-}  // namespace fuzzyforce::bench
+}  // namespace fuzzyforce::testing
