@@ -64,7 +64,7 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
   if (sc.simulation.control_period > 0.0 && control_every_ < 1) control_every_ = 1;
 
   const int n = plant_->dof(), m = plant_->task_dim();
-  size_sample(now_, n, m);
+  size_sample(st_.now, n, m);
   size_sample(stage_, n, m);
   size_sample(probe_, n, m);
   pd_ = make_data(*plant_);
@@ -75,9 +75,9 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
   cin_ = make_control_input(*plant_);
   // compute() rather than the size constructor: the latter leaves m_info uninitialised (UBSan)
   llt_.compute(MatrixQ::Identity(n, n));
-  held_tau_ = VectorQ::Zero(n);
-  q_noise_ = VectorQ::Zero(n);
-  dq_noise_ = VectorQ::Zero(n);
+  st_.held_tau = VectorQ::Zero(n);
+  st_.q_noise = VectorQ::Zero(n);
+  st_.dq_noise = VectorQ::Zero(n);
   probe_q_ = VectorQ::Zero(n);
   probe_dq_ = VectorQ::Zero(n);
   if (!sc.actuators.torque_limits.empty()) {
@@ -89,7 +89,7 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
     for (int i = 0; i < n; ++i) tau_limits_[i] = sc.actuators.torque_limits[static_cast<size_t>(i)];
   }
   sensing_ = sc.sensor.active() || sc.controller.normal == NormalSource::kMeasuredForce;
-  rng_.seed(sc.sensor.seed);
+  st_.rng.seed(sc.sensor.seed);
   delay_line_.assign(static_cast<std::size_t>(std::lround(sc.sensor.force_delay / dt_)) + 1,
                      Eigen::Vector2d::Zero());
   if (sc.sensor.force_cutoff > 0.0) {
@@ -145,18 +145,18 @@ Simulator::Simulator(const Scenario& sc) : sc_(sc), trajectory_(sc.trajectory) {
           "{:.3g} m {} it",
           src, to_string(cm), std::abs(sq_.distance), sq_.distance > 0 ? "inside" : "outside"));
     }
-    contact_mode_ = std::abs(sq_.distance) <= kOnSurfaceTol;
+    st_.contact_mode = std::abs(sq_.distance) <= kOnSurfaceTol;
   }
-  n_estimate_ = Eigen::Vector2d(sq_.normal[0], sq_.normal[1]);
-  Status st = evaluate(0.0, q, dq, true, 0.5 * dt_, contact_mode_, now_);
-  if (st == Status::kOk && cm == ContactModelType::kRigidUnilateral && contact_mode_ &&
-      now_.fn < 0.0) {
-    contact_mode_ = false;
-    st = evaluate(0.0, q, dq, true, 0.5 * dt_, contact_mode_, now_);
+  st_.n_estimate = Eigen::Vector2d(sq_.normal[0], sq_.normal[1]);
+  Status st = evaluate(0.0, q, dq, true, 0.5 * dt_, st_.contact_mode, st_.now);
+  if (st == Status::kOk && cm == ContactModelType::kRigidUnilateral && st_.contact_mode &&
+      st_.now.fn < 0.0) {
+    st_.contact_mode = false;
+    st = evaluate(0.0, q, dq, true, 0.5 * dt_, st_.contact_mode, st_.now);
   }
   if (st != Status::kOk) {
-    throw ScenarioError(fmt::format("{}: initial: the start state cannot be simulated ({})", src,
-                                    to_string(st)));
+    throw ScenarioError(
+        fmt::format("{}: initial: the start state cannot be simulated ({})", src, to_string(st)));
   }
   make_warnings();
 }
@@ -165,10 +165,10 @@ double Simulator::apparent_mass() const noexcept {
   // the mass the contact sees: the controller imposes m_m (eq. 6); the bare arm has
   // m_eff = 1 / (n^T J M^-1 J^T n); the lighter one sets the contact frequency
   RobotData d = pd_;
-  plant_->compute(now_.q, now_.dq, d);
+  plant_->compute(st_.now.q, st_.now.dq, d);
   const Eigen::LLT<MatrixQ> llt(d.M);
-  const VectorQ u = llt.solve(VectorQ(d.J.transpose() * now_.normal));
-  const double m_eff = 1.0 / now_.normal.dot(d.J * u);
+  const VectorQ u = llt.solve(VectorQ(d.J.transpose() * st_.now.normal));
+  const double m_eff = 1.0 / st_.now.normal.dot(d.J * u);
   return std::min(m_eff, sc_.controller.inertia);
 }
 
@@ -180,7 +180,7 @@ double Simulator::stiffness_ratio() const noexcept {
   } else if (c.model == ContactModelType::kHuntCrossley) {
     // local stiffness p k_e delta^(p-1) at the larger of the current and the nominal penetration
     const double d0 = std::pow(std::max(sc_.force.desired, 1e-3) / c.stiffness, 1.0 / c.exponent);
-    k = c.exponent * c.stiffness * std::pow(std::max(now_.delta, d0), c.exponent - 1.0);
+    k = c.exponent * c.stiffness * std::pow(std::max(st_.now.delta, d0), c.exponent - 1.0);
   } else {
     return 0.0;
   }
@@ -212,32 +212,12 @@ void Simulator::make_warnings() {
   }
 }
 
-
-Simulator::Snapshot Simulator::snapshot() const {
-  return Snapshot{k_,          contact_mode_, openings_,   impacts_,    lambda_warm_,
-                  held_tau_,   now_,          rng_,        delay_line_, delay_head_,
-                  f_filtered_, f_measured_,   n_estimate_, q_noise_,    dq_noise_,
-                  held_saturated_};
-}
+Simulator::Snapshot Simulator::snapshot() const { return Snapshot{st_, delay_line_}; }
 
 void Simulator::restore(const Snapshot& s) noexcept {
-  k_ = s.k;
-  contact_mode_ = s.contact_mode;
-  openings_ = s.openings;
-  impacts_ = s.impacts;
-  lambda_warm_ = s.lambda_warm;
-  held_tau_ = s.held_tau;
-  now_ = s.now;
-  rng_ = s.rng;
+  st_ = s.state;  // fixed-size members only: no allocation
   // same size by construction: copy element-wise, no allocation
   std::copy(s.delay_line.begin(), s.delay_line.end(), delay_line_.begin());
-  delay_head_ = s.delay_head;
-  f_filtered_ = s.f_filtered;
-  f_measured_ = s.f_measured;
-  n_estimate_ = s.n_estimate;
-  q_noise_ = s.q_noise;
-  dq_noise_ = s.dq_noise;
-  held_saturated_ = s.held_saturated;
   failure_.clear();
 }
 
@@ -257,10 +237,11 @@ void Simulator::set_failure(Status st, const char* where) noexcept {
     std::string cause = "unknown: check the gains, the limits and the surface";
     const double r = stiffness_ratio();
     if (r > 1.0) {
-      cause = fmt::format("dt too large for contact stiffness: dt * sqrt(k_e / m_eff) = {:.3g} "
-                          "(largest safe dt {:.3g} s)",
-                          r, 0.5 * dt_ / r);
-    } else if (now_.ctrl.damped_inverse) {
+      cause = fmt::format(
+          "dt too large for contact stiffness: dt * sqrt(k_e / m_eff) = {:.3g} "
+          "(largest safe dt {:.3g} s)",
+          r, 0.5 * dt_ / r);
+    } else if (st_.now.ctrl.damped_inverse) {
       cause = "near a kinematic singularity (damped inverse active)";
     } else if (st == Status::kSingular) {
       cause = "kinematic singularity: the Jacobian cannot be inverted";
@@ -268,10 +249,9 @@ void Simulator::set_failure(Status st, const char* where) noexcept {
     failure_ = fmt::format(
         "{} at t = {:.6f} s ({}); q = ({:.6g}, {:.6g}), dq = ({:.6g}, {:.6g}), penetration {:.3g} "
         "m; probable cause: {}",
-        to_string(st), now_.t, where, now_.q[0], now_.q[1], now_.dq[0], now_.dq[1], now_.delta,
-        cause);
+        to_string(st), st_.now.t, where, st_.now.q[0], st_.now.q[1], st_.now.dq[0], st_.now.dq[1],
+        st_.now.delta, cause);
   } catch (...) {
-
     failure_.clear();
   }
 }
@@ -287,13 +267,13 @@ Status Simulator::control(SimSample& s) noexcept {
   cin_.a_d = s.ref.a;
   if (sensing_) {
     // what the sensors reported at the last step boundary (sense())
-    cin_.q += q_noise_;
-    cin_.dq += dq_noise_;
-    cin_.force[0] = f_measured_[0];
-    cin_.force[1] = f_measured_[1];
+    cin_.q += st_.q_noise;
+    cin_.dq += st_.dq_noise;
+    cin_.force[0] = st_.f_measured[0];
+    cin_.force[1] = st_.f_measured[1];
     if (sc_.controller.normal == NormalSource::kMeasuredForce) {
-      cin_.normal[0] = n_estimate_[0];
-      cin_.normal[1] = n_estimate_[1];
+      cin_.normal[0] = st_.n_estimate[0];
+      cin_.normal[1] = st_.n_estimate[1];
     }
   }
   const Status st = controller_->update(cin_, s.ctrl);
@@ -308,10 +288,9 @@ Status Simulator::control(SimSample& s) noexcept {
       }
     }
   }
-  held_tau_ = s.tau;
-  held_saturated_ = s.saturated;
+  st_.held_tau = s.tau;
+  st_.held_saturated = s.saturated;
   return st;
-
 }
 
 void Simulator::accelerations(SimSample& s) noexcept {
@@ -359,9 +338,15 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
   for (const auto& d : sc_.disturbances) {
     if (!(t_dist >= d.start && t_dist < d.start + d.duration)) continue;
     switch (d.direction) {
-      case DisturbanceDirection::kOutwardNormal: out.fdist += d.magnitude * out.normal; break;
-      case DisturbanceDirection::kInwardNormal: out.fdist -= d.magnitude * out.normal; break;
-      case DisturbanceDirection::kTangent: out.fdist += d.magnitude * out.tangent; break;
+      case DisturbanceDirection::kOutwardNormal:
+        out.fdist += d.magnitude * out.normal;
+        break;
+      case DisturbanceDirection::kInwardNormal:
+        out.fdist -= d.magnitude * out.normal;
+        break;
+      case DisturbanceDirection::kTangent:
+        out.fdist += d.magnitude * out.tangent;
+        break;
       case DisturbanceDirection::kNormalAngle: {
         const double a = d.angle * M_PI / 180.0;
         out.fdist += d.magnitude * (std::cos(a) * out.normal + std::sin(a) * out.tangent);
@@ -389,8 +374,8 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
     if (control_now) {
       st = control(out);
     } else {
-      out.tau = held_tau_;
-      out.saturated = held_saturated_;
+      out.tau = st_.held_tau;
+      out.saturated = st_.held_saturated;
     }
     accelerations(out);
   }
@@ -416,14 +401,14 @@ Status Simulator::solve_rigid(double, const VectorQ&, const VectorQ&, bool contr
     if (control_now) {
       st = control(out);
     } else {
-      out.tau = held_tau_;
-      out.saturated = held_saturated_;
+      out.tau = st_.held_tau;
+      out.saturated = st_.held_saturated;
     }
     accelerations(out);
     return -out.normal.dot(out.xddot) + bias;
   };
   // secant from the last solution; exact after one step when r is affine in lambda
-  double l0 = lambda_warm_;
+  double l0 = st_.lambda_warm;
   double r0 = residual(l0);
   if (st != Status::kOk) return st;
   const double scale = 1.0 + std::abs(bias) + std::abs(out.normal.dot(out.xddot));
@@ -450,14 +435,14 @@ Status Simulator::solve_rigid(double, const VectorQ&, const VectorQ&, bool contr
   out.loop_iterations = it;
   out.loop_residual = std::abs(r1);
   if (!std::isfinite(l1) || std::abs(r1) > 1e-8 * scale) return Status::kNoConvergence;
-  lambda_warm_ = l1;
+  st_.lambda_warm = l1;
   return Status::kOk;
 }
 
 Status Simulator::advance(double h, bool control_now, bool contact_mode, const SimSample& k1,
                           VectorQ& q, VectorQ& dq) noexcept {
   const double t = k1.t;
-  const double t_dist = (static_cast<double>(k_) + 0.5) * dt_;
+  const double t_dist = (static_cast<double>(st_.k) + 0.5) * dt_;
   if (sc_.simulation.integrator == IntegratorType::kSemiImplicitEuler) {
     dq += h * k1.qdd;
     q += h * dq;
@@ -499,32 +484,32 @@ void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
     const double inv_meff = sq_.normal.dot(pd_.J * u);
     dq += (-(1.0 + e) * vn / inv_meff) * u;
   }
-  contact_mode_ = e == 0.0 || std::abs(e * vn) < kStickSpeed;
+  st_.contact_mode = e == 0.0 || std::abs(e * vn) < kStickSpeed;
 }
 
 Status Simulator::step() noexcept {
-  if (k_ >= n_steps_) return Status::kOk;
+  if (st_.k >= n_steps_) return Status::kOk;
   const bool continuous = control_every_ == 0;
-  const double t0 = static_cast<double>(k_) * dt_;
+  const double t0 = static_cast<double>(st_.k) * dt_;
   const double t_dist = t0 + 0.5 * dt_;
-  VectorQ q = now_.q, dq = now_.dq;
+  VectorQ q = st_.now.q, dq = st_.now.dq;
   Status st = Status::kOk;
 
   if (sc_.contact.model != ContactModelType::kRigidUnilateral) {
-    st = advance(dt_, continuous, contact_mode_, now_, q, dq);
+    st = advance(dt_, continuous, st_.contact_mode, st_.now, q, dq);
   } else {
     // unilateral: integrate, and locate an opening (lambda -> 0) or an impact (d -> 0) inside
     // the step by bisection on the sub-step length, then continue in the new mode
-    const SimSample* k1 = &now_;
+    const SimSample* k1 = &st_.now;
     double tc = t0, remaining = dt_;
     for (int events = 0; st == Status::kOk; ++events) {
       VectorQ qa = q, dqa = dq;
-      st = advance(remaining, continuous, contact_mode_, *k1, qa, dqa);
+      st = advance(remaining, continuous, st_.contact_mode, *k1, qa, dqa);
       if (st != Status::kOk) break;
-      st = evaluate(tc + remaining, qa, dqa, continuous, t_dist, contact_mode_, probe_);
+      st = evaluate(tc + remaining, qa, dqa, continuous, t_dist, st_.contact_mode, probe_);
       if (st != Status::kOk) break;
-      const bool opens = contact_mode_ && probe_.fn < 0.0;
-      const bool hits = !contact_mode_ && probe_.delta > kImpactTol;
+      const bool opens = st_.contact_mode && probe_.fn < 0.0;
+      const bool hits = !st_.contact_mode && probe_.delta > kImpactTol;
       if (!(opens || hits) || events >= kMaxEventsPerStep) {
         q = qa;
         dq = dqa;
@@ -536,7 +521,7 @@ Status Simulator::step() noexcept {
       for (int b = 0; b < kEventBisections && st == Status::kOk; ++b) {
         const double mid = 0.5 * (lo + hi);
         VectorQ qm = q, dqm = dq;
-        st = advance(mid, continuous, contact_mode_, *k1, qm, dqm);
+        st = advance(mid, continuous, st_.contact_mode, *k1, qm, dqm);
         if (st != Status::kOk) break;
         bool crossed;
         if (opens) {
@@ -562,16 +547,16 @@ Status Simulator::step() noexcept {
       tc += hi;
       remaining -= hi;
       if (opens) {
-        contact_mode_ = false;
-        ++openings_;
+        st_.contact_mode = false;
+        ++st_.openings;
       } else {
         impact(q, dq);
-        ++impacts_;
+        ++st_.impacts;
       }
-      st = evaluate(tc, q, dq, continuous, t_dist, contact_mode_, stage_);
-      if (st == Status::kOk && contact_mode_ && stage_.fn < 0.0) {
-        contact_mode_ = false;
-        st = evaluate(tc, q, dq, continuous, t_dist, contact_mode_, stage_);
+      st = evaluate(tc, q, dq, continuous, t_dist, st_.contact_mode, stage_);
+      if (st == Status::kOk && st_.contact_mode && stage_.fn < 0.0) {
+        st_.contact_mode = false;
+        st = evaluate(tc, q, dq, continuous, t_dist, st_.contact_mode, stage_);
       }
       probe_ = stage_;
       k1 = &probe_;
@@ -588,20 +573,20 @@ Status Simulator::step() noexcept {
   }
   probe_q_ = q;
   probe_dq_ = dq;
-  ++k_;
-  return finish_step(static_cast<double>(k_) * dt_);
+  ++st_.k;
+  return finish_step(static_cast<double>(st_.k) * dt_);
 }
 
 Status Simulator::finish_step(double t1) noexcept {
   const VectorQ& q = probe_q_;
   const VectorQ& dq = probe_dq_;
   auto eval_end = [&](bool control_now) noexcept {
-    Status st = evaluate(t1, q, dq, control_now, t1 + 0.5 * dt_, contact_mode_, now_);
+    Status st = evaluate(t1, q, dq, control_now, t1 + 0.5 * dt_, st_.contact_mode, st_.now);
     if (st == Status::kOk && sc_.contact.model == ContactModelType::kRigidUnilateral &&
-        contact_mode_ && now_.fn < 0.0) {
-      contact_mode_ = false;
-      ++openings_;
-      st = evaluate(t1, q, dq, control_now, t1 + 0.5 * dt_, contact_mode_, now_);
+        st_.contact_mode && st_.now.fn < 0.0) {
+      st_.contact_mode = false;
+      ++st_.openings;
+      st = evaluate(t1, q, dq, control_now, t1 + 0.5 * dt_, st_.contact_mode, st_.now);
     }
     return st;
   };
@@ -612,20 +597,20 @@ Status Simulator::finish_step(double t1) noexcept {
     st = eval_end(false);
     if (st == Status::kOk) {
       sense();
-      if (control_instant(k_)) st = eval_end(true);
+      if (control_instant(st_.k)) st = eval_end(true);
     }
   } else {
-    st = eval_end(control_instant(k_));
+    st = eval_end(control_instant(st_.k));
   }
   if (st != Status::kOk) {
     set_failure(st, "evaluation after the step");
     return st;
   }
-  if (now_.delta > sc_.simulation.max_penetration) {
+  if (st_.now.delta > sc_.simulation.max_penetration) {
     set_failure(Status::kPenetration, "simulation.max_penetration");
     return Status::kPenetration;
   }
-  if (plant_->kinetic_energy(now_.q, now_.dq) > sc_.simulation.max_kinetic_energy) {
+  if (plant_->kinetic_energy(st_.now.q, st_.now.dq) > sc_.simulation.max_kinetic_energy) {
     set_failure(Status::kEnergyBlowUp, "simulation.max_kinetic_energy");
     return Status::kEnergyBlowUp;
   }
@@ -635,23 +620,24 @@ Status Simulator::finish_step(double t1) noexcept {
 void Simulator::sense() noexcept {
   const auto& sn = sc_.sensor;
   // transport delay: a ring of past true forces, one per step
-  const Eigen::Vector2d f_true(now_.force[0], now_.force[1]);
-  delay_line_[delay_head_] = f_true;
-  delay_head_ = (delay_head_ + 1) % delay_line_.size();
-  const Eigen::Vector2d delayed = delay_line_[delay_head_];
+  const Eigen::Vector2d f_true(st_.now.force[0], st_.now.force[1]);
+  delay_line_[st_.delay_head] = f_true;
+  st_.delay_head = (st_.delay_head + 1) % delay_line_.size();
+  const Eigen::Vector2d delayed = delay_line_[st_.delay_head];
   Eigen::Vector2d f = delayed + Eigen::Vector2d(sn.force_bias[0], sn.force_bias[1]);
-  const double g0 = gauss_(rng_);
-  const double g1 = gauss_(rng_);
+  const double g0 = gauss_(st_.rng);
+  const double g1 = gauss_(st_.rng);
   f += sn.force_noise * Eigen::Vector2d(g0, g1);
   // first-order low-pass, discretised with the step
-  f_filtered_ += filter_alpha_ * (f - f_filtered_);
-  f_measured_ = sn.force_cutoff > 0.0 ? f_filtered_ : f;
+  st_.f_filtered += filter_alpha_ * (f - st_.f_filtered);
+  st_.f_measured = sn.force_cutoff > 0.0 ? st_.f_filtered : f;
   if (sc_.controller.normal == NormalSource::kMeasuredForce &&
-      f_measured_.norm() >= sc_.controller.normal_min_force) {
-    n_estimate_ = f_measured_.normalized();
+      st_.f_measured.norm() >= sc_.controller.normal_min_force) {
+    st_.n_estimate = st_.f_measured.normalized();
   }
-  for (int i = 0; i < q_noise_.size(); ++i) q_noise_[i] = sn.position_noise * gauss_(rng_);
-  for (int i = 0; i < dq_noise_.size(); ++i) dq_noise_[i] = sn.velocity_noise * gauss_(rng_);
+  for (int i = 0; i < st_.q_noise.size(); ++i) st_.q_noise[i] = sn.position_noise * gauss_(st_.rng);
+  for (int i = 0; i < st_.dq_noise.size(); ++i)
+    st_.dq_noise[i] = sn.velocity_noise * gauss_(st_.rng);
 }
 
 }  // namespace fuzzyforce

@@ -17,6 +17,7 @@
 /// Construction (build) validates and allocates; step() allocates nothing, never throws and
 /// returns a Status.
 
+#include <Eigen/Cholesky>
 #include <memory>
 #include <random>
 #include <string>
@@ -28,8 +29,6 @@
 #include "fuzzyforce/model/robot_model.hpp"
 #include "fuzzyforce/scenario/scenario.hpp"
 #include "fuzzyforce/trajectory/trajectory.hpp"
-
-#include <Eigen/Cholesky>
 
 namespace fuzzyforce {
 
@@ -45,14 +44,14 @@ struct SimSample {
   double fn = 0.0;  ///< signed normal force along the outward normal, N
   VectorX normal;   ///< outward normal at the closest surface point
   VectorX tangent;
-  double delta = 0.0;  ///< signed distance into the solid, m
-  VectorX fdist;    ///< disturbance force, N
-  VectorQ tau;      ///< applied joint torques, N m
-  ControlOutput ctrl;   ///< the controller's last output (d_m, k_m, s, strengths)
-  bool saturated = false;     ///< a torque limit clipped the controller's torque
-  bool contact_mode = false;  ///< rigid models: the constraint is active
-  int loop_iterations = 0;    ///< secant iterations of the algebraic loop (rigid models)
-  double loop_residual = 0.0; ///< |constraint acceleration residual| at the solution, m/s^2
+  double delta = 0.0;          ///< signed distance into the solid, m
+  VectorX fdist;               ///< disturbance force, N
+  VectorQ tau;                 ///< applied joint torques, N m
+  ControlOutput ctrl;          ///< the controller's last output (d_m, k_m, s, strengths)
+  bool saturated = false;      ///< a torque limit clipped the controller's torque
+  bool contact_mode = false;   ///< rigid models: the constraint is active
+  int loop_iterations = 0;     ///< secant iterations of the algebraic loop (rigid models)
+  double loop_residual = 0.0;  ///< |constraint acceleration residual| at the solution, m/s^2
 };
 
 /// The simulator of one scenario.
@@ -70,19 +69,24 @@ class Simulator {
 
   /// Everything that evolves during a run (the models are immutable), so that a run can be
   /// continued from a saved instant: margin searches simulate the common prefix once.
-  struct Snapshot {
-    long k = 0;
+  struct State {
+    long k = 0;  ///< steps done
     bool contact_mode = false;
     long openings = 0, impacts = 0;
-    double lambda_warm = 0.0;
-    VectorQ held_tau;
+    double lambda_warm = 0.0;  ///< last constraint force, the rigid loop's first guess
+    VectorQ held_tau;          ///< torque held between control instants (ZOH)
     SimSample now;
-    std::mt19937_64 rng;
-    std::vector<Eigen::Vector2d> delay_line;
+    std::mt19937_64 rng;  ///< sensor noise
     std::size_t delay_head = 0;
-    Eigen::Vector2d f_filtered, f_measured, n_estimate;
+    Eigen::Vector2d f_filtered = Eigen::Vector2d::Zero();
+    Eigen::Vector2d f_measured = Eigen::Vector2d::Zero();
+    Eigen::Vector2d n_estimate = Eigen::Vector2d::Zero();
     VectorQ q_noise, dq_noise;
     bool held_saturated = false;
+  };
+  struct Snapshot {
+    State state;
+    std::vector<Eigen::Vector2d> delay_line;  ///< the force delay line (sensor.force_delay)
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s) noexcept;
@@ -90,9 +94,9 @@ class Simulator {
   bool set_disturbance_magnitude(std::size_t index, double magnitude) noexcept;
 
   /// The state at time(), with forces, torques and the controller's output.
-  const SimSample& sample() const noexcept { return now_; }
-  double time() const noexcept { return now_.t; }
-  long step_index() const noexcept { return k_; }
+  const SimSample& sample() const noexcept { return st_.now; }
+  double time() const noexcept { return st_.now.t; }
+  long step_index() const noexcept { return st_.k; }
   /// Steps of the whole scenario, duration / dt rounded.
   long total_steps() const noexcept { return n_steps_; }
   double dt() const noexcept { return dt_; }
@@ -106,8 +110,8 @@ class Simulator {
   /// the key and the largest safe value.
   const std::vector<std::string>& warnings() const noexcept { return warnings_; }
   /// Count of contact openings and impacts located inside steps (rigid_unilateral).
-  long openings() const noexcept { return openings_; }
-  long impacts() const noexcept { return impacts_; }
+  long openings() const noexcept { return st_.openings; }
+  long impacts() const noexcept { return st_.impacts; }
 
  private:
   Status evaluate(double t, const VectorQ& q, const VectorQ& dq, bool control_now, double t_dist,
@@ -136,12 +140,8 @@ class Simulator {
   double dt_ = 0.0;
   long n_steps_ = 0;
   long control_every_ = 0;  // 0: continuous
-  long k_ = 0;
-  bool contact_mode_ = false;
-  long openings_ = 0, impacts_ = 0;
-  double lambda_warm_ = 0.0;
-  VectorQ held_tau_;
-  SimSample now_, stage_, probe_;
+  State st_;                // everything that evolves (snapshot/restore)
+  SimSample stage_, probe_;
   RobotData pd_;
   SurfaceQuery sq_;
   ControlInput cin_;
@@ -150,18 +150,11 @@ class Simulator {
   std::vector<std::string> warnings_;
   // sensors (docs/robustness.md): sampled at step boundaries, held over the step
   bool sensing_ = false;
-  std::mt19937_64 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   std::vector<Eigen::Vector2d> delay_line_;
-  std::size_t delay_head_ = 0;
   double filter_alpha_ = 1.0;
-  Eigen::Vector2d f_filtered_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d f_measured_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d n_estimate_ = Eigen::Vector2d::Zero();
-  VectorQ q_noise_, dq_noise_;
   VectorQ tau_limits_;
   VectorQ probe_q_, probe_dq_;
-  bool held_saturated_ = false;
 };
 
 }  // namespace fuzzyforce
