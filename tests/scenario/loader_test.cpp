@@ -1118,6 +1118,21 @@ TEST(ShippedScenarios, ImpedanceHasThePaperValues) {
   EXPECT_DOUBLE_EQ(s.controller.stiffness, 60.0);
 }
 
+// every file in scenarios/ loads, is named after its file, and differs from the paper's
+// Section 4 setting only in its controller
+TEST(ShippedScenarios, EveryScenarioIsThePaperSettingWithItsOwnController) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(FF_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario s = load_scenario(entry.path().string());
+    EXPECT_EQ(s.name, entry.path().stem().string());
+    expect_paper_common(s);
+    ++n;
+  }
+  EXPECT_GE(n, 4);
+}
+
 TEST(ShippedScenarios, FuzzyHasThePaperValues) {
   const Scenario s = load_scenario(scenario_path("huang2003-fuzzy.yaml"));
   EXPECT_EQ(s.name, "huang2003-fuzzy");

@@ -79,6 +79,21 @@ TEST(RuleBaseLoader, ShippedExampleIsRuleSetTwo) {
   }
 }
 
+TEST(RuleBaseLoader, ShippedForceAwareExample) {
+  const Scenario sc = load_scenario(std::string(FF_SOURCE_DIR) +
+                                    "/scenarios/rule-base-force-aware.yaml");
+  const RuleBaseSpec& rb = sc.controller.rule_base;
+  ASSERT_EQ(rb.signals, (std::vector<Signal>{Signal::kForceBelowMin, Signal::kForceAboveMax}));
+  ASSERT_EQ(rb.outputs.size(), 2u);
+  EXPECT_EQ(rb.outputs[1].name, "k_m");
+  ASSERT_EQ(rb.rules.size(), 3u);
+  // in the band the outputs are the paper's impedance (d_m 15, k_m 60: huang2003-impedance)
+  EXPECT_EQ(rb.rules[1].consequents,
+            (std::vector<OutputTerm>{OutputTerm::kMedium, OutputTerm::kMedium}));
+  EXPECT_EQ(rb.outputs[0].c_medium, 15.0);
+  EXPECT_EQ(rb.outputs[1].c_medium, 60.0);
+}
+
 TEST(RuleBaseLoader, EveryKeyOfAFullDeclaration) {
   const Scenario sc = load_scenario_from_string(with_controller(R"(controller:
   type: fuzzy_rule_base
