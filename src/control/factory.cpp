@@ -72,8 +72,8 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(const Controller
   }
   if (spec.type == "fuzzy_rule_base") {
     return std::make_unique<FuzzyRuleBaseController>(nominal, targets, spec.inertia,
-                                                     make_rule_base(spec),
-                                                     spec.rule_base.signals, spec.rule_base.lambda);
+                                                     make_rule_base(spec), spec.rule_base.signals,
+                                                     spec.rule_base.lambda);
   }
   throw std::invalid_argument(
       "controller.type: expected impedance, fuzzy_unidirectional, fuzzy_rule_set_1 or "

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -111,9 +111,9 @@ FuzzyRuleBaseController::FuzzyRuleBaseController(const RobotModel& nominal,
         fmt::format("fuzzy_rule_base: lambda must be finite and > 0, got {}", lambda));
   }
   if (signals.size() != rules_.n_inputs()) {
-    throw std::invalid_argument(fmt::format(
-        "fuzzy_rule_base: {} signals for a rule base with {} inputs", signals.size(),
-        rules_.n_inputs()));
+    throw std::invalid_argument(
+        fmt::format("fuzzy_rule_base: {} signals for a rule base with {} inputs", signals.size(),
+                    rules_.n_inputs()));
   }
   if (rules_.n_outputs() < 1 || rules_.n_outputs() > 2) {
     throw std::invalid_argument(fmt::format(

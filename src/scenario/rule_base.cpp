@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fuzzyforce::detail {
@@ -35,8 +36,9 @@ fuzzy::InputSpec read_input(const Reader& r, const Field& f, std::string_view na
 
 fuzzy::OutputSpec read_output(const Reader& r, const Field& f, std::string_view name,
                               const char* unit) {
-  r.require_map(f, "a map with small, medium, big (centres) and optional k_small, k_medium, "
-                   "k_big (gaussian widths)");
+  r.require_map(f,
+                "a map with small, medium, big (centres) and optional k_small, k_medium, "
+                "k_big (gaussian widths)");
   r.check_keys(f, {"small", "medium", "big", "k_small", "k_medium", "k_big"});
   fuzzy::OutputSpec out;
   out.name = std::string(name);
@@ -49,22 +51,32 @@ fuzzy::OutputSpec read_output(const Reader& r, const Field& f, std::string_view 
   return out;
 }
 
-std::string declared(const RuleBaseSpec& spec) {
+std::vector<std::string_view> input_names(const RuleBaseSpec& spec) {
   std::vector<std::string_view> names;
   for (const auto& in : spec.inputs) names.push_back(in.name);
-  return join(names);
+  return names;
+}
+
+std::string declared(const RuleBaseSpec& spec) { return join(input_names(spec)); }
+
+// " (did you mean 'x'?)" or nothing
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& options) {
+  const std::string_view near = closest_match(word, options);
+  return near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near);
 }
 
 fuzzy::RuleSpec read_rule(const Reader& r, const Field& f, const RuleBaseSpec& spec) {
-  r.require_map(f, "a rule {if: {INPUT: positive|negative, ...}, then: {d_m: small|medium|big"
-                   "[, k_m: ...]}}");
+  r.require_map(f,
+                "a rule {if: {INPUT: positive|negative, ...}, then: {d_m: small|medium|big"
+                "[, k_m: ...]}}");
   r.check_keys(f, {"if", "then"});
   fuzzy::RuleSpec rule;
   rule.antecedents.assign(spec.inputs.size(), fuzzy::InputTerm::kAny);
   rule.consequents.assign(spec.outputs.size(), fuzzy::OutputTerm::kMedium);
 
   const Field when = r.child(f, "if");
-  r.require_map(when, fmt::format("a map from inputs ({}) to positive or negative", declared(spec)));
+  r.require_map(when,
+                fmt::format("a map from inputs ({}) to positive or negative", declared(spec)));
   if (when.node->entries.empty()) {
     r.expected(when, fmt::format("at least one input ({}) with a term", declared(spec)),
                "an empty map");
@@ -78,12 +90,8 @@ fuzzy::RuleSpec read_rule(const Reader& r, const Field& f, const RuleBaseSpec& s
                                   "controller.rule_base.inputs; declared: {})",
                                   key, declared(spec)));
       }
-      std::vector<std::string_view> names;
-      for (const auto& in : spec.inputs) names.push_back(in.name);
-      const std::string_view near = closest_match(key, names);
       r.fail(value, fmt::format("unknown input, expected one of {}{}", declared(spec),
-                                near.empty() ? std::string()
-                                             : fmt::format(" (did you mean '{}'?)", near)));
+                                did_you_mean(key, input_names(spec))));
     }
     rule.antecedents[i] = r.choice(value, {"positive", "negative"}) == 0
                               ? fuzzy::InputTerm::kPositive
@@ -130,18 +138,16 @@ RuleBaseSpec read_rule_base(const Reader& r, const Field& f) {
   // inputs: signal -> slopes, in file order
   const Field inputs = r.child(f, "inputs");
   const std::string signals = join(signal_names());
-  r.require_map(inputs, fmt::format("a map from signals ({}) to their slopes {{k_p, k_n}}",
-                                    signals));
+  r.require_map(inputs,
+                fmt::format("a map from signals ({}) to their slopes {{k_p, k_n}}", signals));
   if (inputs.node->entries.empty()) {
     r.expected(inputs, fmt::format("at least one input signal ({})", signals), "an empty map");
   }
   for (const auto& [key, value] : entries(r, inputs)) {
     const auto signal = fuzzy::parse_signal(key);
     if (!signal) {
-      const std::string_view near = closest_match(key, signal_names());
       r.fail(value, fmt::format("unknown signal, expected one of {}{}", signals,
-                                near.empty() ? std::string()
-                                             : fmt::format(" (did you mean '{}'?)", near)));
+                                did_you_mean(key, signal_names())));
     }
     spec.signals.push_back(*signal);
     spec.inputs.push_back(read_input(r, value, key));
@@ -157,8 +163,8 @@ RuleBaseSpec read_rule_base(const Reader& r, const Field& f) {
 
   // rules
   const Field rules = r.child(f, "rules");
-  const std::string rule_list = fmt::format(
-      "a list of 1 to {} rules {{if: {{...}}, then: {{...}}}}", fuzzy::kMaxRules);
+  const std::string rule_list =
+      fmt::format("a list of 1 to {} rules {{if: {{...}}, then: {{...}}}}", fuzzy::kMaxRules);
   const std::vector<Field> items = r.items(rules, rule_list);
   if (items.empty() || items.size() > fuzzy::kMaxRules) {
     r.expected(rules, rule_list, fmt::format("{} rules", items.size()));

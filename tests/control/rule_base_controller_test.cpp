@@ -100,10 +100,9 @@ TEST(FuzzyRuleBaseController, CustomRuleBaseIsTheCentreAverageOfItsRules) {
                              {OutputTerm::kSmall, OutputTerm::kBig}},
                             {{InputTerm::kAny, InputTerm::kAny, InputTerm::kPositive},
                              {OutputTerm::kMedium, OutputTerm::kMedium}}});
-  FuzzyRuleBaseController c(fx.arm, fx.targets, 1.2, rb,
-                            {Signal::kForceAboveMax, Signal::kForceBelowMin,
-                             Signal::kNormalVelocityError},
-                            3.0);
+  FuzzyRuleBaseController c(
+      fx.arm, fx.targets, 1.2, rb,
+      {Signal::kForceAboveMax, Signal::kForceBelowMin, Signal::kNormalVelocityError}, 3.0);
   EXPECT_EQ(c.strength_names(), (std::vector<std::string>{"r1", "r2", "r3"}));
   ControlOutput& out = fx.out;
   for (int i = 0; i < 500; ++i) {
@@ -146,21 +145,20 @@ TEST(FuzzyRuleBaseController, ConfigureRejectsMismatches) {
   const fuzzy::RuleBase rb2 = fuzzy::make_rule_set_2();
   const std::vector<Signal> ok = signals_of(rb2);
   EXPECT_NO_THROW(FuzzyRuleBaseController(fx.arm, fx.targets, 1.2, rb2, ok, 5.0));
-  EXPECT_THROW(FuzzyRuleBaseController(fx.arm, fx.targets, 1.2, rb2, {Signal::kSlidingVariable},
-                                       5.0),
-               std::invalid_argument);
+  EXPECT_THROW(
+      FuzzyRuleBaseController(fx.arm, fx.targets, 1.2, rb2, {Signal::kSlidingVariable}, 5.0),
+      std::invalid_argument);
   for (double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
     EXPECT_THROW(FuzzyRuleBaseController(fx.arm, fx.targets, 1.2, rb2, ok, bad),
                  std::invalid_argument)
         << bad;
   }
-  const fuzzy::RuleBase three({{"A", 1, 1}},
-                              {{"d_m", 1, 2, 3}, {"k_m", 1, 2, 3}, {"extra", 1, 2, 3}},
-                              {{{InputTerm::kPositive},
-                                {OutputTerm::kSmall, OutputTerm::kSmall, OutputTerm::kSmall}}});
-  EXPECT_THROW(FuzzyRuleBaseController(fx.arm, fx.targets, 1.2, three, {Signal::kForceBelowMin},
-                                       5.0),
-               std::invalid_argument);
+  const fuzzy::RuleBase three(
+      {{"A", 1, 1}}, {{"d_m", 1, 2, 3}, {"k_m", 1, 2, 3}, {"extra", 1, 2, 3}},
+      {{{InputTerm::kPositive}, {OutputTerm::kSmall, OutputTerm::kSmall, OutputTerm::kSmall}}});
+  EXPECT_THROW(
+      FuzzyRuleBaseController(fx.arm, fx.targets, 1.2, three, {Signal::kForceBelowMin}, 5.0),
+      std::invalid_argument);
   EXPECT_THROW(FuzzyRuleBaseController(fx.arm, fx.targets, 0.0, rb2, ok, 5.0),
                std::invalid_argument);
 }

@@ -48,9 +48,8 @@ TEST(RuleBaseRun, DeclaredRuleSetOneRunsBitIdenticallyOnEveryContactModel) {
     Scenario builtin = with_contact(cm);
     builtin.controller.type = "fuzzy_rule_set_1";
     builtin.controller.fuzzy.k_p = builtin.controller.fuzzy.k_n = 3.0;
-    Simulator a(builtin), b(declared_as_data(builtin, [](const auto& p) {
-      return fuzzy::make_rule_set_1(p);
-    }));
+    Simulator a(builtin),
+        b(declared_as_data(builtin, [](const auto&p) { return fuzzy::make_rule_set_1(p); }));
     long steps = 0;
     while (a.step_index() < a.total_steps()) {
       ASSERT_EQ(a.step(), Status::kOk) << to_string(cm) << " " << a.failure();
@@ -70,9 +69,8 @@ TEST(RuleBaseRun, DeclaredRuleSetTwoFollowsTheClosedFormOnEveryContactModel) {
   for (ContactModelType cm : kContacts) {
     Scenario builtin = with_contact(cm);
     builtin.controller.type = "fuzzy_unidirectional";
-    Simulator a(builtin), b(declared_as_data(builtin, [](const auto& p) {
-      return fuzzy::make_rule_set_2(p);
-    }));
+    Simulator a(builtin),
+        b(declared_as_data(builtin, [](const auto&p) { return fuzzy::make_rule_set_2(p); }));
     double worst_fn = 0.0, worst_dm = 0.0, worst_q = 0.0;
     while (a.step_index() < a.total_steps()) {
       ASSERT_EQ(a.step(), Status::kOk) << to_string(cm);
