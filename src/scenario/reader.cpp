@@ -37,11 +37,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return d[n][m];
 }
 
-std::string suggestion(std::string_view word, const std::vector<std::string_view>& options) {
-  const std::string_view best = closest_match(word, options);
-  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
-}
-
 std::string index_path(const std::string& path, std::size_t i) {
   return fmt::format("{}[{}]", path, i);
 }
@@ -106,6 +101,11 @@ std::string_view closest_match(std::string_view word,
   if (best.empty()) return best;
   const std::size_t limit = std::clamp<std::size_t>(best.size() / 3, 1, 3);
   return best_distance <= limit ? best : std::string_view();
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& options) {
+  const std::string_view best = closest_match(word, options);
+  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
 }
 
 std::string join(const std::vector<std::string_view>& words) {
@@ -178,7 +178,7 @@ void Reader::check_keys(const Field& map, const std::vector<std::string_view>& a
       message +=
           fmt::format(" ('{}' applies to {} {}, not {})", e.key, selector, join(users), chosen);
     } else {
-      message += suggestion(e.key, allowed);
+      message += did_you_mean(e.key, allowed);
     }
     fail(key, message);
   }
@@ -244,7 +244,7 @@ std::size_t Reader::choice(const Field& field, const std::vector<std::string_vie
   for (std::size_t i = 0; i < allowed.size(); ++i) {
     if (allowed[i] == value) return i;
   }
-  expected(field, what, describe(*field.node) + suggestion(value, allowed));
+  expected(field, what, describe(*field.node) + did_you_mean(value, allowed));
 }
 
 std::string Reader::text(const Field& field, std::string_view what) const {

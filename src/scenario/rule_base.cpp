@@ -59,12 +59,6 @@ std::vector<std::string_view> input_names(const RuleBaseSpec& spec) {
 
 std::string declared(const RuleBaseSpec& spec) { return join(input_names(spec)); }
 
-// " (did you mean 'x'?)" or nothing
-std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& options) {
-  const std::string_view near = closest_match(word, options);
-  return near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near);
-}
-
 fuzzy::RuleSpec read_rule(const Reader& r, const Field& f, const RuleBaseSpec& spec) {
   r.require_map(f,
                 "a rule {if: {INPUT: positive|negative, ...}, then: {d_m: small|medium|big"

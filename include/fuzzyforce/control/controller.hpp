@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fuzzyforce/core/types.hpp"
+#include "fuzzyforce/fuzzy/rule_base.hpp"
 #include "fuzzyforce/model/robot_model.hpp"
 
 namespace fuzzyforce {
@@ -40,9 +41,9 @@ struct ControlInput {
   VectorX a_d;      ///< reference acceleration (task_dim), m/s^2
 };
 
-/// Most rule strengths a controller reports: the rule capacity of the engine (fuzzy::kMaxRules;
-/// Rule Set 1 has 9, a rule base declared in a scenario up to 32).
-inline constexpr int kMaxRuleStrengths = 32;
+/// Most rule strengths a controller reports: one per rule of the engine's capacity (Rule Set 1
+/// has 9, a rule base declared in a scenario up to fuzzy::kMaxRules = 32).
+inline constexpr int kMaxRuleStrengths = static_cast<int>(fuzzy::kMaxRules);
 
 /// What the controller writes at one update.
 struct ControlOutput {

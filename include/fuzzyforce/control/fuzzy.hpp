@@ -20,9 +20,6 @@
 
 namespace fuzzyforce {
 
-static_assert(fuzzy::kMaxRules <= static_cast<std::size_t>(kMaxRuleStrengths),
-              "ControlOutput::strengths must hold one strength per rule");
-
 /// `fuzzy_unidirectional`: Rule Set 2 in the closed form of eq. 20 gives d_m, k_m = lambda d_m
 /// (eq. 19). Reports the normalised weights w1 (small), w2 (big), w3 (medium).
 class FuzzyUnidirectionalController final : public TaskSpaceController {

@@ -50,6 +50,9 @@ struct KeySet {
 /// Closest candidate by edit distance (case-insensitive), or empty if none is close.
 std::string_view closest_match(std::string_view word, const std::vector<std::string_view>& options);
 
+/// " (did you mean 'x'?)" with the closest candidate, or empty if none is close.
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& options);
+
 /// Typed reads for one source file; every failure throws ScenarioError.
 class Reader {
  public:
