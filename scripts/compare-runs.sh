@@ -38,8 +38,15 @@ for sc in scenarios/*.yaml; do
         "$bin" run "$sc" "${args[@]}" --out "$work/$side" > /dev/null 2>&1 || true
         [ -f "$work/$side/metrics.json" ] && grep -v wall_time_s "$work/$side/metrics.json" > "$work/$side.metrics" || echo missing > "$work/$side.metrics"
       done
+      # keys the new binary added are not compared (every key of the old one is, exactly)
       if ! cmp -s "$work/old/timeseries.csv" "$work/new/timeseries.csv" ||
-         ! cmp -s "$work/old.metrics" "$work/new.metrics"; then
+         ! python3 -c 'import json,sys
+try:
+    o, n = (json.load(open(f)) for f in sys.argv[1:3])
+except Exception:
+    sys.exit(0 if open(sys.argv[1]).read() == open(sys.argv[2]).read() else 1)
+sys.exit(0 if all(k in n and n[k] == o[k] for k in o if k != "wall_time_s") else 1)' \
+           "$work/old.metrics" "$work/new.metrics"; then
         differ=$((differ + 1))
         echo "differs: $sc ${args[*]}"
       fi

@@ -1,5 +1,6 @@
 #include "fuzzyforce/control/controller.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,9 +53,9 @@ TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> nomin
     : model_(std::move(nominal)), targets_(targets), m_m_(m_m) {
   if (model_ == nullptr) throw std::invalid_argument("controller: expected a model, got none");
   const RobotModel& model = *model_;
-  if (model.dof() != model.task_dim()) {
+  if (model.task_dim() > model.dof()) {
     throw std::invalid_argument(
-        "controller: eq. 7 needs a square Jacobian, expected dof == task_dim, got dof " +
+        "controller: eq. 7 needs at least as many joints as task rows, got dof " +
         std::to_string(model.dof()) + " and task_dim " + std::to_string(model.task_dim()));
   }
   require_positive(m_m, "controller.inertia (m_m)");
@@ -71,6 +72,46 @@ TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> nomin
   e_ = VectorX::Zero(model.task_dim());
   e_dot_ = VectorX::Zero(model.task_dim());
   w_ = VectorX::Zero(model.task_dim());
+  position_rows_ = model.task_dim() == 6 ? 3 : model.task_dim();
+  q_rest_ = VectorQ::Zero(model.dof());
+  tau0_ = VectorQ::Zero(model.dof());
+  tau_null_ = VectorQ::Zero(model.dof());
+}
+
+void TaskSpaceController::set_null_space(double stiffness, double damping,
+                                         const std::vector<double>& q_rest) {
+  require_non_negative(stiffness, "controller.null_space.stiffness");
+  require_non_negative(damping, "controller.null_space.damping");
+  if (!q_rest.empty() && static_cast<int>(q_rest.size()) != dof()) {
+    throw std::invalid_argument("initial.q_rest: expected " + std::to_string(dof()) +
+                                " values, got " + std::to_string(q_rest.size()));
+  }
+  kn_ = stiffness;
+  dn_ = damping;
+  for (int i = 0; i < dof(); ++i) {
+    q_rest_[i] = q_rest.empty() ? 0.0 : q_rest[static_cast<std::size_t>(i)];
+  }
+}
+
+void TaskSpaceController::set_payload_compensation(double mass, const Eigen::Vector3d& com,
+                                                   const Eigen::Vector3d& gravity) {
+  require_non_negative(mass, "robot.payload.mass");
+  if (mass > 0.0 && position_rows_ != 3) {
+    throw std::invalid_argument(
+        "controller.payload_compensation: expected a spatial task (position or pose), got a "
+        "planar one");
+  }
+  payload_mass_ = mass;
+  payload_com_ = com;
+  gravity_ = gravity;
+  f_comp_ = VectorX::Zero(e_.size());
+}
+
+void TaskSpaceController::set_orientation(double stiffness, double damping) {
+  require_non_negative(stiffness, "controller.orientation.stiffness");
+  require_non_negative(damping, "controller.orientation.damping");
+  ko_ = stiffness;
+  do_ = damping;
 }
 
 void TaskSpaceController::set_singularity_handling(double w_min, double mu_max) {
@@ -85,23 +126,56 @@ Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
   model_->compute(in.q, in.dq, data_);
   const Status st = compute_task_space(data_, ts_, w_min_, mu_max_);
   if (st != Status::kOk) return st;
-  e_.noalias() = in.x_d - data_.x;
+  Eigen::Vector3d p;
+  Eigen::Matrix3d R;
+  if (payload_mass_ > 0.0) {
+    // the nominal payload's weight m g at its centre c, and its moment about the tool point
+    model_->tool_frame(in.q, p, R);
+    const Eigen::Vector3d w = payload_mass_ * gravity_;
+    f_comp_ = in.force;
+    f_comp_.head<3>() -= w;
+    if (f_comp_.size() == 6) f_comp_.tail<3>() -= (R * payload_com_).cross(w);
+  }
+  if (position_rows_ == e_.size()) {
+    e_.noalias() = in.x_d - data_.x;
+    e_dot_.noalias() = in.v_d - data_.xdot;
+    return Status::kOk;
+  }
+  // a pose: position rows as above, the angular rows from the rotation vector of R_d R^T
+  e_.head<3>() = in.x_d.head<3>() - data_.x;
   e_dot_.noalias() = in.v_d - data_.xdot;
+  if (!(payload_mass_ > 0.0)) model_->tool_frame(in.q, p, R);
+  const Eigen::AngleAxisd err(in.R_d * R.transpose());
+  rot_err_ = err.angle();
+  e_.tail<3>() = err.angle() * err.axis();
+  if (!e_.allFinite()) return Status::kNonFinite;
   return Status::kOk;
 }
 
 Status TaskSpaceController::torque(const ControlInput& in, double d_m, double k_m,
                                    ControlOutput& out) noexcept {
   // w = r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d), f_d = f_dm n (eq. 7, 8)
-  w_.noalias() = in.a_d + (d_m * e_dot_ + k_m * e_ + in.force - targets_.f_dm * in.normal) / m_m_;
+  const VectorX& f = force(in);
+  w_.noalias() = in.a_d + (d_m * e_dot_ + k_m * e_ + f - targets_.f_dm * in.normal) / m_m_;
+  if (position_rows_ != w_.size()) {
+    // orientation impedance on the angular rows of a pose
+    w_.tail<3>() = in.a_d.tail<3>() + ko_ * e_.tail<3>() + do_ * e_dot_.tail<3>();
+  }
   // tau = J^T [M_r w + C_r r_dot + G_r - f]
   VectorX task = ts_.Mr * w_;
-  task += ts_.Cr_rdot + ts_.Gr - in.force;
+  task += ts_.Cr_rdot + ts_.Gr - f;
   out.tau.noalias() = data_.J.transpose() * task;
+  if (ts_.operational) {
+    // a redundant arm: tau_0 = C dq + G - k (q - q_rest) - d dq, projected by N^T
+    tau0_ = data_.c + data_.g - kn_ * (in.q - q_rest_) - dn_ * in.dq;
+    null_space_torque(data_, ts_, tau0_, tau_null_);
+    out.tau += tau_null_;
+  }
   out.d_m = d_m;
   out.k_m = k_m;
-  out.f_m = in.normal.dot(in.force);
+  out.f_m = in.normal.dot(f);
   out.damped_inverse = ts_.damped;
+  out.rot_err = rot_err_;
   if (!out.tau.allFinite()) {
     out.tau.setZero();
     return Status::kNonFinite;

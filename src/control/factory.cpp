@@ -75,9 +75,16 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(
 
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             std::shared_ptr<const RobotModel> nominal,
-                                            const ForceTargets& targets) {
+                                            const ForceTargets& targets,
+                                            const std::vector<double>& q_rest,
+                                            const std::optional<NominalPayload>& payload) {
   auto c = make_task_space_controller(spec, std::move(nominal), targets);
   c->set_singularity_handling(spec.singular_threshold, spec.singular_damping);
+  c->set_null_space(spec.null_space.stiffness, spec.null_space.damping, q_rest);
+  c->set_orientation(spec.orientation.stiffness, spec.orientation.damping);
+  if (spec.payload_compensation && payload) {
+    c->set_payload_compensation(payload->mass, payload->com, payload->gravity);
+  }
   return c;
 }
 

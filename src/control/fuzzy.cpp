@@ -15,10 +15,10 @@ namespace fuzzyforce {
 namespace {
 
 // every signal of fuzzy/signals.hpp at this update (e, e_dot from prepare())
-fuzzy::SignalValues signals_of(const ControlInput& in, const VectorX& e, const VectorX& e_dot,
-                               const ForceTargets& t, double lambda) noexcept {
+fuzzy::SignalValues signals_of(const ControlInput& in, const VectorX& force, const VectorX& e,
+                               const VectorX& e_dot, const ForceTargets& t, double lambda) noexcept {
   return fuzzy::signal_values(in.normal.dot(e_dot), in.normal.dot(e), lambda,
-                              in.normal.dot(in.force), t.f_dm, t.f_min, t.f_max);
+                              in.normal.dot(force), t.f_dm, t.f_min, t.f_max);
 }
 
 // w_r / sum w on success, zeros on the fallback
@@ -63,7 +63,7 @@ Status FuzzyUnidirectionalController::update(const ControlInput& in, ControlOutp
   }
   // eq. 11-12 and 18
   using fuzzy::Signal;
-  const fuzzy::SignalValues v = signals_of(in, e(), e_dot(), targets_, params_.lambda);
+  const fuzzy::SignalValues v = signals_of(in, force(in), e(), e_dot(), targets_, params_.lambda);
   const double s = value(v, Signal::kSlidingVariable);
   // eq. 20, then k_m = lambda d_m (eq. 19)
   const auto cf = fuzzy::rule_set_2_closed_form(s, value(v, Signal::kForceBelowMin),
@@ -95,7 +95,7 @@ Status FuzzyRuleSet1Controller::update(const ControlInput& in, ControlOutput& ou
   }
   namespace rs1 = fuzzy::rule_set_1;
   using fuzzy::Signal;
-  const fuzzy::SignalValues v = signals_of(in, e(), e_dot(), targets_, params_.lambda);
+  const fuzzy::SignalValues v = signals_of(in, force(in), e(), e_dot(), targets_, params_.lambda);
   std::array<double, rs1::kNumInputs> x{};
   x[rs1::kDe] = value(v, Signal::kNormalVelocityError);
   x[rs1::kE] = value(v, Signal::kNormalPositionError);
@@ -142,7 +142,7 @@ Status FuzzyRuleBaseController::update(const ControlInput& in, ControlOutput& ou
     out.tau.setZero();
     return st;
   }
-  const fuzzy::SignalValues v = signals_of(in, e(), e_dot(), targets_, lambda_);
+  const fuzzy::SignalValues v = signals_of(in, force(in), e(), e_dot(), targets_, lambda_);
   const std::size_t n_in = rules_.n_inputs();
   std::array<double, fuzzy::kMaxInputs> x{};
   for (std::size_t i = 0; i < n_in; ++i) x[i] = value(v, signals_[i]);

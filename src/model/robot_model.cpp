@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace fuzzyforce {
@@ -24,6 +25,7 @@ TaskSpaceData make_task_space_data(const RobotModel& model) {
   const int m = model.task_dim();
   TaskSpaceData ts;
   ts.Jinv = MatrixX::Zero(m, m);
+  ts.Jbar = MatrixQX::Zero(model.dof(), m);
   ts.Mr = MatrixX::Zero(m, m);
   ts.Cr_rdot = VectorX::Zero(m);
   ts.Gr = VectorX::Zero(m);
@@ -77,11 +79,55 @@ Status task_space_fixed(const RobotData& d, TaskSpaceData& ts) noexcept {
   return Status::kOk;
 }
 
+// Khatib's operational-space form for a task that is not a small square one
+Status operational_space(const RobotData& d, TaskSpaceData& ts, double w_min, double mu_max) noexcept {
+  const Eigen::LLT<MatrixQ> llt(d.M);
+  if (llt.info() != Eigen::Success) return Status::kSingular;
+  const MatrixQX MinvJt = llt.solve(MatrixQX(d.J.transpose()));
+  MatrixX Linv = d.J * MinvJt;
+  const MatrixX JJt = d.J * d.J.transpose();
+  const double w = std::sqrt(std::max(0.0, JJt.determinant()));
+  bool damped = false;
+  if (w < w_min && mu_max > 0.0) {
+    const double r = w / w_min;
+    const double mu2 = (1.0 - r * r) * mu_max * mu_max;
+    Linv.diagonal().array() += mu2 * Linv.trace() / JJt.trace();
+    damped = true;
+  } else if (!(w > 1e-12)) {
+    return Status::kSingular;
+  }
+  const Eigen::LLT<MatrixX> lt(Linv);
+  if (lt.info() != Eigen::Success) return Status::kSingular;
+  const auto m = d.J.rows();
+  ts.Mr = lt.solve(MatrixX::Identity(m, m));
+  ts.Jbar.noalias() = MinvJt * ts.Mr;
+  ts.Cr_rdot.noalias() = ts.Jbar.transpose() * d.c;
+  ts.Cr_rdot.noalias() -= ts.Mr * d.Jdot_dq;
+  ts.Gr.noalias() = ts.Jbar.transpose() * d.g;
+  ts.det_J = w;
+  ts.damped = damped;
+  ts.operational = true;
+  if (!ts.Mr.allFinite() || !ts.Cr_rdot.allFinite() || !ts.Gr.allFinite()) return Status::kNonFinite;
+  return Status::kOk;
+}
+
 }  // namespace
+
+void null_space_torque(const RobotData& d, const TaskSpaceData& ts, const VectorQ& tau0,
+                       VectorQ& out) noexcept {
+  if (!ts.operational) {
+    out.setZero(tau0.size());
+    return;
+  }
+  const VectorX task = ts.Jbar.transpose() * tau0;
+  out = tau0;
+  out.noalias() -= d.J.transpose() * task;
+}
 
 Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double w_min,
                           double mu_max) noexcept {
-  if (d.J.rows() != d.J.cols()) return Status::kSingular;
+  if (d.J.rows() != d.J.cols() || d.J.rows() > 3) return operational_space(d, ts, w_min, mu_max);
+  ts.operational = false;
   constexpr double kMinDet = 1e-12;
   double det = 0.0;
   const bool exact = small_inverse(d.J, ts.Jinv, det, kMinDet);

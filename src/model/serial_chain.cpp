@@ -239,27 +239,28 @@ void SerialChain::tool_frame(const VectorQ& q, Eigen::Vector3d& pos, Eigen::Matr
   R = X.R;
 }
 
-bool SerialChain::inverse_kinematics(const VectorX& x, bool, VectorQ& q) const noexcept {
-  // Levenberg-Marquardt on the position rows: a damped least-squares step, accepted when it
-  // lowers the error (then less damping), refused otherwise (more damping); steps at most
-  // kMaxStep long and clamped to the joint limits. The minimum-norm step keeps the redundant
-  // directions near the start (the rest posture or the last solution).
-  const int n = dof();
-  const int rows = d_.task == TaskKind::kPlanar ? 2 : 3;
-  if (x.size() != rows || q.size() != n || !x.allFinite() || !q.allFinite()) return false;
+namespace {
+
+// Levenberg-Marquardt on a task error e(q) (rows of the Jacobian that go with it): a damped
+// least-squares step, accepted when it lowers |e| (then less damping), refused otherwise (more
+// damping); steps at most kMaxStep long and clamped to the joint limits. The minimum-norm step
+// keeps the redundant directions near the start. `error(q, d, e)` fills e and leaves the
+// matching Jacobian rows in d.J (topRows(e.size())).
+template <class Error>
+bool levenberg_marquardt(const SerialChain& chain, int rows, const Error& error, VectorQ& q) noexcept {
+  const int n = chain.dof();
   constexpr int kIterations = 500;
   constexpr double kTol = 1e-12, kMaxStep = 0.5;
   const auto clamp = [&](VectorQ& v) {
     for (int i = 0; i < n; ++i) {
-      const JointLimits& l = d_.joints[static_cast<std::size_t>(i)].limits;
+      const JointLimits& l = chain.description().joints[static_cast<std::size_t>(i)].limits;
       v[i] = std::min(std::max(v[i], l.lower), l.upper);
     }
   };
   clamp(q);
   RobotData d;
-  const VectorQ zero = VectorQ::Zero(n);
-  compute(q, zero, d);
-  VectorX e = x - d.x.head(rows);
+  VectorX e(rows);
+  error(q, d, e);
   double lambda2 = 1e-4;
   for (int it = 0; it < kIterations && e.norm() > kTol; ++it) {
     const MatrixXQ J = d.J.topRows(rows);
@@ -271,8 +272,8 @@ bool SerialChain::inverse_kinematics(const VectorX& x, bool, VectorQ& q) const n
     VectorQ trial = q + step;
     clamp(trial);
     RobotData dt;
-    compute(trial, zero, dt);
-    const VectorX et = x - dt.x.head(rows);
+    VectorX et(rows);
+    error(trial, dt, et);
     if (et.norm() < e.norm()) {
       q = trial;
       d = dt;
@@ -284,6 +285,91 @@ bool SerialChain::inverse_kinematics(const VectorX& x, bool, VectorQ& q) const n
     }
   }
   return q.allFinite() && e.norm() <= 1e-9;
+}
+
+// gradient projection toward `rest` on the self-motion manifold of a solved task: steps along
+// the null space of the task rows, N (rest - q), each put back on the task by `solve` and
+// accepted when it brings q nearer to rest
+template <class Solve>
+void pull_toward_rest(const SerialChain& chain, int rows, const VectorQ& rest, const Solve& solve,
+                      VectorQ& q) noexcept {
+  const int n = chain.dof();
+  constexpr int kIterations = 1000;
+  constexpr double kMaxStep = 0.2, kMinScale = 1e-9;
+  const VectorQ zero = VectorQ::Zero(n);
+  double dist = (q - rest).squaredNorm();
+  double scale = 1.0;
+  RobotData d;
+  for (int it = 0; it < kIterations && scale > kMinScale; ++it) {
+    chain.compute(q, zero, d);
+    const MatrixXQ J = d.J.topRows(rows);
+    MatrixX A = J * J.transpose();
+    A.diagonal().array() += 1e-12;
+    // z = (I - J^T (J J^T)^-1 J) (rest - q)
+    const VectorQ pull = rest - q;
+    VectorQ z = pull - J.transpose() * A.llt().solve(J * pull);
+    z *= scale;
+    const double len = z.norm();
+    if (len < 1e-12) break;
+    if (len > kMaxStep) z *= kMaxStep / len;
+    VectorQ trial = q + z;
+    if (!solve(trial)) {
+      scale *= 0.5;
+      continue;
+    }
+    const double dt = (trial - rest).squaredNorm();
+    if (dt < dist - 1e-15) {
+      q = trial;
+      dist = dt;
+      scale = std::min(1.0, 2.0 * scale);
+    } else {
+      scale *= 0.5;
+    }
+  }
+}
+
+}  // namespace
+
+bool SerialChain::inverse_kinematics(const VectorX& x, bool, VectorQ& q) const noexcept {
+  const int rows = d_.task == TaskKind::kPlanar ? 2 : 3;
+  if (x.size() != rows || q.size() != dof() || !x.allFinite() || !q.allFinite()) return false;
+  const VectorQ zero = VectorQ::Zero(dof());
+  const auto error = [&](const VectorQ& qs, RobotData& d, VectorX& e) {
+    compute(qs, zero, d);
+    e = x - d.x.head(rows);
+  };
+  return levenberg_marquardt(*this, rows, error, q);
+}
+
+bool SerialChain::inverse_kinematics_rest(const VectorX& x, bool elbow_positive,
+                                          const VectorQ& rest, VectorQ& q) const noexcept {
+  if (!inverse_kinematics(x, elbow_positive, q)) return false;
+  const int rows = d_.task == TaskKind::kPlanar ? 2 : 3;
+  if (dof() <= rows || rest.size() != dof() || !rest.allFinite()) return true;
+  pull_toward_rest(*this, rows, rest,
+                   [&](VectorQ& qs) { return inverse_kinematics(x, elbow_positive, qs); }, q);
+  return true;
+}
+
+bool SerialChain::inverse_kinematics_pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                                          const VectorQ& rest, VectorQ& q) const noexcept {
+  if (d_.task != TaskKind::kPose || q.size() != dof() || !p.allFinite() || !R.allFinite() ||
+      !q.allFinite()) {
+    return false;
+  }
+  const VectorQ zero = VectorQ::Zero(dof());
+  // e = [p - x; log(R R_tool^T)], the Jacobian's rows [linear; angular] in the base frame
+  const auto error = [&](const VectorQ& qs, RobotData& d, VectorX& e) {
+    compute(qs, zero, d);
+    const Transform X = tool_pose(qs);
+    e.head<3>() = p - X.t;
+    const Eigen::AngleAxisd err(R * X.R.transpose());
+    e.tail<3>() = err.angle() * err.axis();
+  };
+  const auto solve = [&](VectorQ& qs) { return levenberg_marquardt(*this, 6, error, qs); };
+  if (!solve(q)) return false;
+  if (dof() > 6 && rest.size() == dof() && rest.allFinite()) pull_toward_rest(*this, 6, rest, solve, q);
+  return true;
 }
 
 double SerialChain::kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept {

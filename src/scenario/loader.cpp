@@ -412,12 +412,27 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
 
 ContactSpec read_contact(const Reader& r, const Field& f) {
   static const std::vector<KeySet> kSets{
-      {"kelvin_voigt", {"model", "stiffness", "damping"}},
-      {"hunt_crossley", {"model", "stiffness", "exponent", "damping"}},
-      {"rigid_bilateral", {"model", "baumgarte_frequency"}},
-      {"rigid_unilateral", {"model", "restitution", "baumgarte_frequency"}}};
+      {"kelvin_voigt", {"model", "stiffness", "damping", "friction"}},
+      {"hunt_crossley", {"model", "stiffness", "exponent", "damping", "friction"}},
+      {"rigid_bilateral", {"model", "baumgarte_frequency", "friction"}},
+      {"rigid_unilateral", {"model", "restitution", "baumgarte_frequency", "friction"}}};
   r.require_map(f, "a map with model and its parameters");
   ContactSpec spec;
+  const Field friction = r.child(f, "friction");
+  if (friction.node) {
+    r.require_map(friction, "a map with coefficient, model (regularized or stick_slip) and "
+                            "velocity_threshold");
+    r.check_keys(friction, {"coefficient", "model", "velocity_threshold"});
+    spec.friction.coefficient = r.number(r.child(friction, "coefficient"), non_negative(""));
+    const Field model = r.child(friction, "model");
+    if (model.node) {
+      spec.friction.model = r.choice(model, {"regularized", "stick_slip"}) == 0
+                                ? FrictionModel::kRegularized
+                                : FrictionModel::kStickSlip;
+    }
+    spec.friction.velocity_threshold = r.number_or(r.child(friction, "velocity_threshold"),
+                                                   positive("m/s"), spec.friction.velocity_threshold);
+  }
   const Field baumgarte = r.child(f, "baumgarte_frequency");
   switch (read_variant(r, f, "model", kSets)) {
     case 0:
@@ -579,19 +594,23 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
   // one key set per ControllerType, in enum order, named by the one name table
   using T = ControllerType;
   const auto name = [](T t) { return to_string(t); };
+  // keys of every type: the normal source, singularity handling, the null space of a redundant
+  // arm and the orientation of a pose task
+  const auto with_common = [](std::vector<std::string_view> own) {
+    std::vector<std::string_view> keys{"type", "inertia"};
+    keys.insert(keys.end(), own.begin(), own.end());
+    for (std::string_view k : {"normal", "normal_min_force", "singular_threshold",
+                               "singular_damping", "null_space", "orientation",
+                               "payload_compensation"}) {
+      keys.push_back(k);
+    }
+    return keys;
+  };
   static const std::vector<KeySet> kSets{
-      {name(T::kImpedance),
-       {"type", "inertia", "damping", "stiffness", "normal", "normal_min_force",
-        "singular_threshold", "singular_damping"}},
-      {name(T::kFuzzyUnidirectional),
-       {"type", "inertia", "fuzzy", "normal", "normal_min_force", "singular_threshold",
-        "singular_damping"}},
-      {name(T::kFuzzyRuleSet1),
-       {"type", "inertia", "fuzzy", "normal", "normal_min_force", "singular_threshold",
-        "singular_damping"}},
-      {name(T::kFuzzyRuleBase),
-       {"type", "inertia", "rule_base", "normal", "normal_min_force", "singular_threshold",
-        "singular_damping"}}};
+      {name(T::kImpedance), with_common({"damping", "stiffness"})},
+      {name(T::kFuzzyUnidirectional), with_common({"fuzzy"})},
+      {name(T::kFuzzyRuleSet1), with_common({"fuzzy"})},
+      {name(T::kFuzzyRuleBase), with_common({"rule_base"})}};
   r.require_map(f,
                 "a map with type (impedance, fuzzy_unidirectional, fuzzy_rule_set_1 or "
                 "fuzzy_rule_base) and its parameters");
@@ -619,6 +638,19 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
       r.number_or(r.child(f, "singular_threshold"), non_negative("m^2"), spec.singular_threshold);
   spec.singular_damping =
       r.number_or(r.child(f, "singular_damping"), non_negative("m"), spec.singular_damping);
+  const auto gains = [&](std::string_view key, const char* k_unit, const char* d_unit,
+                         ControllerSpec::Gains& g) {
+    const Field gf = r.child(f, key);
+    if (!gf.node) return;
+    r.require_map(gf, "a map with stiffness and damping");
+    r.check_keys(gf, {"stiffness", "damping"});
+    g.stiffness = r.number_or(r.child(gf, "stiffness"), non_negative(k_unit), g.stiffness);
+    g.damping = r.number_or(r.child(gf, "damping"), non_negative(d_unit), g.damping);
+  };
+  gains("null_space", "N m/rad", "N m s/rad", spec.null_space);
+  gains("orientation", "1/s^2", "1/s", spec.orientation);
+  const Field payload = r.child(f, "payload_compensation");
+  if (payload.node) spec.payload_compensation = r.choice(payload, {"false", "true"}) == 1;
   return spec;
 }
 

@@ -46,6 +46,9 @@ void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   km_min_ = std::min(km_min_, s.ctrl.k_m);
   km_max_ = std::max(km_max_, s.ctrl.k_m);
   max_pen_ = std::max(max_pen_, s.delta);
+  max_te_ = std::max(max_te_, std::sqrt(te2));
+  max_rot_ = std::max(max_rot_, s.ctrl.rot_err);
+  friction_work_ += s.friction_power * dt;
   if (s.t >= t_dist_ - 1e-12) {
     min_fn_dist_ = any_dist_ ? std::min(min_fn_dist_, fn) : fn;
     any_dist_ = true;
@@ -73,6 +76,9 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.rms_tangential_error_m = std::sqrt(sum_te2_ / n);
   m.saturated_s = sat_;
   m.damped_inverse_s = damped_;
+  m.max_tangential_error_m = max_te_;
+  m.max_orientation_error_rad = max_rot_;
+  m.friction_work_J = friction_work_;
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;
@@ -97,6 +103,9 @@ std::vector<std::pair<std::string, double>> Metrics::numeric() const {
           {"rms_tangential_error_m", rms_tangential_error_m},
           {"saturated_s", saturated_s},
           {"damped_inverse_s", damped_inverse_s},
+          {"max_tangential_error_m", max_tangential_error_m},
+          {"max_orientation_error_rad", max_orientation_error_rad},
+          {"friction_work_J", friction_work_J},
           {"steps", static_cast<double>(steps)},
           {"wall_time_s", wall_time_s}};
 }

@@ -1,6 +1,9 @@
 // the step: evaluation of one stage, the integrator, the located contact events
 #include "fuzzyforce/sim/simulator.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "fuzzyforce/sim/disturbance.hpp"
@@ -19,24 +22,50 @@ constexpr int kEventBisections = 50;
 
 }  // namespace
 
+const VectorX& Simulator::measured_wrench(const SimSample& s) noexcept {
+  // the force/torque sensor at the tool: the contact wrench and the weight of the payload it
+  // carries, m g at the payload's centre (its moment about the tool point for a pose task)
+  if (!has_payload_) return s.force;
+  Eigen::Vector3d p;
+  Eigen::Matrix3d R;
+  plant_->tool_frame(s.q, p, R);
+  const Eigen::Vector3d w = payload_.mass * payload_.gravity;
+  measured_ = s.force;
+  measured_.head<3>() += w;
+  if (measured_.size() == 6) measured_.tail<3>() += (R * payload_.com).cross(w);
+  return measured_;
+}
+
 Status Simulator::control(SimSample& s) noexcept {
   cin_.t = s.t;
   cin_.q = s.q;
   cin_.dq = s.dq;
-  cin_.force = s.force;
+  cin_.force = measured_wrench(s);
   cin_.normal = s.normal;
-  cin_.x_d = s.ref.x;
-  cin_.v_d = s.ref.v;
-  cin_.a_d = s.ref.a;
+  if (pose_) {
+    // the reference is a position; a pose's angular rows of x_d, v_d, a_d stay zero
+    cin_.x_d.head(space_) = s.ref.x;
+    cin_.v_d.head(space_) = s.ref.v;
+    cin_.a_d.head(space_) = s.ref.a;
+  } else {
+    cin_.x_d = s.ref.x;
+    cin_.v_d = s.ref.v;
+    cin_.a_d = s.ref.a;
+  }
   if (sensing_) {
     // what the sensors reported at the last step boundary (Sensors::sample)
     cin_.q += sensors_.q_noise();
     cin_.dq += sensors_.dq_noise();
     cin_.force = sensors_.force().head(cin_.force.size());
     if (sc_.controller.normal == NormalSource::kMeasuredForce) {
-      cin_.normal = sensors_.normal_estimate();
+      if (pose_) {
+        cin_.normal.head(space_) = sensors_.normal_estimate();
+      } else {
+        cin_.normal = sensors_.normal_estimate();
+      }
     }
   }
+  if (pose_) cin_.R_d = desired_rotation(cin_.normal);
   const Status st = controller_->update(cin_, s.ctrl);
   s.tau = s.ctrl.tau;
   s.saturated = saturate(tau_limits_, s.tau);
@@ -64,10 +93,11 @@ void Simulator::accelerations(SimSample& s) noexcept {
 }
 
 inline Status Simulator::respond(double fn, bool control_now, SimSample& out) noexcept {
-  // the normal force fn on the tool, the torque (the controller's at a control instant, else
-  // the held one), then eq. 1
+  // the normal force fn on the tool (and friction), the torque (the controller's at a control
+  // instant, else the held one), then eq. 1
   out.fn = fn;
   out.force = fn * out.normal;
+  const bool sticking = friction_ && fn > 0.0 && slide_friction(fn, out);
   Status st = Status::kOk;
   if (control_now) {
     st = control(out);
@@ -76,13 +106,63 @@ inline Status Simulator::respond(double fn, bool control_now, SimSample& out) no
     out.saturated = st_.held_saturated;
   }
   accelerations(out);
+  if (sticking) {
+    stick_friction(fn, out);
+    if (control_now && st == Status::kOk) st = control(out);
+    accelerations(out);
+  }
   return st;
+}
+
+bool Simulator::slide_friction(double fn, SimSample& out) noexcept {
+  // Coulomb friction against the tool's tangential velocity v_t; true when the stick-slip
+  // model sticks (stick_friction then finds the force once the accelerations are known)
+  const FrictionSpec& fr = sc_.contact.friction;
+  vt_.noalias() = out.tangents * (out.tangents.transpose() * out.xdot.head(space_));
+  const double speed = vt_.norm();
+  out.friction_power = 0.0;
+  if (fr.model == FrictionModel::kStickSlip && speed < fr.velocity_threshold) {
+    ft_.setZero(space_);
+    return true;
+  }
+  ft_ = (-fr.coefficient * fn / std::max(speed, fr.velocity_threshold)) * vt_;
+  out.force.head(space_) += ft_;
+  out.friction_power = ft_.dot(vt_);
+  return false;
+}
+
+void Simulator::stick_friction(double fn, SimSample& out) noexcept {
+  // Karnopp's stick band: the tangential force that brings the sliding velocity to zero within
+  // one step, a_t = -v_t / dt, from the arm's tangential inverse apparent mass
+  // W = T^T J M^-1 J^T T at the torque of the first pass (the controller's reaction to the
+  // force it is about to measure is left out), limited to mu fn, else sliding at mu fn
+  const FrictionSpec& fr = sc_.contact.friction;
+  const auto T = out.tangents;
+  const auto Jp = pd_.J.topRows(space_);
+  const Eigen::Index nt = T.cols();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSpace - 1, kMaxSpace - 1> W(nt, nt);
+  for (Eigen::Index c = 0; c < nt; ++c) {
+    const VectorQ u = llt_.solve(VectorQ(Jp.transpose() * T.col(c)));
+    W.col(c) = T.transpose() * (Jp * u);
+  }
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpace - 1, 1> a_t =
+      T.transpose() * (out.xddot.head(space_) + vt_ / dt_);
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpace - 1, 1> f_t = -W.ldlt().solve(a_t);
+  ft_.noalias() = T * f_t;
+  const double limit = fr.coefficient * fn;
+  if (!(ft_.norm() <= limit)) ft_ *= limit / ft_.norm();
+  if (!ft_.allFinite()) ft_.setZero(space_);
+  out.force.head(space_) += ft_;
+  out.friction_power = ft_.dot(vt_);
 }
 
 Status Simulator::constraint_force(bool control_now, SimSample& out) noexcept {
   // the algebraic loop: the torque depends on the force, the acceleration on both
-  const ConstraintKinematics k{out.delta, -out.normal.dot(out.xdot),
-                               out.xdot.dot(sq_.hessian * out.xdot)};
+  // d_ddot = -n^T x_ddot + x_dot^T H x_dot over the position rows
+  const double curvature_term =
+      pose_ ? out.xdot.head<3>().dot(sq_.hessian * out.xdot.head<3>())
+            : out.xdot.dot(sq_.hessian * out.xdot);
+  const ConstraintKinematics k{out.delta, -out.normal.dot(out.xdot), curvature_term};
   auto accel = [&](double lambda, double& n_xddot) noexcept {
     const Status st = respond(lambda, control_now, out);
     n_xddot = out.normal.dot(out.xddot);
@@ -112,7 +192,11 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
   out.x = pd_.x;
   out.xdot = pd_.xdot;
   surface_->query(pd_.x, sq_);
-  out.normal = sq_.normal;
+  if (pose_) {
+    out.normal.head(space_) = sq_.normal;  // the angular rows stay zero
+  } else {
+    out.normal = sq_.normal;
+  }
   out.tangents = sq_.tangents;
   out.delta = sq_.distance;
   trajectory_.evaluate(t, out.ref);
@@ -161,9 +245,10 @@ void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
   plant_->compute(q, dq, pd_);
   llt_.compute(pd_.M);
   surface_->query(pd_.x, sq_);
-  const double vn = sq_.normal.dot(pd_.xdot);  // < 0 while approaching the solid
-  const VectorQ u = llt_.solve(VectorQ(pd_.J.transpose() * sq_.normal));
-  const double inv_meff = sq_.normal.dot(pd_.J * u);
+  const auto Jp = pd_.J.topRows(space_);          // the position rows
+  const double vn = sq_.normal.dot(pd_.xdot.head(space_));  // < 0 while approaching the solid
+  const VectorQ u = llt_.solve(VectorQ(Jp.transpose() * sq_.normal));
+  const double inv_meff = sq_.normal.dot(Jp * u);
   const ImpactOutcome out = contact_->impact(vn, inv_meff);
   if (vn < 0.0) dq += out.impulse * u;
   st_.contact_mode = out.sticks;
@@ -264,7 +349,7 @@ Status Simulator::finish_step(double t1) noexcept {
     // runs on what they report
     st = evaluate_mode(t1, end_q_, end_dq_, false, t_dist, st_.now, true);
     if (st == Status::kOk) {
-      sensors_.sample(st_.now.force);
+      sensors_.sample(measured_wrench(st_.now));
       if (control_instant(st_.k)) st = evaluate_mode(t1, end_q_, end_dq_, true, t_dist, st_.now, true);
     }
   } else {

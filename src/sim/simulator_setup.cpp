@@ -2,8 +2,11 @@
 // state, and the messages (load-time warnings, the probable cause of a failure)
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "fuzzyforce/core/error.hpp"
@@ -40,6 +43,18 @@ std::string tuple(const Vec& v) {
   return out + ")";
 }
 
+// the payload a robot spec holds at its tool, with its gravity (none for a planar arm)
+std::optional<NominalPayload> payload_of(const RobotSpec& r) {
+  if (!r.payload || r.type != "urdf" || r.gravity.size() != 3) return std::nullopt;
+  NominalPayload p;
+  p.mass = r.payload->mass;
+  for (int i = 0; i < 3; ++i) {
+    p.com[i] = r.payload->com[static_cast<std::size_t>(i)];
+    p.gravity[i] = r.gravity[static_cast<std::size_t>(i)];
+  }
+  return p;
+}
+
 }  // namespace
 
 SimSample make_sim_sample(int n, int m) {
@@ -47,13 +62,14 @@ SimSample make_sim_sample(int n, int m) {
   s.q = VectorQ::Zero(n);
   s.dq = VectorQ::Zero(n);
   s.qdd = VectorQ::Zero(n);
-  s.x = VectorX::Zero(m);
+  const int p = position_rows(m);
+  s.x = VectorX::Zero(p);
   s.xdot = VectorX::Zero(m);
   s.xddot = VectorX::Zero(m);
-  s.ref = make_reference(m);
+  s.ref = make_reference(p);
   s.force = VectorX::Zero(m);
   s.normal = VectorX::Zero(m);
-  s.tangents = MatrixXT::Zero(m, m - 1);
+  s.tangents = MatrixXT::Zero(p, p - 1);
   s.fdist = VectorX::Zero(m);
   s.tau = VectorQ::Zero(n);
   s.ctrl.tau = VectorQ::Zero(n);
@@ -72,9 +88,11 @@ Simulator::Simulator(const Scenario& sc)
       controller_(built(sc.source,
                         [&] {
                           return make_controller(sc.controller, nominal_,
-                                                 make_force_targets(sc.force));
+                                                 make_force_targets(sc.force), sc.initial.q_rest,
+                                                 payload_of(sc.robot));
                         })),
-      trajectory_(built(sc.source, [&] { return Trajectory(sc.trajectory, plant_->task_dim()); })),
+      trajectory_(built(sc.source,
+                        [&] { return Trajectory(sc.trajectory, position_rows(plant_->task_dim())); })),
       sensors_(sc.sensor, sc.simulation.dt, plant_->task_dim(), plant_->dof(),
                sc.controller.normal, sc.controller.normal_min_force) {
   const std::string& src = sc.source;
@@ -87,11 +105,22 @@ Simulator::Simulator(const Scenario& sc)
   sensing_ = sc.sensor.active() || sc.controller.normal == NormalSource::kMeasuredForce;
 
   const int n = plant_->dof(), m = plant_->task_dim();
+  space_ = position_rows(m);
+  pose_ = m == 6;
+  friction_ = sc.contact.friction.coefficient > 0.0;
+  // the force/torque sensor at the tool carries the plant's payload: its weight is measured
+  if (const auto p = payload_of(sc.plant_given ? sc.plant : sc.robot); p && p->mass > 0.0) {
+    payload_ = *p;
+    has_payload_ = true;
+  }
+  vt_ = VectorX::Zero(space_);
+  measured_ = VectorX::Zero(m);
+  ft_ = VectorX::Zero(space_);
   st_.now = make_sim_sample(n, m);
   stage_ = make_sim_sample(n, m);
   probe_ = make_sim_sample(n, m);
   pd_ = make_data(*plant_);
-  sq_ = make_surface_query(m);
+  sq_ = make_surface_query(space_);
   cin_ = make_control_input(*plant_);
   // compute() rather than the size constructor: the latter leaves m_info uninitialised (UBSan)
   llt_.compute(MatrixQ::Identity(n, n));
@@ -108,16 +137,18 @@ Simulator::Simulator(const Scenario& sc)
   }
   for (std::size_t i = 0; i < sc.disturbances.size(); ++i) {
     const DisturbanceSpec& d = sc.disturbances[i];
-    if (d.direction == DisturbanceDirection::kFixed && static_cast<int>(d.vector.size()) != m) {
-      throw ScenarioError(fmt::format("{}: disturbances[{}].direction: expected {} components, found {}",
-                                      src, i, m, d.vector.size()));
+    const int given = static_cast<int>(d.vector.size());
+    if (d.direction == DisturbanceDirection::kFixed && given != m && given != space_) {
+      throw ScenarioError(fmt::format(
+          "{}: disturbances[{}].direction: expected {} components{}, found {}", src, i, space_,
+          m != space_ ? fmt::format(" (or {}, a force and a moment)", m) : std::string(), given));
     }
   }
-  if (surface_->dim() != m) {
+  if (surface_->dim() != space_) {
     throw ScenarioError(fmt::format(
-        "{}: robot.task: expected a task of {} axes, the dimension of surface {} (3-D surfaces and "
-        "tasks come with 3-D force control), found {}",
-        src, surface_->dim(), sc.surface.type, m));
+        "{}: robot.task: surface {} lives in {} dimensions, the task's position has {} (a planar "
+        "task needs a curve: circle, line, ellipse; position and pose a 3-D surface)",
+        src, sc.surface.type, surface_->dim(), space_));
   }
   controller_->activate();
 
@@ -128,7 +159,7 @@ Simulator::Simulator(const Scenario& sc)
   for (int i = 0; i < n && i < static_cast<int>(sc.initial.q_rest.size()); ++i) {
     rest[i] = sc.initial.q_rest[static_cast<std::size_t>(i)];
   }
-  Reference r = make_reference(m);
+  Reference r = make_reference(space_);
   VectorQ q = rest, dq = VectorQ::Zero(n);
   const double T = sc.simulation.duration;
   const long samples = std::max(1L, std::lround(T / 1e-3));
@@ -143,13 +174,35 @@ Simulator::Simulator(const Scenario& sc)
   }
 
   // start state
+  if (pose_) {
+    // R_d keeps the tool x axis near the one of the rest posture (or of the given start)
+    Eigen::Vector3d p;
+    Eigen::Matrix3d R;
+    if (sc.initial.at_reference) {
+      plant_->tool_frame(rest, p, R);
+    } else {
+      for (int i = 0; i < n; ++i) q[i] = sc.initial.q[static_cast<size_t>(i)];
+      plant_->tool_frame(q, p, R);
+    }
+    tool_x_ref_ = R.col(0);
+  }
   if (sc.initial.at_reference) {
     trajectory_.evaluate(0.0, r);
     q = rest;
-    if (!plant_->inverse_kinematics(r.x, sc.initial.elbow_positive, q)) {
+    bool reached = false;
+    if (pose_) {
+      // the tool on the reference with its axis along the inward normal there
+      surface_->query(r.x, sq_);
+      VectorX n_task = VectorX::Zero(m);
+      n_task.head(space_) = sq_.normal;
+      reached = plant_->inverse_kinematics_pose(r.x.head<3>(), desired_rotation(n_task), rest, q);
+    } else {
+      reached = plant_->inverse_kinematics_rest(r.x, sc.initial.elbow_positive, rest, q);
+    }
+    if (!reached) {
       throw ScenarioError(fmt::format(
-          "{}: initial.at: the reference at t = 0, {} m, is out of reach of the arm", src,
-          tuple(r.x)));
+          "{}: initial.at: the reference at t = 0, {} m, is out of reach of the arm{}", src,
+          tuple(r.x), pose_ ? " with the tool along the surface normal" : ""));
     }
   } else {
     for (int i = 0; i < n; ++i) q[i] = sc.initial.q[static_cast<size_t>(i)];
@@ -158,6 +211,23 @@ Simulator::Simulator(const Scenario& sc)
     }
   }
   start(q, dq);
+}
+
+Eigen::Matrix3d Simulator::desired_rotation(const VectorX& normal) const noexcept {
+  // the tool z axis along the inward normal, its x axis the reference axis made orthogonal
+  const Eigen::Vector3d z = -normal.head<3>().normalized();
+  Eigen::Vector3d x = tool_x_ref_ - tool_x_ref_.dot(z) * z;
+  if (x.norm() < 1e-6) {
+    // the reference axis along the normal: any orthogonal axis, chosen deterministically
+    const Eigen::Vector3d a = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    x = a - a.dot(z) * z;
+  }
+  x.normalize();
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
 }
 
 void Simulator::start(const VectorQ& q, const VectorQ& dq) {
@@ -177,7 +247,7 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
     }
     st_.contact_mode = std::abs(sq_.distance) <= kOnSurfaceTol;
   }
-  sensors_.reset(sq_.normal);
+  sensors_.reset(sq_.normal);  // the estimate has the surface's rows
   const Status st = evaluate_mode(0.0, q, dq, true, 0.5 * dt_, st_.now, false);
   if (st != Status::kOk) {
     throw ScenarioError(

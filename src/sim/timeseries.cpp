@@ -24,31 +24,56 @@ std::string task_axis_name(int i) {
 
 std::vector<std::string> timeseries_columns(int dof, int task_dim,
                                             const std::vector<std::string>& strength_names) {
+  if (task_dim != 2 && task_dim != 3 && task_dim != 6) {
+    throw std::invalid_argument("timeseries: expected a task of 2, 3 or 6 rows, got " +
+                                std::to_string(task_dim));
+  }
+  // a pose's angular rows have no reference position: the axes are the position rows
+  const int p = task_dim == 6 ? 3 : task_dim;
+  const bool spatial = p == 3;
   std::vector<std::string> c{"t"};
   add_joints(c, "q", dof);
   add_joints(c, "dq", dof);
-  add_axes(c, "", "", task_dim);
-  add_axes(c, "", "d", task_dim);
+  add_axes(c, "", "", p);
+  add_axes(c, "", "d", p);
   c.push_back("fn");
-  add_axes(c, "f", "", task_dim);
+  add_axes(c, "f", "", p);
+  if (spatial) add_axes(c, "t", "", 3);
   add_joints(c, "tau", dof);
   for (const char* name : {"dm", "km", "s", "contact"}) c.push_back(name);
   c.insert(c.end(), strength_names.begin(), strength_names.end());
   c.push_back("delta");
   c.push_back("fm_meas");
-  add_axes(c, "fd", "", task_dim);
-  add_axes(c, "e", "", task_dim);
+  add_axes(c, "fd", "", p);
+  add_axes(c, "e", "", p);
   c.push_back("damped");
   c.push_back("saturated");
+  if (spatial) {
+    add_axes(c, "n", "", 3);
+    c.push_back("rot_err");
+  }
   return c;
 }
+
+namespace {
+
+std::vector<std::size_t> flag_columns(const std::vector<std::string>& cols) {
+  std::vector<std::size_t> flags;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (cols[i] == "contact") flags.push_back(i);
+  }
+  return flags;
+}
+
+}  // namespace
 
 TimeseriesRecorder::TimeseriesRecorder(std::string path, int dof, int task_dim,
                                        std::vector<std::string> strength_names,
                                        std::size_t capacity)
     : n_strengths_(strength_names.size()),
+      spatial_(task_dim != 2),
       out_(std::move(path), timeseries_columns(dof, task_dim, strength_names), capacity,
-           {static_cast<std::size_t>(1 + 3 * dof + 3 * task_dim + 4)}) {
+           flag_columns(timeseries_columns(dof, task_dim, strength_names))) {
   if (n_strengths_ > static_cast<std::size_t>(kMaxRuleStrengths)) {
     throw std::runtime_error("recorder: too many rule strengths");
   }
@@ -62,13 +87,23 @@ bool TimeseriesRecorder::push(const SimSample& s) noexcept {
   auto put_all = [&](const auto& v) noexcept {
     for (Eigen::Index i = 0; i < v.size(); ++i) row_[c++] = v[i];
   };
+  // the first p rows of a task vector (p = the position rows), then for a spatial task the
+  // moment rows (zero unless the task is a pose)
+  const Eigen::Index p = s.x.size();
+  auto put_force = [&](const VectorX& f) noexcept {
+    for (Eigen::Index i = 0; i < p; ++i) put(f[i]);
+  };
+  auto put_moment = [&](const VectorX& f) noexcept {
+    for (Eigen::Index i = 3; i < 6; ++i) put(i < f.size() ? f[i] : 0.0);
+  };
   put(s.t);
   put_all(s.q);
   put_all(s.dq);
   put_all(s.x);
   put_all(s.ref.x);
   put(s.fn);
-  put_all(s.force);
+  put_force(s.force);
+  if (spatial_) put_moment(s.force);
   put_all(s.tau);
   put(s.ctrl.d_m);
   put(s.ctrl.k_m);
@@ -77,10 +112,14 @@ bool TimeseriesRecorder::push(const SimSample& s) noexcept {
   for (std::size_t i = 0; i < n_strengths_; ++i) put(s.ctrl.strengths[i]);
   put(s.delta);
   put(s.ctrl.f_m);
-  put_all(s.fdist);
-  for (Eigen::Index i = 0; i < s.x.size(); ++i) put(s.ref.x[i] - s.x[i]);
+  put_force(s.fdist);
+  for (Eigen::Index i = 0; i < p; ++i) put(s.ref.x[i] - s.x[i]);
   put(s.ctrl.damped_inverse ? 1.0 : 0.0);
   put(s.saturated ? 1.0 : 0.0);
+  if (spatial_) {
+    for (Eigen::Index i = 0; i < p; ++i) put(s.normal[i]);
+    put(s.ctrl.rot_err);
+  }
   return out_.push(row_.data());
 }
 

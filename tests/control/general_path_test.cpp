@@ -139,8 +139,10 @@ TEST(GeneralPath, DampedInverseOnThreeLinksIsTheDenseDampedLeastSquares) {
   EXPECT_LT(worst.value, kRel);
 }
 
-// a 2-link arm with the task (x, y, phi) has a 3x2 Jacobian: no inverse, no eq. 7
-TEST(GeneralPath, NonSquareJacobianIsRefused) {
+// a 2-link arm with the task (x, y, phi) has a 3x2 Jacobian: more task rows than joints, no
+// inverse of any kind, so no eq. 7 (a redundant arm, fewer rows than joints, is the operational
+// space path of operational_space_test.cpp)
+TEST(GeneralPath, OverdeterminedTaskIsRefused) {
   const auto model = std::make_shared<const PlanarNLink>(lopsided_nlink(2));
   const PlanarNLink& arm = *model;
   RobotData d = make_data(arm);
@@ -149,12 +151,14 @@ TEST(GeneralPath, NonSquareJacobianIsRefused) {
   q << 0.3, 1.1;
   dq << 0.5, -0.2;
   arm.compute(q, dq, d);
+  // J M^-1 J^T is 3x3 of rank 2: singular
   EXPECT_EQ(compute_task_space(d, ts), Status::kSingular);
   try {
     ImpedanceController ctrl(model, ForceTargets{10.0, 12.0, 1.0}, 1.2, 15.0, 60.0);
     FAIL() << "accepted a 3x2 Jacobian";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("square Jacobian"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at least as many joints as task rows"), std::string::npos)
+        << e.what();
   }
 }
 

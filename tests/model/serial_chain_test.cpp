@@ -287,6 +287,55 @@ TEST(SerialChain, InverseKinematicsRoundTrip) {
   }
 }
 
+// the rest-posture pull for redundant tasks (UR5e and Panda with a 3-row position task): the
+// solution reaches x, is no farther from the rest posture than the plain solution from the same
+// start, and is a stationary point of |q - rest|^2 on the self-motion manifold: the null-space
+// component of q - rest vanishes wherever no joint is at its limit
+TEST(SerialChain, InverseKinematicsPullsTowardRest) {
+  for (const Arm& a : {kArms[1], kArms[2]}) {
+    const SerialChain chain = shipped(a, TaskKind::kPosition);
+    const int n = chain.dof();
+    Rng r(31);
+    int checked = 0, stationary = 0;
+    for (int k = 0; k < 20; ++k) {
+      VectorQ target(n), rest(n);
+      for (int i = 0; i < n; ++i) {
+        const JointLimits& l = chain.description().joints[static_cast<std::size_t>(i)].limits;
+        const double lo = std::max(l.lower, -2.5), hi = std::min(l.upper, 2.5);
+        target[i] = uniform(r, lo, hi);
+        rest[i] = 0.5 * (lo + hi) + 0.2 * (target[i] - 0.5 * (lo + hi));
+      }
+      VectorX x;
+      chain.forward_kinematics(target, x);
+      const VectorQ seed = rest + 0.5 * (target - rest);
+      VectorQ plain = seed, pulled = seed;
+      if (!chain.inverse_kinematics(x, true, plain)) continue;
+      ASSERT_TRUE(chain.inverse_kinematics_rest(x, true, rest, pulled)) << a.file;
+      ++checked;
+      VectorX back;
+      chain.forward_kinematics(pulled, back);
+      EXPECT_LT((back - x).norm(), 1e-10) << a.file;
+      EXPECT_LE((pulled - rest).norm(), (plain - rest).norm() + 1e-12) << a.file;
+      bool at_limit = false;
+      for (int i = 0; i < n; ++i) {
+        const JointLimits& l = chain.description().joints[static_cast<std::size_t>(i)].limits;
+        at_limit = at_limit || pulled[i] <= l.lower + 1e-9 || pulled[i] >= l.upper - 1e-9;
+      }
+      if (at_limit) continue;
+      RobotData d;
+      chain.compute(pulled, VectorQ::Zero(n), d);
+      const Eigen::MatrixXd J = d.J.topRows(3);
+      const Eigen::MatrixXd N =
+          Eigen::MatrixXd::Identity(n, n) - J.completeOrthogonalDecomposition().pseudoInverse() * J;
+      const Eigen::VectorXd offset = pulled - rest;
+      EXPECT_LT((N * offset).norm(), 1e-5 * std::max(1.0, offset.norm())) << a.file << " case " << k;
+      ++stationary;
+    }
+    EXPECT_GE(checked, 15) << a.file;
+    EXPECT_GE(stationary, 10) << a.file;
+  }
+}
+
 // bad descriptions are refused with a message naming the joint
 TEST(SerialChain, RefusesNonPhysicalBodies) {
   Rng r(29);

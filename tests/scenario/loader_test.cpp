@@ -439,7 +439,7 @@ const Mutation kMutations[] = {
     {"stiffness_string", "contact", "stiffness: 1.0e4", "stiffness: stiff", "contact.stiffness",
      "found 'stiff'"},
     {"stiffness_misspelt", "contact", "stiffness:", "stifness:", "contact.stifness",
-     "unknown key, expected one of model, stiffness, damping (did you mean 'stiffness'?)"},
+     "unknown key, expected one of model, stiffness, damping, friction (did you mean 'stiffness'?)"},
     {"contact_damping_negative", "contact", "damping: 0.0", "damping: -1", "contact.damping",
      "expected a number >= 0 (N s/m), found -1"},
     {"contact_damping_inf", "contact", "damping: 0.0", "damping: .inf", "contact.damping",
@@ -450,7 +450,7 @@ const Mutation kMutations[] = {
      "(did you mean 'damping'?)"},
     {"bilateral_stiffness", "contact", "model: kelvin_voigt", "model: rigid_bilateral",
      "contact.stiffness",
-     "unknown key, expected one of model, baumgarte_frequency ('stiffness' applies to model "
+     "unknown key, expected one of model, baumgarte_frequency, friction ('stiffness' applies to model "
      "kelvin_voigt, hunt_crossley, not rigid_bilateral)",
      1},
     {"unilateral_restitution", "contact", "model: kelvin_voigt\n  stiffness: 1.0e4\n  damping: 0.0",
@@ -468,7 +468,7 @@ const Mutation kMutations[] = {
      "(did you mean 'baumgarte_frequency'?)", 1},
     {"hunt_crossley_exponent", "contact", "damping: 0.0", "damping: 0.0\n  exponent: 0.5",
      "contact.exponent",
-     "unknown key, expected one of model, stiffness, damping ('exponent' "
+     "unknown key, expected one of model, stiffness, damping, friction ('exponent' "
      "applies to model hunt_crossley, not kelvin_voigt)",
      1},
     {"hunt_crossley_exponent_low", "contact", "model: kelvin_voigt",
@@ -671,7 +671,8 @@ const Mutation kMutations[] = {
     {"impedance_with_fuzzy", "controller", "stiffness: 60.0",
      "stiffness: 60.0\n  fuzzy: {d_small: 5}", "controller.fuzzy",
      "unknown key, expected one of type, inertia, damping, stiffness, normal, normal_min_force, "
-     "singular_threshold, singular_damping ('fuzzy' applies to type fuzzy_unidirectional, "
+     "singular_threshold, singular_damping, null_space, orientation, payload_compensation "
+     "('fuzzy' applies to type fuzzy_unidirectional, "
      "fuzzy_rule_set_1, not impedance)",
      1},
     {"fuzzy_with_damping", "controller", kImpedanceBlock,
@@ -736,7 +737,8 @@ const Mutation kMutations[] = {
      "found nothing (null)"},
     {"normal_misspelt", "controller", "normal: geometry", "nromal: geometry", "controller.nromal",
      "unknown key, expected one of type, inertia, damping, stiffness, normal, normal_min_force, "
-     "singular_threshold, singular_damping (did you mean 'normal'?)"},
+     "singular_threshold, singular_damping, null_space, orientation, payload_compensation (did "
+     "you mean 'normal'?)"},
     {"normal_bad_on_fuzzy", "controller",
      "  type: impedance\n  inertia: 1.2\n  damping: 15.0\n  stiffness: 60.0\n  normal: geometry\n",
      "  type: fuzzy_rule_set_1\n  inertia: 1.2\n  normal: force\n", "controller.normal",
@@ -1068,12 +1070,20 @@ void expect_new_keys_default(const Scenario& s) {
 }
 
 void expect_paper_common(const Scenario& s) {
-  EXPECT_EQ(s.robot.type, "planar_2link");
-  EXPECT_EQ(s.robot.link_lengths, (std::vector<double>{0.6, 0.6}));
-  EXPECT_EQ(s.robot.masses, (std::vector<double>{0.1, 0.1}));
-  EXPECT_EQ(s.robot.com, (std::vector<double>{0.3, 0.3}));
-  EXPECT_EQ(s.robot.inertias, (std::vector<double>{0.3, 0.3}));
-  EXPECT_EQ(s.robot.gravity, (std::vector<double>{0.0, -9.81}));
+  if (s.robot.type == "urdf") {
+    // the paper's arm read from its URDF (robots/planar_2link.urdf, checked against Planar2Link
+    // in serial_chain_test.cpp), in the plane, with the paper's gravity
+    EXPECT_EQ(fs::path(s.robot.file).filename().string(), "planar_2link.urdf");
+    EXPECT_EQ(s.robot.task, TaskKind::kPlanar);
+    EXPECT_EQ(s.robot.gravity, (std::vector<double>{0.0, -9.81, 0.0}));
+  } else {
+    EXPECT_EQ(s.robot.type, "planar_2link");
+    EXPECT_EQ(s.robot.link_lengths, (std::vector<double>{0.6, 0.6}));
+    EXPECT_EQ(s.robot.masses, (std::vector<double>{0.1, 0.1}));
+    EXPECT_EQ(s.robot.com, (std::vector<double>{0.3, 0.3}));
+    EXPECT_EQ(s.robot.inertias, (std::vector<double>{0.3, 0.3}));
+    EXPECT_EQ(s.robot.gravity, (std::vector<double>{0.0, -9.81}));
+  }
   EXPECT_EQ(s.surface.type, "circle");
   EXPECT_EQ(s.surface.center, (std::vector<double>{0.8, -0.4}));
   EXPECT_DOUBLE_EQ(s.surface.radius, 0.3);
@@ -1120,17 +1130,20 @@ TEST(ShippedScenarios, ImpedanceHasThePaperValues) {
 
 // every file in scenarios/ loads, is named after its file, and differs from the paper's
 // Section 4 setting only in its controller
-TEST(ShippedScenarios, EveryScenarioIsThePaperSettingWithItsOwnController) {
+// the planar scenarios (the paper's, its rule-base variants, and the paper through the URDF
+// layer); the 3-D ones (a urdf arm with a position or pose task) are checked where they run
+TEST(ShippedScenarios, EveryPlanarScenarioIsThePaperSettingWithItsOwnController) {
   int n = 0;
   for (const auto& entry : fs::directory_iterator(std::string(FF_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
+    if (load_scenario(entry.path().string()).surface.type != "circle") continue;
     SCOPED_TRACE(entry.path().string());
     const Scenario s = load_scenario(entry.path().string());
     EXPECT_EQ(s.name, entry.path().stem().string());
     expect_paper_common(s);
     ++n;
   }
-  EXPECT_GE(n, 4);
+  EXPECT_GE(n, 5);
 }
 
 TEST(ShippedScenarios, FuzzyHasThePaperValues) {
@@ -1670,7 +1683,7 @@ TEST(Overrides, ErrorsNameThePathAndTheOrigin) {
             "found .nan");
   EXPECT_EQ(error_of(kBase, {parse_override("contact.stifness=1")}),
             "test.yaml: contact.stifness (from --set): unknown key, expected one of model, "
-            "stiffness, damping (did you mean 'stiffness'?)");
+            "stiffness, damping, friction (did you mean 'stiffness'?)");
   EXPECT_EQ(error_of(kBase, {parse_override("disturbances[3].magnitude=1")}),
             "test.yaml: disturbances[3] (from --set): expected an index below 1 (the list has 1 "
             "item), found 3");
@@ -1690,8 +1703,8 @@ TEST(Overrides, ErrorsNameThePathAndTheOrigin) {
   EXPECT_EQ(error_of(kBase, {parse_override("controller.fuzzy={d_small: 1}")}),
             "test.yaml: controller.fuzzy (from --set): unknown key, expected one of type, "
             "inertia, damping, stiffness, normal, normal_min_force, singular_threshold, "
-            "singular_damping ('fuzzy' applies to type fuzzy_unidirectional, fuzzy_rule_set_1, "
-            "not impedance)");
+            "singular_damping, null_space, orientation, payload_compensation ('fuzzy' applies to "
+            "type fuzzy_unidirectional, fuzzy_rule_set_1, not impedance)");
   EXPECT_EQ(error_of(kBase, {parse_override("force={a: 1, a: 2}")}),
             "test.yaml: force.a (from --set): duplicate key, expected each key once in a map");
   const std::string bad_path = error_of(kBase, {Override{"a..b", "1"}});

@@ -189,7 +189,8 @@ const BadCase kBad[] = {
     {"rule_base_missing", "  rule_base:\n", "  rule_bas:\n", "  rule_bas:",
      "controller.rule_bas",
      "unknown key, expected one of type, inertia, rule_base, normal, normal_min_force, "
-     "singular_threshold, singular_damping (did you mean 'rule_base'?)"},
+     "singular_threshold, singular_damping, null_space, orientation, payload_compensation (did "
+     "you mean 'rule_base'?)"},
     {"lambda_zero", "    lambda: 5 ", "    lambda: 0 ", "    lambda: 0", "controller.rule_base.lambda",
      "expected a number > 0 (1/s), found 0"},
     {"lambda_string", "    lambda: 5 ", "    lambda: five ", "    lambda: five",

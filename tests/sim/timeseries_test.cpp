@@ -37,25 +37,32 @@ TEST(Timeseries, PlanarTwoLinkColumnsAreTheContract) {
   EXPECT_EQ(bare[18], "delta");
 }
 
-// 3 joints and a 3-D task: one column per joint (q1..q3, dq1..dq3, tau1..tau3) and per task
-// axis (x,y,z, xd,yd,zd, fx,fy,fz, fdx,fdy,fdz, ex,ey,ez), in the contract's order, no name twice
+// 3 joints and a 3-D task: one column per joint (q1..q3, dq1..dq3, tau1..tau3) and per position
+// axis (x,y,z, xd,yd,zd, fx,fy,fz, fdx,fdy,fdz, ex,ey,ez), the sensor moment tx,ty,tz, the normal
+// nx,ny,nz and rot_err, in the contract's order, no name twice; a pose task has the same columns
 TEST(Timeseries, ColumnsAreNamedFromJointsAndTaskAxes) {
   const Columns c = timeseries_columns(3, 3, {"w1", "w2"});
   const Columns expected{"t",  "q1",   "q2",     "q3",       "dq1", "dq2", "dq3", "x",
                          "y",  "z",    "xd",     "yd",       "zd",  "fn",  "fx",  "fy",
-                         "fz", "tau1", "tau2",   "tau3",     "dm",  "km",  "s",   "contact",
+                         "fz", "tx",   "ty",     "tz",       "tau1", "tau2",   "tau3",
+                         "dm",  "km",  "s",   "contact",
                          "w1", "w2",   "delta",  "fm_meas",  "fdx", "fdy", "fdz", "ex",
-                         "ey", "ez",   "damped", "saturated"};
+                         "ey", "ez",   "damped", "saturated", "nx", "ny", "nz", "rot_err"};
   EXPECT_EQ(c, expected);
+  EXPECT_EQ(timeseries_columns(3, 6, {"w1", "w2"}), expected);
   EXPECT_EQ(std::set<std::string>(c.begin(), c.end()).size(), c.size());
-  // the count: t, 3 per joint, 5 per axis, fn, dm, km, s, contact, delta, fm_meas, the two flags
+  // the count: t, 3 per joint, 5 per position axis, fn, dm, km, s, contact, delta, fm_meas, the
+  // two flags; a spatial task adds the moment, the normal and rot_err
   for (int dof = 1; dof <= kMaxDof; ++dof) {
-    for (int m = 2; m <= kMaxTask; ++m) {
+    for (int m : {2, 3, 6}) {
       const Columns cc = timeseries_columns(dof, m, {"a"});
-      EXPECT_EQ(cc.size(), static_cast<std::size_t>(1 + 3 * dof + 5 * m + 10)) << dof << " " << m;
+      const std::size_t p = m == 2 ? 2 : 3;
+      const std::size_t extra = m == 2 ? 0 : 7;
+      EXPECT_EQ(cc.size(), 1 + 3 * dof + 5 * p + 10 + extra) << dof << " " << m;
       EXPECT_EQ(std::set<std::string>(cc.begin(), cc.end()).size(), cc.size()) << dof << " " << m;
     }
   }
+  EXPECT_THROW(timeseries_columns(2, 4, {}), std::invalid_argument);
   EXPECT_EQ(task_axis_name(0), "x");
   EXPECT_EQ(task_axis_name(2), "z");
   EXPECT_EQ(task_axis_name(5), "rz");
@@ -87,7 +94,12 @@ std::map<std::string, double> expected_cells(const SimSample& s, const Columns& 
     e["f" + a] = s.force[i];
     e["fd" + a] = s.fdist[i];
     e["e" + a] = s.ref.x[i] - s.x[i];
+    if (s.x.size() == 3) {
+      e["n" + a] = s.normal[i];
+      e["t" + a] = s.force.size() == 6 ? s.force[3 + i] : 0.0;
+    }
   }
+  if (s.x.size() == 3) e["rot_err"] = s.ctrl.rot_err;
   e["fn"] = s.fn;
   e["dm"] = s.ctrl.d_m;
   e["km"] = s.ctrl.k_m;
@@ -128,9 +140,10 @@ TEST(Timeseries, RecorderWritesTheSampleUnderEachColumnName) {
       for (VectorQ* q : {&s.q, &s.dq, &s.tau}) {
         for (int j = 0; j < 3; ++j) (*q)[j] = next();
       }
-      for (VectorX* x : {&s.x, &s.ref.x, &s.force, &s.fdist}) {
+      for (VectorX* x : {&s.x, &s.ref.x, &s.force, &s.fdist, &s.normal}) {
         for (int i = 0; i < 3; ++i) (*x)[i] = -next();
       }
+      s.ctrl.rot_err = next();
       s.fn = r % 2 == 0 ? next() : -next();  // contact flag on, then off
       s.ctrl.d_m = next();
       s.ctrl.k_m = next();

@@ -6,6 +6,20 @@ namespace fuzzyforce {
 
 enum class ContactModelType { kKelvinVoigt, kHuntCrossley, kRigidBilateral, kRigidUnilateral };
 
+/// contact.friction.model: how the Coulomb law is made a function of the sliding velocity.
+enum class FrictionModel {
+  kRegularized,  ///< f_t = -mu f_n v_t / max(|v_t|, v_s): viscous below v_s, Coulomb above
+  kStickSlip,    ///< Karnopp: below v_s the tool sticks (the force that stops the sliding, up
+                 ///< to mu f_n), above it slides with mu f_n against v_t
+};
+
+/// contact.friction: Coulomb friction on the tool's tangential motion (off by default).
+struct FrictionSpec {
+  double coefficient = 0.0;  ///< mu >= 0 (0: no friction)
+  FrictionModel model = FrictionModel::kRegularized;
+  double velocity_threshold = 1e-3;  ///< v_s, m/s, > 0
+};
+
 /// contact: the environment model and its parameters, SI units.
 struct ContactSpec {
   ContactModelType model = ContactModelType::kKelvinVoigt;
@@ -15,6 +29,7 @@ struct ContactSpec {
   double restitution = 0.0;  ///< e in [0, 1] (rigid_unilateral)
   /// Baumgarte stabilisation of the rigid constraint: d_ddot + 2 w d_dot + w^2 d = 0, w in rad/s
   double baumgarte_frequency = 50.0;
+  FrictionSpec friction;  ///< every model
 };
 
 /// True for the two constraint models.

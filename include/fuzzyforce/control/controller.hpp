@@ -10,6 +10,10 @@
 /// damping d_m and stiffness k_m are chosen at each update:
 ///   tau = J^T [ M_r (r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d)) + C_r r_dot + G_r - f ]
 /// with e = r_d - r, f the measured contact force on the robot and f_d = f_dm n (eq. 8).
+/// On an arm whose task is not a small square one the same law runs in operational space
+/// (Khatib): M_r, C_r r_dot, G_r become Lambda, mu, p (model/robot_model.hpp), a redundant arm
+/// adds the null-space torque N^T tau_0 toward a rest posture, and a pose task's angular rows
+/// follow an orientation impedance toward R_d (ControlInput::R_d).
 
 #include <array>
 #include <memory>
@@ -39,6 +43,9 @@ struct ControlInput {
   VectorX x_d;      ///< reference position r_d (task_dim), m
   VectorX v_d;      ///< reference velocity (task_dim), m/s
   VectorX a_d;      ///< reference acceleration (task_dim), m/s^2
+  /// The desired tool orientation of a pose task (base frame); the angular rows of x_d, v_d and
+  /// a_d are unused and those of v_d, a_d are omega_d, alpha_d (rad/s, rad/s^2).
+  Eigen::Matrix3d R_d = Eigen::Matrix3d::Identity();
 };
 
 /// Most rule strengths a controller reports: one per rule of the engine's capacity (Rule Set 1
@@ -54,6 +61,7 @@ struct ControlOutput {
   double f_m = 0.0;        ///< measured force along the normal, n^T f, N
   bool fuzzy_fallback = false;  ///< no fuzzy rule fired; the documented fallback was used
   bool damped_inverse = false;  ///< J^-1 was replaced by the damped inverse (near a singularity)
+  double rot_err = 0.0;          ///< pose task: angle of R_d R^T, rad (0 otherwise)
   std::array<double, kMaxRuleStrengths> strengths{};  ///< normalised rule strengths (n_strengths)
 };
 
@@ -97,6 +105,25 @@ class TaskSpaceController : public Controller {
   /// Damped inverse below the manipulability w_min (see compute_task_space); w_min = 0 turns it
   /// off (a singular pose then returns Status::kSingular). Configure-time.
   void set_singularity_handling(double w_min, double mu_max);
+  /// Redundant arms: the null-space torque tau_0 = C dq + G - k (q - q_rest) - d dq through
+  /// N^T (robot_model.hpp). q_rest has dof entries (empty: zeros). Configure-time.
+  void set_null_space(double stiffness, double damping, const std::vector<double>& q_rest);
+  /// Pose tasks: the angular rows' target acceleration k e_o + d (omega_d - omega) + alpha_d,
+  /// e_o the rotation vector (log) of R_d R^T. Configure-time.
+  void set_orientation(double stiffness, double damping);
+  /// Payload compensation: the measured wrench minus the weight of a payload of `mass` (kg)
+  /// whose centre of mass is `com` in the tool frame, in gravity `gravity` (base frame, m/s^2):
+  /// the force m g and, for a pose task, its moment about the tool point. mass 0: off.
+  /// Configure-time.
+  void set_payload_compensation(double mass, const Eigen::Vector3d& com,
+                                const Eigen::Vector3d& gravity);
+  /// The contact wrench the law uses at this update: the measured one, less the nominal
+  /// payload's weight when compensation is on. Valid after prepare().
+  const VectorX& force(const ControlInput& in) const noexcept {
+    return payload_mass_ > 0.0 ? f_comp_ : in.force;
+  }
+  /// Rows of the task that are a position (2 planar, else 3); a pose task has 3 angular rows more.
+  int position_rows() const noexcept { return position_rows_; }
 
  protected:
   /// Fill data_ and ts_ from the measured state. Call first in update().
@@ -111,6 +138,14 @@ class TaskSpaceController : public Controller {
   ForceTargets targets_;
   double m_m_;
   double w_min_ = 0.0, mu_max_ = 0.0;
+  double kn_ = 0.0, dn_ = 0.0;  // null space
+  double ko_ = 0.0, do_ = 0.0;  // orientation
+  int position_rows_ = 0;
+  double rot_err_ = 0.0;
+  double payload_mass_ = 0.0;
+  Eigen::Vector3d payload_com_ = Eigen::Vector3d::Zero(), gravity_ = Eigen::Vector3d::Zero();
+  VectorX f_comp_;
+  VectorQ q_rest_, tau0_, tau_null_;
   RobotData data_;
   TaskSpaceData ts_;
   VectorX e_, e_dot_, w_;

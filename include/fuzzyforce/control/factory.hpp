@@ -3,7 +3,10 @@
 /// controller and force specs to a Controller. Each function validates what the loader cannot
 /// know and throws std::invalid_argument with an expected/got message.
 
+#include <Eigen/Core>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/control/spec.hpp"
@@ -16,9 +19,20 @@ ForceTargets make_force_targets(const ForceSpec& spec);
 fuzzy::RuleSetParams make_rule_set_params(const FuzzySpec& spec);
 /// The rule base a fuzzy controller type uses; throws std::invalid_argument for impedance.
 fuzzy::RuleBase make_rule_base(const ControllerSpec& spec);
+/// The payload the controller believes the tool holds (robot.payload of the nominal model).
+struct NominalPayload {
+  double mass = 0.0;                                ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();    ///< m, tool frame
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();///< m/s^2, base frame
+};
+
 /// Every controller type of the scenario schema; the controller shares ownership of `nominal`.
+/// `q_rest` (initial.q_rest; empty: zeros) is the null-space rest posture of a redundant arm;
+/// `payload` what controller.payload_compensation removes from the measured wrench.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             std::shared_ptr<const RobotModel> nominal,
-                                            const ForceTargets& targets);
+                                            const ForceTargets& targets,
+                                            const std::vector<double>& q_rest = {},
+                                            const std::optional<NominalPayload>& payload = {});
 
 }  // namespace fuzzyforce

@@ -98,6 +98,20 @@ struct ControllerSpec {
   /// inverse J^T (J J^T + mu^2 I)^-1 with mu^2 = (1 - (w / w_min)^2) singular_damping^2.
   double singular_threshold = 1e-3;
   double singular_damping = 0.02;  ///< mu_max, m
+  /// controller.null_space (redundant arms: fewer task rows than joints): the joint torque
+  /// tau_0 = C dq + G - stiffness (q - q_rest) - damping dq through the dynamically consistent
+  /// projector N^T, q_rest = initial.q_rest.
+  struct Gains {
+    double stiffness = 0.0;
+    double damping = 0.0;
+  };
+  Gains null_space{20.0, 5.0};  ///< N m/rad, N m s/rad
+  /// controller.orientation (task: pose): the angular rows' target acceleration
+  /// stiffness e_o + damping (omega_d - omega), e_o the rotation vector of R_d R^T.
+  Gains orientation{400.0, 40.0};  ///< 1/s^2, 1/s (a unit-inertia impedance: 20 rad/s, critical)
+  /// controller.payload_compensation: remove the nominal payload's weight (robot.payload) from
+  /// the measured wrench before the law uses it, as a real robot's force control does.
+  bool payload_compensation = false;
 };
 
 }  // namespace fuzzyforce

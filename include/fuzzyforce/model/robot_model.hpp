@@ -48,6 +48,23 @@ class RobotModel {
   /// dim dof; closed forms ignore it); out: the solution.
   /// \return false when x is out of reach (q is then not a solution).
   virtual bool inverse_kinematics(const VectorX& x, bool elbow_positive, VectorQ& q) const noexcept = 0;
+  /// Inverse kinematics with a rest posture: for a redundant task (more joints than task
+  /// rows), among the solutions reachable from q the one nearest to `rest` along the self-motion
+  /// manifold (the null space of J pulls q toward rest, initial.q_rest of a scenario). For a
+  /// non-redundant task this is inverse_kinematics (the default here).
+  /// \param[in] rest the rest posture (dim dof).  \param[in,out] q as for inverse_kinematics.
+  virtual bool inverse_kinematics_rest(const VectorX& x, bool elbow_positive, const VectorQ& rest,
+                                       VectorQ& q) const noexcept {
+    (void)rest;
+    return inverse_kinematics(x, elbow_positive, q);
+  }
+  /// Inverse kinematics of a pose task: the tool at position p with rotation R (base frame),
+  /// pulled toward `rest` for more joints than 6. Models without a pose task return false.
+  virtual bool inverse_kinematics_pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                                       const VectorQ& rest, VectorQ& q) const noexcept {
+    (void)p, (void)R, (void)rest, (void)q;
+    return false;
+  }
   /// The tool frame at q in base coordinates: position p and rotation R (a planar arm turns
   /// about the base z axis and its tool lies at z = 0).
   virtual void tool_frame(const VectorQ& q, Eigen::Vector3d& p, Eigen::Matrix3d& R) const noexcept = 0;
@@ -67,28 +84,48 @@ RobotData make_data(const RobotModel& model);
 /// Returns +inf where n is outside the range of J (a singular direction). noexcept, no heap.
 double apparent_mass(const RobotData& data, const VectorX& n) noexcept;
 
-/// Task-space dynamics of eq. 4, for a square, invertible Jacobian:
+/// Task-space dynamics of eq. 4. For a square, invertible Jacobian of at most 3 rows (the
+/// paper's planar arm, a 3-joint position task):
 ///   M_r r_ddot + C_r r_dot + G_r = J^-T tau + f
 ///   M_r = J^-T M J^-1,  C_r r_dot = J^-T C dq - M_r Jdot dq,  G_r = J^-T G.
+/// For any other task (fewer rows than joints: a redundant arm; or a 6-row pose task) the
+/// operational-space form of Khatib (1987), which reduces to the above for a square J:
+///   Lambda = (J M^-1 J^T)^-1,  Jbar = M^-1 J^T Lambda (the dynamically consistent inverse),
+///   mu = Jbar^T C dq - Lambda Jdot dq,  p = Jbar^T G,
+/// stored in Mr, Cr_rdot and Gr; the torques that leave the task unaccelerated are N^T tau_0
+/// with N^T = I - J^T Jbar^T.
 struct TaskSpaceData {
-  MatrixX Jinv;     ///< J^-1 (task_dim x task_dim)
-  MatrixX Mr;       ///< M_r, kg
-  VectorX Cr_rdot;  ///< C_r r_dot, N
-  VectorX Gr;       ///< G_r, N
+  MatrixX Jinv;     ///< J^-1 (task_dim x task_dim), square path only
+  MatrixQX Jbar;    ///< Jbar (dof x task_dim), operational-space path only
+  MatrixX Mr;       ///< M_r = Lambda, kg (kg m^2 on a pose's angular rows)
+  VectorX Cr_rdot;  ///< C_r r_dot = mu, N
+  VectorX Gr;       ///< G_r = p, N
+  /// square path: det J; operational-space path: the manipulability sqrt(det(J J^T))
   double det_J = 0.0;
-  bool damped = false;  ///< Jinv is the damped inverse (near a singularity)
+  bool damped = false;       ///< the inverse is the damped one (near a singularity)
+  bool operational = false;  ///< the operational-space path was used (Jbar is valid)
 };
 
 /// A TaskSpaceData sized for `model`.
 TaskSpaceData make_task_space_data(const RobotModel& model);
 
-/// Compute eq. 4 from a filled RobotData. With the manipulability w = |det J| below w_min and
-/// mu_max > 0, J^-1 is replaced by the damped inverse J^T (J J^T + mu^2 I)^-1 with
-/// mu^2 = (1 - (w / w_min)^2) mu_max^2 (continuous at w = w_min, bounded at w = 0) and
-/// ts.damped is set. Returns Status::kSingular when no inverse is formed (w <= 1e-12 without
-/// damping; the outputs are then left unchanged) and kNonFinite for a non-finite result.
-/// noexcept, no heap.
+/// Compute eq. 4 (or its operational-space form, above) from a filled RobotData.
+/// Square path: with the manipulability w = |det J| below w_min and mu_max > 0, J^-1 is
+/// replaced by the damped inverse J^T (J J^T + mu^2 I)^-1 with mu^2 = (1 - (w / w_min)^2)
+/// mu_max^2 (continuous at w = w_min, bounded at w = 0) and ts.damped is set.
+/// Operational-space path: the same schedule on w = sqrt(det(J J^T)) damps Lambda^-1:
+/// Lambda = (J M^-1 J^T + mu^2 s I)^-1 with s = tr(J M^-1 J^T) / tr(J J^T) (1/kg, so that mu
+/// keeps the unit of the square path's), which is the damped least-squares inverse of J in the
+/// metric of M.
+/// Returns Status::kSingular when no inverse is formed (w <= 1e-12 without damping, or M not
+/// positive definite; the outputs are then left unchanged) and kNonFinite for a non-finite
+/// result. noexcept, no heap.
 Status compute_task_space(const RobotData& data, TaskSpaceData& ts, double w_min = 0.0,
                           double mu_max = 0.0) noexcept;
+
+/// The torque that leaves the task unaccelerated, N^T tau0 = tau0 - J^T Jbar^T tau0, after an
+/// operational-space compute_task_space (for the square path it is zero). noexcept, no heap.
+void null_space_torque(const RobotData& data, const TaskSpaceData& ts, const VectorQ& tau0,
+                       VectorQ& out) noexcept;
 
 }  // namespace fuzzyforce

@@ -96,6 +96,17 @@ class SerialChain final : public RobotModel {
   /// joint limits; for a redundant task the null space pulls toward the start. `elbow_positive`
   /// is not used.
   bool inverse_kinematics(const VectorX& x, bool elbow_positive, VectorQ& q) const noexcept override;
+  /// inverse_kinematics, then for a redundant task a gradient projection toward `rest`: steps
+  /// along the null space of J (N (rest - q), N = I - J^+ J), each put back on x by
+  /// inverse_kinematics and accepted when it brings q nearer to rest, until no step does. At the
+  /// end the null-space component of q - rest vanishes (a stationary point of |q - rest|^2 on the
+  /// self-motion manifold) unless a joint limit stops it.
+  bool inverse_kinematics_rest(const VectorX& x, bool elbow_positive, const VectorQ& rest,
+                               VectorQ& q) const noexcept override;
+  /// Position and orientation (a pose task): Levenberg-Marquardt on [p - x; log(R R_tool^T)],
+  /// then for more than 6 joints the same pull toward `rest`.
+  bool inverse_kinematics_pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                               const VectorQ& rest, VectorQ& q) const noexcept override;
   void tool_frame(const VectorQ& q, Eigen::Vector3d& p, Eigen::Matrix3d& R) const noexcept override;
   double kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept override;
   double potential_energy(const VectorQ& q) const noexcept override;

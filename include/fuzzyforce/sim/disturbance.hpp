@@ -14,7 +14,9 @@ namespace fuzzyforce {
 
 /// The sum of the pulses active at t_dist (start <= t_dist < start + duration), on the end
 /// effector, with the outward normal n and the tangent basis T of the closest surface point
-/// (the tangent directions use its first column). Writes `out` (task_dim).
+/// (the tangent directions use its first column). n has task_dim rows (a pose task's angular
+/// rows are zero), T the surface's; the pulses are forces (the angular rows stay zero unless a
+/// fixed vector has task_dim components). Writes `out` (task_dim).
 inline void disturbance_force(const std::vector<DisturbanceSpec>& pulses, double t_dist,
                               const VectorX& n, const MatrixXT& T, VectorX& out) noexcept {
   out.setZero();
@@ -28,16 +30,21 @@ inline void disturbance_force(const std::vector<DisturbanceSpec>& pulses, double
         out -= d.magnitude * n;
         break;
       case DisturbanceDirection::kTangent:
-        out += d.magnitude * T.col(0);
+        out.head(T.rows()) += d.magnitude * T.col(0);
         break;
       case DisturbanceDirection::kNormalAngle: {
         const double a = d.angle * M_PI / 180.0;
-        out += d.magnitude * (std::cos(a) * n + std::sin(a) * T.col(0));
+        if (T.rows() == out.size()) {
+          out += d.magnitude * (std::cos(a) * n + std::sin(a) * T.col(0));
+        } else {
+          out += d.magnitude * std::cos(a) * n;
+          out.head(T.rows()) += d.magnitude * std::sin(a) * T.col(0);
+        }
         break;
       }
       case DisturbanceDirection::kFixed:
         // a unit vector: the loader normalised it
-        for (Eigen::Index i = 0; i < out.size(); ++i) {
+        for (Eigen::Index i = 0; i < out.size() && i < static_cast<Eigen::Index>(d.vector.size()); ++i) {
           out[i] += d.magnitude * d.vector[static_cast<std::size_t>(i)];
         }
         break;

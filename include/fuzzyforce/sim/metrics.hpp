@@ -32,6 +32,9 @@ struct Metrics {
   double rms_tangential_error_m = 0.0;  ///< RMS of t^T (r_d - r)
   double saturated_s = 0.0;        ///< time with a torque limit active
   double damped_inverse_s = 0.0;   ///< time with the damped inverse active (near a singularity)
+  double max_tangential_error_m = 0.0;    ///< largest |T^T (r_d - r)|
+  double max_orientation_error_rad = 0.0; ///< largest angle of R_d R^T (a pose task; else 0)
+  double friction_work_J = 0.0;  ///< work the friction force did on the tool (<= 0: it dissipates)
   long steps = 0;
   double wall_time_s = 0.0;
   bool ok = true;
@@ -62,6 +65,7 @@ class MetricsAccumulator {
   double min_fn_ = 0.0, max_fn_ = 0.0, lost_ = 0.0, over_ = 0.0, sum_fe2_ = 0.0, sum_pe2_ = 0.0;
   double max_pe_ = 0.0, max_tau_ = 0.0, dm_min_ = 0.0, dm_max_ = 0.0, km_min_ = 0.0, km_max_ = 0.0;
   double min_fn_dist_ = 0.0, max_pen_ = 0.0, sum_te2_ = 0.0, sat_ = 0.0, damped_ = 0.0;
+  double max_te_ = 0.0, max_rot_ = 0.0, friction_work_ = 0.0;
   long separations_ = 0;
   bool any_dist_ = false;
 };

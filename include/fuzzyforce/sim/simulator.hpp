@@ -27,6 +27,7 @@
 
 #include "fuzzyforce/contact/contact_model.hpp"
 #include "fuzzyforce/control/controller.hpp"
+#include "fuzzyforce/control/factory.hpp"
 #include "fuzzyforce/core/types.hpp"
 #include "fuzzyforce/geometry/surface.hpp"
 #include "fuzzyforce/model/robot_model.hpp"
@@ -56,10 +57,18 @@ struct SimSample {
   bool contact_mode = false;   ///< rigid models: the constraint is active
   int loop_iterations = 0;     ///< secant iterations of the algebraic loop (rigid models)
   double loop_residual = 0.0;  ///< |constraint acceleration residual| at the solution, m/s^2
+  double friction_power = 0.0; ///< power of the friction force on the tool, f_t^T v_t, W (<= 0)
 };
 
-/// A SimSample sized for `dof` joints and a task of `task_dim` axes.
+/// A SimSample sized for `dof` joints and a task of `task_dim` axes: x, ref and tangents have
+/// the position rows of the task (2 planar, 3 otherwise: a pose's angular rows have no
+/// reference position), xdot, force, normal and fdist all task_dim rows (a pose's normal and
+/// contact force are zero on the angular rows).
 SimSample make_sim_sample(int dof, int task_dim);
+
+/// Rows of a task that are a position (2 for a planar task, 3 for position and pose), the
+/// dimension of the space its surface lives in.
+inline int position_rows(int task_dim) noexcept { return task_dim == 6 ? 3 : task_dim; }
 
 /// The simulator of one scenario.
 class Simulator {
@@ -123,6 +132,8 @@ class Simulator {
   Status evaluate_mode(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
                        double t_dist, SimSample& out, bool count_opening) noexcept;
   Status respond(double fn, bool control_now, SimSample& out) noexcept;
+  bool slide_friction(double fn, SimSample& out) noexcept;
+  void stick_friction(double fn, SimSample& out) noexcept;
   Status constraint_force(bool control_now, SimSample& out) noexcept;
   Status control(SimSample& s) noexcept;
   void accelerations(SimSample& s) noexcept;
@@ -150,6 +161,16 @@ class Simulator {
   long control_every_ = 0;  // 0: continuous
   bool sensing_ = false;    // the controller reads the sensors (not the true state)
   bool constraint_ = false; // contact_->is_constraint(), asked once
+  int space_ = 0;           // position rows of the task = the surface's dimension
+  bool friction_ = false;   // contact.friction.coefficient > 0
+  bool has_payload_ = false;  // the plant holds a payload the force sensor weighs
+  NominalPayload payload_;
+  VectorX measured_;        // the wrench the sensor sees (contact + payload weight)
+  const VectorX& measured_wrench(const SimSample& s) noexcept;
+  VectorX vt_, ft_;         // tangential velocity and friction force (position rows)
+  bool pose_ = false;       // a pose task: the controller also gets R_d
+  Eigen::Vector3d tool_x_ref_ = Eigen::Vector3d::UnitX();  // the tool x axis R_d keeps near
+  Eigen::Matrix3d desired_rotation(const VectorX& normal) const noexcept;
   State st_;                // everything that evolves outside the sensors (snapshot/restore)
   SimSample stage_, probe_;
   RobotData pd_;

@@ -4,6 +4,9 @@
 /// recorder that writes a SimSample per row (docs/outputs.md). A planar 2-link run has the
 /// contract columns t,q1,q2,dq1,dq2,x,y,xd,yd,fn,fx,fy,tau1,tau2,dm,km,s,contact, then the
 /// controller's rule strengths, then the diagnostics delta,fm_meas,fdx,fdy,ex,ey,damped,saturated.
+/// A spatial task (position or pose) has x,y,z for every position axis, the moment at the
+/// force sensor tx,ty,tz after fx,fy,fz, and the surface normal nx,ny,nz and the orientation
+/// error rot_err (rad, 0 unless a pose) at the end.
 
 #include <string>
 #include <vector>
@@ -16,8 +19,8 @@ namespace fuzzyforce {
 /// Name of task axis i (x, y, z; then rx, ry, rz for an orientation).
 std::string task_axis_name(int i);
 
-/// The columns of timeseries.csv for `dof` joints, `task_dim` task axes and the controller's
-/// rule strengths.
+/// The columns of timeseries.csv for `dof` joints, a task of `task_dim` rows (2 planar, 3
+/// position, 6 pose; others throw std::invalid_argument) and the controller's rule strengths.
 std::vector<std::string> timeseries_columns(int dof, int task_dim,
                                             const std::vector<std::string>& strength_names);
 
@@ -36,6 +39,7 @@ class TimeseriesRecorder {
 
  private:
   std::size_t n_strengths_;
+  bool spatial_;
   Recorder out_;
   std::vector<double> row_;
 };
