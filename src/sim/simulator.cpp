@@ -344,6 +344,11 @@ Status Simulator::step() noexcept {
 Status Simulator::finish_step(double t1) noexcept {
   const double t_dist = t1 + 0.5 * dt_;
   Status st = Status::kOk;
+  if (control_instant(st_.k)) {
+    // a controller's internal state moves forward to this control instant
+    controller_->advance(t1 - st_.last_control_t);
+    st_.last_control_t = t1;
+  }
   if (sensing_) {
     // the sensors sample the true state at the step boundary (torque held), then the controller
     // runs on what they report
@@ -375,11 +380,14 @@ bool Simulator::control_instant(long k) const noexcept {
 }
 
 Simulator::Snapshot Simulator::snapshot() const {
-  return Snapshot{st_, sensors_.state(), sensors_.delay_line()};
+  Snapshot s{st_, {}, sensors_.state(), sensors_.delay_line()};
+  controller_->save(s.controller);
+  return s;
 }
 
 void Simulator::restore(const Snapshot& s) noexcept {
   st_ = s.state;  // fixed-size members only: no allocation
+  controller_->load(s.controller);
   sensors_.restore(s.sensors, s.delay_line);
   failure_.clear();
 }

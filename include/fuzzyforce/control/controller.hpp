@@ -72,12 +72,34 @@ struct GainRange {
   double k_max = 0.0;  ///< N/m
 };
 
+/// Most internal state values a controller keeps (integrals, filters, an inner loop's
+/// reference), saved and restored with a simulation's snapshot.
+inline constexpr int kMaxControllerState = 32;
+
+/// A controller's internal state, fixed size (no heap).
+struct ControllerState {
+  std::array<double, kMaxControllerState> values{};
+};
+
 /// Base of every controller.
+///
+/// A controller with internal state (an integral of the force error, a filtered signal, an
+/// admittance's reference) keeps update() a function of that state and the input, so that the
+/// loop may call it several times at one instant (the algebraic loop of a rigid contact, the
+/// stages of RK4 under continuous control) with the same result, and moves the state forward
+/// only in advance(dt): a real loop calls advance(period) and then update() once per cycle; the
+/// simulator calls advance(time since the last control instant) before each control instant's
+/// updates. advance() integrates with the signals of the last update() (forward Euler).
 class Controller {
  public:
   virtual ~Controller() = default;
   /// Reset internal state (none for the paper's controllers). No allocation.
   virtual void activate() noexcept {}
+  /// Move the internal state forward by dt (s) with the last update's signals. No allocation.
+  virtual void advance(double dt) noexcept { (void)dt; }
+  /// Copy the internal state out / back in (snapshot and restore of a simulation).
+  virtual void save(ControllerState& s) const noexcept { (void)s; }
+  virtual void load(const ControllerState& s) noexcept { (void)s; }
   /// One control update. \param[in] in measured state, force and reference. \param[out] out
   /// filled on kOk; on any other status out.tau is set to zero.
   virtual Status update(const ControlInput& in, ControlOutput& out) noexcept = 0;

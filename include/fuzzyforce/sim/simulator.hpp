@@ -94,9 +94,11 @@ class Simulator {
     VectorQ held_tau;          ///< torque held between control instants (ZOH)
     bool held_saturated = false;
     SimSample now;
+    double last_control_t = 0.0;  ///< time of the last control instant (advance's dt)
   };
   struct Snapshot {
     State state;
+    ControllerState controller;  ///< the controller's internal state (integrals, filters)
     Sensors::State sensors;
     std::vector<VectorW> delay_line;  ///< the force delay line (sensor.force_delay)
   };
