@@ -1,7 +1,12 @@
 #include "fuzzyforce/geometry/build.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "fuzzyforce/geometry/heightfield.hpp"
+#include "fuzzyforce/geometry/mesh.hpp"
+#include "fuzzyforce/geometry/surface3d.hpp"
 
 namespace fuzzyforce {
 
@@ -16,6 +21,33 @@ Eigen::Vector2d planar(const std::vector<double>& v, const char* key) {
   return {v[0], v[1]};
 }
 
+// the surfaces of a 3-D task take 3-D points and directions
+Eigen::Vector3d spatial(const std::vector<double>& v, const char* key) {
+  if (v.size() != 3) {
+    throw std::invalid_argument(std::string("surface.") + key + ": expected 3 values, got " +
+                                std::to_string(v.size()));
+  }
+  return {v[0], v[1], v[2]};
+}
+
+// a factory's own message, or a file's ("PATH:LINE: ..."), as one of surface.file's
+template <class Build>
+std::unique_ptr<Surface> from_file(const SurfaceSpec& spec, Build build) {
+  if (spec.file.empty()) {
+    throw std::invalid_argument("surface.file: expected a file path, got an empty string");
+  }
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    // the readers name the file themselves; the factories do not
+    if (what.compare(0, spec.file.size(), spec.file) == 0) {
+      throw std::invalid_argument("surface.file: " + what);
+    }
+    throw std::invalid_argument("surface.file: " + spec.file + ": " + what);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
@@ -27,7 +59,41 @@ std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
     return make_ellipse(planar(spec.center, "center"), planar(spec.semi_axes, "semi_axes"),
                         spec.angle, spec.solid);
   }
-  throw std::invalid_argument("surface.type: expected circle, line or ellipse, got " + spec.type);
+  if (spec.type == "plane") {
+    return make_plane(spatial(spec.point, "point"), spatial(spec.normal, "normal"), spec.solid);
+  }
+  if (spec.type == "sphere") {
+    return make_sphere(spatial(spec.center, "center"), spec.radius, spec.solid);
+  }
+  if (spec.type == "cylinder") {
+    return make_cylinder(spatial(spec.point, "point"), spatial(spec.axis, "axis"), spec.radius,
+                         spec.solid);
+  }
+  if (spec.type == "heightfield") {
+    const Eigen::Vector3d origin = spatial(spec.origin, "origin");
+    if (spec.spacing.size() != 2) {
+      throw std::invalid_argument("surface.spacing: expected 2 values, got " +
+                                  std::to_string(spec.spacing.size()));
+    }
+    const Eigen::Vector2d spacing(spec.spacing[0], spec.spacing[1]);
+    return from_file(spec, [&] {
+      return make_heightfield(read_height_csv(spec.file), origin, spacing, spec.solid);
+    });
+  }
+  if (spec.type == "mesh") {
+    const Eigen::Vector3d origin = spatial(spec.origin, "origin");
+    if (!(spec.scale > 0.0) || !std::isfinite(spec.scale)) {
+      throw std::invalid_argument("surface.scale: expected a positive finite number, got " +
+                                  std::to_string(spec.scale));
+    }
+    return from_file(spec, [&] {
+      return make_mesh(transformed(read_stl(spec.file), spec.scale, origin), spec.solid);
+    });
+  }
+  throw std::invalid_argument(
+      "surface.type: expected circle, line, ellipse, plane, sphere, cylinder, heightfield or "
+      "mesh, got " +
+      spec.type);
 }
 
 }  // namespace fuzzyforce

@@ -1,0 +1,114 @@
+#pragma once
+/// \file mesh.hpp
+/// A closed triangle mesh as the surface of a 3-D task (a workpiece from an STL file): signed
+/// distance by the closest triangle in an AABB tree, its sign by angle-weighted pseudo-normals
+/// (Baerentzen and Aanaes, "Signed distance computation using the angle weighted pseudonormal",
+/// IEEE TVCG 11(3), 2005).
+///
+/// Building (may allocate and throw):
+///  - vertices are welded: two corners within 1e-7 of the bounding-box diagonal are one vertex;
+///    a triangle whose corners weld together (a sliver) is dropped, one of zero area with three
+///    distinct corners is refused;
+///  - the mesh must be watertight: every edge shared by exactly two triangles, which traverse it
+///    in opposite directions (consistent orientation), one fan of triangles around every vertex,
+///    and no two triangles folded flat onto each other; anything else is refused with one line
+///    saying what and where;
+///  - orientation: counter-clockwise seen from outside (the STL convention; the facet normals of
+///    the file are ignored). A mesh that encloses a negative volume is turned inside out as a
+///    whole. Several closed shells are allowed (a nested, inward-facing shell is a cavity).
+///
+/// Query (allocation-free, a fixed-size traversal stack):
+///  - the closest point c on the closest triangle, and its feature: the face's interior, an edge
+///    or a vertex; d = -+|p - c| with the sign of (p - c)^T N_f, N_f the feature's pseudo-normal
+///    (the face normal; the sum of the two face normals of an edge; the angle-weighted sum of
+///    the face normals around a vertex): positive inside the closed surface for Solid::kInside;
+///  - normal: the gradient form n = (p - c) / |p - c| (times the side), so grad d = -n exactly off
+///    the surface; on it (|p - c| below 1e-12 of the mesh's size) the feature's unit pseudo-normal.
+///    It is continuous off the surface except where two features are equally near (the medial
+///    axis: inside a convex edge, outside a concave one), and it turns smoothly around convex
+///    edges and vertices outside the solid (the level sets are rounded there);
+///  - hessian from the closest feature: 0 on a face's interior; around an edge the cylinder form
+///    -+(I - e e^T - u u^T) / |p - c| (e the edge direction, u = (p - c) / |p - c|); around a
+///    vertex the sphere form -+(I - u u^T) / |p - c|; |p - c| is floored at 1e-6 of the mean edge
+///    length so the Hessian stays finite on the surface;
+///  - curvature: a mesh has none at a face and an infinite one at an edge or vertex, so this is
+///    the mean curvature of the level set of d through p, -trace(H) / 2 (0 on a face, 1/(2|p - c|)
+///    around a convex edge and 1/|p - c| around a convex vertex, seen from outside);
+///  - tangents: the smallest rotation taking +z to n applied to (x, y), continuous except where n
+///    points straight down.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fuzzyforce/geometry/spec.hpp"
+#include "fuzzyforce/geometry/surface.hpp"
+
+namespace fuzzyforce {
+
+/// Triangles as read from a file: three corners each, in the file's order, m.
+struct TriangleSoup {
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+};
+
+/// Largest number of triangles a mesh accepts.
+inline constexpr long kMaxMeshTriangles = 2'000'000;
+
+/// Reads an STL file, binary (80-byte header, a little-endian triangle count, 50 bytes a
+/// triangle) or ASCII (solid / facet normal / outer loop / 3 vertex lines / endloop / endfacet /
+/// endsolid); a file whose size is exactly 84 + 50 n bytes for the n its header declares is binary.
+/// \throws std::invalid_argument "PATH:LINE: expected ..., found ..." (ASCII) or "PATH: ...".
+TriangleSoup read_stl(const std::string& path);
+
+/// The soup scaled by `scale` about the origin, then moved by `offset`: x' = scale x + offset.
+TriangleSoup transformed(const TriangleSoup& soup, double scale, const Eigen::Vector3d& offset);
+
+/// Writes a binary STL (used by tests and the workpiece scripts' checks).
+/// \throws std::invalid_argument if the file cannot be written.
+void write_binary_stl(const std::string& path, const TriangleSoup& soup);
+
+/// The mesh surface (dim 3).
+class TriangleMesh final : public Surface {
+ public:
+  /// Welds, checks and orients the soup and builds the tree (see the file comment).
+  /// \throws std::invalid_argument "make_mesh: expected ..., found ..." on a refused mesh.
+  TriangleMesh(const TriangleSoup& soup, Solid solid);
+
+  int dim() const noexcept override { return 3; }
+  const char* type_name() const noexcept override { return "mesh"; }
+  void query(const VectorX& p, SurfaceQuery& out) const noexcept override;
+
+  /// The welded vertices, m.
+  const std::vector<Eigen::Vector3d>& vertices() const noexcept { return vertices_; }
+  /// The triangles as vertex indices, oriented outward (in the tree's order, not the file's).
+  const std::vector<std::array<int, 3>>& triangles() const noexcept { return tris_; }
+  /// The volume the surface encloses (> 0 after orientation), m^3.
+  double volume() const noexcept { return volume_; }
+
+ private:
+  struct Node {
+    Eigen::Vector3d lo, hi;  // bounding box of the node's triangles
+    int first = 0;           // leaf: first triangle; inner: index of the right child
+    int count = 0;           // leaf: number of triangles (> 0); inner: 0 (left child is next)
+  };
+  int build(std::vector<int>& order, int begin, int end, int depth,
+            const std::vector<Eigen::Vector3d>& centroids);
+
+  double side_ = 1.0;  // +1: the solid is the enclosed volume, -1: it is the outside
+  std::vector<Eigen::Vector3d> vertices_;
+  std::vector<std::array<int, 3>> tris_;
+  std::vector<Eigen::Vector3d> face_normal_;                 // unit, per triangle
+  std::vector<std::array<Eigen::Vector3d, 3>> edge_normal_;  // unit pseudo-normal per edge slot
+  std::vector<Eigen::Vector3d> vertex_normal_;               // unit pseudo-normal per vertex
+  std::vector<Node> nodes_;
+  double volume_ = 0.0;
+  double on_surface_ = 0.0;  // |p - c| below this: p is on the surface
+  double min_radius_ = 0.0;  // floor of |p - c| in the Hessian
+};
+
+/// A mesh surface from a soup (see TriangleMesh).
+std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid);
+
+}  // namespace fuzzyforce
