@@ -131,6 +131,10 @@ using geometry_detail::tangent_frame;
 
 double norm3(const Eigen::Vector3d& v) noexcept { return std::hypot(v.x(), v.y(), v.z()); }
 
+/// A point whose distance from the cylinder's axis is below this fraction of its distance from
+/// the axis point is on the axis (its radial part is rounding noise).
+constexpr double kOnAxis = 8.0 * std::numeric_limits<double>::epsilon();
+
 // ---- plane -------------------------------------------------------------------------------------
 
 /// Plane through `point` with unit outward normal n; d = -n^T (p - point).
@@ -231,8 +235,12 @@ class Cylinder final : public Surface {
     }
     const Eigen::Vector3d v = p.head<3>() - point_;
     const double along = axis_.dot(v);
-    const Eigen::Vector3d radial = v - along * axis_;
-    const double r = norm3(radial);
+    // the radial part, projected twice so that it is orthogonal to the axis to rounding
+    Eigen::Vector3d radial = v - along * axis_;
+    radial -= axis_.dot(radial) * axis_;
+    double r = norm3(radial);
+    // within rounding of the axis the radial direction is noise: the documented one instead
+    if (!(r > kOnAxis * norm3(v))) r = 0.0;
     const Eigen::Vector3d e = r > 0.0 ? Eigen::Vector3d(radial / r) : on_axis_;
     out.distance = side_ * (radius_ - r);
     out.closest.resize(3);

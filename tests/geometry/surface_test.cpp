@@ -40,6 +40,11 @@ void operator delete(void* ptr) noexcept { std::free(ptr); }
 void operator delete(void* ptr, std::size_t) noexcept { std::free(ptr); }
 #pragma GCC diagnostic pop
 
+// the same count for the 3-D surface tests of this binary (allocations.hpp)
+namespace fuzzyforce::test {
+long allocation_count() noexcept { return g_allocations.load(); }
+}  // namespace fuzzyforce::test
+
 namespace fuzzyforce {
 namespace {
 

@@ -43,8 +43,9 @@ std::unique_ptr<Surface> make_sphere(const Eigen::Vector3d& center, double radiu
 /// nonzero finite length, normalised here); kInside: the solid is the rod, d = R - r with r the
 /// distance from the axis; kOutside: a bore, d = r - R. Principal curvatures +-1/R around the
 /// axis and 0 along it, so curvature = +-1/(2R). Tangents t1 = a x n (around the axis), t2 = a
-/// (along it): continuous everywhere off the axis. On the axis the closest point is taken in the
-/// direction u0, the unit component of +x orthogonal to a (of +y when |a_x| > 0.9), deterministically.
+/// (along it): continuous everywhere off the axis. On the axis (within 8 ulps of |p - point|
+/// of it, where the radial direction is rounding noise) the closest point is taken in the direction
+/// u0, the unit component of +x orthogonal to a (of +y when |a_x| > 0.9), deterministically.
 std::unique_ptr<Surface> make_cylinder(const Eigen::Vector3d& point, const Eigen::Vector3d& axis,
                                        double radius, Solid solid);
 
