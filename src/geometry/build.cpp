@@ -39,10 +39,13 @@ std::unique_ptr<Surface> from_file(const SurfaceSpec& spec, Build build) {
   try {
     return build();
   } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    // the readers name the file themselves; the factories do not
+    std::string what = e.what();
+    // the readers name the file themselves; the factories name themselves instead
     if (what.compare(0, spec.file.size(), spec.file) == 0) {
       throw std::invalid_argument("surface.file: " + what);
+    }
+    for (const char* factory : {"make_mesh: ", "make_heightfield: "}) {
+      if (what.rfind(factory, 0) == 0) what.erase(0, std::string(factory).size());
     }
     throw std::invalid_argument("surface.file: " + spec.file + ": " + what);
   }

@@ -432,12 +432,7 @@ int TriangleMesh::build(std::vector<int>& order, int begin, int end, int depth,
   return index;
 }
 
-void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
-  if (p.size() != 3 || !p.allFinite()) {
-    fill_invalid3(out);
-    return;
-  }
-  const Eigen::Vector3d x = p.head<3>();
+MeshHit TriangleMesh::closest(const Eigen::Vector3d& x) const noexcept {
   // nearest-first depth-first search; a box no nearer than the best triangle is skipped
   struct Pending {
     int node;
@@ -458,9 +453,8 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
       for (int t = node.first; t < node.first + node.count; ++t) {
         const std::array<int, 3>& tri = tris_[static_cast<std::size_t>(t)];
         int feature = kFace;
-        const Eigen::Vector3d c = closest_on_triangle(
-            x, vertices_[static_cast<std::size_t>(tri[0])], vertices_[static_cast<std::size_t>(tri[1])],
-            vertices_[static_cast<std::size_t>(tri[2])], feature);
+        const Eigen::Vector3d c = closest_on_triangle(x, vertex(tri[0]), vertex(tri[1]),
+                                                      vertex(tri[2]), feature);
         const double d2 = (x - c).squaredNorm();
         if (d2 < best) {
           best = d2;
@@ -483,18 +477,38 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
     if (far.d2 < best) stack[static_cast<std::size_t>(top++)] = far;
     if (near.d2 < best) stack[static_cast<std::size_t>(top++)] = near;
   }
-
-  const std::array<int, 3>& tri = tris_[static_cast<std::size_t>(best_tri)];
-  Eigen::Vector3d pseudo;
+  MeshHit hit;
+  hit.triangle = best_tri;
   if (best_feature == kFace) {
-    pseudo = face_normal_[static_cast<std::size_t>(best_tri)];
+    hit.feature = MeshHit::Feature::kFace;
   } else if (best_feature < kEdge0) {
-    pseudo = vertex_normal_[static_cast<std::size_t>(tri[static_cast<std::size_t>(best_feature - kVertex0)])];
+    hit.feature = MeshHit::Feature::kVertex;
+    hit.index = best_feature - kVertex0;
   } else {
-    pseudo = edge_normal_[static_cast<std::size_t>(best_tri)][static_cast<std::size_t>(best_feature - kEdge0)];
+    hit.feature = MeshHit::Feature::kEdge;
+    hit.index = best_feature - kEdge0;
   }
-  const Eigen::Vector3d m = x - best_point;
-  const double delta = std::sqrt(best);
+  hit.point = best_point;
+  hit.distance = std::sqrt(best);
+  return hit;
+}
+
+void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
+  if (p.size() != 3 || !p.allFinite()) {
+    fill_invalid3(out);
+    return;
+  }
+  const Eigen::Vector3d x = p.head<3>();
+  const MeshHit hit = closest(x);
+  const std::array<int, 3>& tri = tris_[static_cast<std::size_t>(hit.triangle)];
+  const std::size_t t = static_cast<std::size_t>(hit.triangle);
+  const std::size_t k = static_cast<std::size_t>(hit.index);
+  const Eigen::Vector3d& pseudo =
+      hit.feature == MeshHit::Feature::kFace   ? face_normal_[t]
+      : hit.feature == MeshHit::Feature::kEdge ? edge_normal_[t][k]
+                                               : vertex_normal_[static_cast<std::size_t>(tri[k])];
+  const Eigen::Vector3d m = x - hit.point;
+  const double delta = hit.distance;
   // +1 outside the closed surface, -1 inside (Baerentzen and Aanaes)
   const double outside = m.dot(pseudo) >= 0.0 ? 1.0 : -1.0;
   const double sign = side_ * outside;
@@ -504,18 +518,16 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
   const Eigen::Vector3d n = sign * u;
   out.distance = -sign * delta;
   out.closest.resize(3);
-  out.closest = best_point;
+  out.closest = hit.point;
   Eigen::Vector3d t1, t2;
   tangent_frame(n, 1.0, t1, t2);
   fill_frame(n, t1, t2, out);
-  if (best_feature == kFace) return;
+  if (hit.feature == MeshHit::Feature::kFace) return;
   // the level sets around an edge are cylinders about it, around a vertex spheres
   const double radius = std::max(delta, min_radius_);
   Eigen::Matrix3d shape = Eigen::Matrix3d::Identity() - u * u.transpose();
-  if (best_feature >= kEdge0) {
-    const int k = best_feature - kEdge0;
-    const Eigen::Vector3d edge = vertices_[static_cast<std::size_t>(tri[static_cast<std::size_t>((k + 1) % 3)])] -
-                                 vertices_[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])];
+  if (hit.feature == MeshHit::Feature::kEdge) {
+    const Eigen::Vector3d edge = vertex(tri[(k + 1) % 3]) - vertex(tri[k]);
     const Eigen::Vector3d e = edge / edge.norm();
     shape -= e * e.transpose();
   }

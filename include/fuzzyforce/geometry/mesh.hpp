@@ -69,6 +69,17 @@ TriangleSoup transformed(const TriangleSoup& soup, double scale, const Eigen::Ve
 /// \throws std::invalid_argument if the file cannot be written.
 void write_binary_stl(const std::string& path, const TriangleSoup& soup);
 
+/// The point of a mesh nearest to a query point, and the feature it lies on.
+struct MeshHit {
+  /// Where on the triangle: its interior, an edge, a corner.
+  enum class Feature { kFace, kEdge, kVertex };
+  int triangle = 0;                ///< index into TriangleMesh::triangles()
+  Feature feature = Feature::kFace;
+  int index = 0;                   ///< kEdge: slot k, corner k to corner k + 1; kVertex: corner k
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the closest point, m
+  double distance = 0.0;           ///< |p - point|, m
+};
+
 /// The mesh surface (dim 3).
 class TriangleMesh final : public Surface {
  public:
@@ -79,6 +90,10 @@ class TriangleMesh final : public Surface {
   int dim() const noexcept override { return 3; }
   const char* type_name() const noexcept override { return "mesh"; }
   void query(const VectorX& p, SurfaceQuery& out) const noexcept override;
+
+  /// The closest point of the surface to p (finite) by the tree; ties go to the triangle found
+  /// first, deterministically. Allocation-free.
+  MeshHit closest(const Eigen::Vector3d& p) const noexcept;
 
   /// The welded vertices, m.
   const std::vector<Eigen::Vector3d>& vertices() const noexcept { return vertices_; }
@@ -95,6 +110,9 @@ class TriangleMesh final : public Surface {
   };
   int build(std::vector<int>& order, int begin, int end, int depth,
             const std::vector<Eigen::Vector3d>& centroids);
+  const Eigen::Vector3d& vertex(int i) const noexcept {
+    return vertices_[static_cast<std::size_t>(i)];
+  }
 
   double side_ = 1.0;  // +1: the solid is the enclosed volume, -1: it is the outside
   std::vector<Eigen::Vector3d> vertices_;
