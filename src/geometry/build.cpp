@@ -90,7 +90,7 @@ std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
                                   std::to_string(spec.scale));
     }
     return from_file(spec, [&] {
-      return make_mesh(transformed(read_stl(spec.file), spec.scale, origin), spec.solid);
+      return make_mesh(read_stl(spec.file), spec.solid, spec.scale, origin);
     });
   }
   throw std::invalid_argument(

@@ -100,7 +100,7 @@ double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
   return s;
 }
 
-std::string show(const Eigen::Vector3d& v) {
+std::string show_point(const Eigen::Vector3d& v) {
   return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x(), v.y(), v.z());
 }
 
@@ -130,9 +130,15 @@ struct EdgeUse {
 
 }  // namespace
 
-TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid)
+TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
+                           const Eigen::Vector3d& offset)
     : side_(solid == Solid::kInside ? 1.0 : -1.0) {
   geometry_detail::require_solid3("make_mesh", solid);
+  geometry_detail::require_positive3("make_mesh", "scale", scale);
+  geometry_detail::require_finite3("make_mesh", "offset", offset);
+  // a point of the mesh in the soup's own coordinates, for messages
+  const auto show = [&](const Eigen::Vector3d& x) { return show_point((x - offset) / scale); };
+  const auto placed = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return scale * v + offset; };
   const long count = static_cast<long>(soup.triangles.size());
   if (count < 4 || count > kMaxMeshTriangles) {
     refuse(fmt::format("expected a closed mesh of 4 to {} triangles, found {}", kMaxMeshTriangles,
@@ -143,11 +149,11 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid)
   for (long t = 0; t < count; ++t) {
     for (const Eigen::Vector3d& v : soup.triangles[static_cast<std::size_t>(t)]) {
       if (!v.allFinite()) {
-        refuse(fmt::format("expected finite vertex coordinates, found {} on triangle {}", show(v),
-                           t + 1));
+        refuse(fmt::format("expected finite vertex coordinates, found {} on triangle {}",
+                           show_point(v), t + 1));
       }
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
+      lo = lo.cwiseMin(placed(v));
+      hi = hi.cwiseMax(placed(v));
     }
   }
   const double diagonal = (hi - lo).norm();
@@ -164,7 +170,8 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid)
   for (long t = 0; t < count; ++t) {
     std::array<int, 3> ids{};
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& v = soup.triangles[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
+      const Eigen::Vector3d v =
+          placed(soup.triangles[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)]);
       const Eigen::Vector3d g = (v - lo) / tolerance;
       const CellKey key{static_cast<std::int64_t>(std::floor(g.x())),
                         static_cast<std::int64_t>(std::floor(g.y())),
@@ -535,8 +542,9 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
   out.curvature = -0.5 * out.hessian.trace();
 }
 
-std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid) {
-  return std::make_unique<TriangleMesh>(soup, solid);
+std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid, double scale,
+                                   const Eigen::Vector3d& offset) {
+  return std::make_unique<TriangleMesh>(soup, solid, scale, offset);
 }
 
 }  // namespace fuzzyforce

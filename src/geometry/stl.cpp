@@ -1,6 +1,5 @@
 /// \file stl.cpp
-/// STL files: the binary and ASCII readers, a binary writer, and the scale-and-move transform of
-/// a triangle soup (mesh.hpp).
+/// STL files: the binary and ASCII readers and a binary writer (mesh.hpp).
 
 #include <fmt/format.h>
 
@@ -227,14 +226,6 @@ TriangleSoup read_stl(const std::string& path) {
       "{}: expected an STL file (binary: 84 + 50 n bytes for its n triangles; ASCII: starting "
       "with 'solid'), found {} bytes{}",
       path, data.size(), declared));
-}
-
-TriangleSoup transformed(const TriangleSoup& soup, double scale, const Eigen::Vector3d& offset) {
-  TriangleSoup out = soup;
-  for (auto& tri : out.triangles) {
-    for (Eigen::Vector3d& v : tri) v = scale * v + offset;
-  }
-  return out;
 }
 
 void write_binary_stl(const std::string& path, const TriangleSoup& soup) {

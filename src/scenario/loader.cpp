@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fuzzyforce/geometry/build.hpp"
 #include "fuzzyforce/model/build.hpp"
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "fuzzyforce/model/urdf.hpp"
@@ -381,32 +382,112 @@ Solid read_solid(const Reader& r, const Field& map) {
                                                                      : Solid::kOutside;
 }
 
+// ---- surface ------------------------------------------------------------------------------------
+
+// points and directions of the surfaces of a 3-D task
+constexpr std::size_t kSpaceDim = 3;
+// largest workpiece file read (a heightfield CSV, an STL mesh; the geometry readers have the same
+// bounds and check them again)
+constexpr std::uintmax_t kMaxWorkpieceBytes = std::uintmax_t{128} << 20;
+
+// surface.file: the path as written, resolved against the scenario's folder, of a regular file
+std::string read_workpiece_file(const Reader& r, const Field& f, std::string_view what) {
+  const std::string written =
+      r.text(f, fmt::format("the path of {} (relative to the scenario file's folder)", what));
+  const std::string path = resolve_urdf(r.source(), written);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) {
+    r.expected(f, what, fmt::format("no such file '{}'", path));
+  }
+  if (status.type() == fs::file_type::directory) {
+    r.expected(f, what, fmt::format("a directory '{}'", path));
+  }
+  if (ec) r.expected(f, what, fmt::format("'{}' ({})", path, ec.message()));
+  // not a device or a pipe (which could be read forever)
+  if (status.type() != fs::file_type::regular) {
+    r.expected(f, what, fmt::format("'{}', which is not a regular file", path));
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxWorkpieceBytes) {
+    r.expected(f, fmt::format("{} of at most {} bytes", what, kMaxWorkpieceBytes),
+               fmt::format("'{}' of {} bytes", path, size));
+  }
+  return path;
+}
+
 SurfaceSpec read_surface(const Reader& r, const Field& f) {
   static const std::vector<KeySet> kSets{
       {"circle", {"type", "center", "radius", "solid"}},
       {"line", {"type", "point", "normal", "solid"}},
-      {"ellipse", {"type", "center", "semi_axes", "angle", "solid"}}};
-  r.require_map(f, "a map with type (circle, line or ellipse) and its keys");
+      {"ellipse", {"type", "center", "semi_axes", "angle", "solid"}},
+      {"plane", {"type", "point", "normal", "solid"}},
+      {"sphere", {"type", "center", "radius", "solid"}},
+      {"cylinder", {"type", "point", "axis", "radius", "solid"}},
+      {"heightfield", {"type", "file", "origin", "spacing", "solid"}},
+      {"mesh", {"type", "file", "scale", "origin", "solid"}}};
+  r.require_map(f,
+                "a map with type (circle, line, ellipse, plane, sphere, cylinder, heightfield or "
+                "mesh) and its keys");
   SurfaceSpec spec;
-  switch (read_variant(r, f, "type", kSets)) {
-    case 0:
-      spec.type = "circle";
-      spec.center = r.numbers(r.child(f, "center"), kTaskDim, detail::any_number("m"));
+  const std::size_t type = read_variant(r, f, "type", kSets);
+  spec.type = std::string(kSets[type].name);
+  const auto point = [&](std::string_view key, std::size_t dim) {
+    return r.numbers(r.child(f, key), dim, detail::any_number("m"));
+  };
+  switch (type) {
+    case 0:  // circle
+      spec.center = point("center", kTaskDim);
       spec.radius = r.number(r.child(f, "radius"), positive("m"));
       break;
-    case 1:
-      spec.type = "line";
-      spec.point = r.numbers(r.child(f, "point"), kTaskDim, detail::any_number("m"));
+    case 1:  // line
+      spec.point = point("point", kTaskDim);
       spec.normal = r.nonzero_vector(r.child(f, "normal"), kTaskDim, "");
       break;
-    default:
-      spec.type = "ellipse";
-      spec.center = r.numbers(r.child(f, "center"), kTaskDim, detail::any_number("m"));
+    case 2:  // ellipse
+      spec.center = point("center", kTaskDim);
       spec.semi_axes = r.numbers(r.child(f, "semi_axes"), kTaskDim, positive("m"));
       spec.angle = r.number(r.child(f, "angle"), detail::any_number("rad"));
       break;
+    case 3:  // plane
+      spec.point = point("point", kSpaceDim);
+      spec.normal = r.nonzero_vector(r.child(f, "normal"), kSpaceDim, "");
+      break;
+    case 4:  // sphere
+      spec.center = point("center", kSpaceDim);
+      spec.radius = r.number(r.child(f, "radius"), positive("m"));
+      break;
+    case 5:  // cylinder
+      spec.point = point("point", kSpaceDim);
+      spec.axis = r.nonzero_vector(r.child(f, "axis"), kSpaceDim, "");
+      spec.radius = r.number(r.child(f, "radius"), positive("m"));
+      break;
+    case 6:  // heightfield
+      spec.file = read_workpiece_file(r, r.child(f, "file"), "a CSV grid of heights");
+      spec.origin = point("origin", kSpaceDim);
+      spec.spacing = r.numbers(r.child(f, "spacing"), 2, positive("m"));
+      break;
+    default: {  // mesh
+      spec.file = read_workpiece_file(r, r.child(f, "file"), "an STL file");
+      spec.scale = r.number_or(r.child(f, "scale"), positive("m per file unit"), spec.scale);
+      const Field origin = r.child(f, "origin");
+      if (origin.node) spec.origin = point("origin", kSpaceDim);
+      break;
+    }
   }
   spec.solid = read_solid(r, f);
+  if (!spec.file.empty()) {
+    // the file is read now: a CSV that does not parse or a mesh that is not watertight is this
+    // key's error, "FILE:LINE: surface.file: PATH[:LINE]: expected ..., found ..."
+    try {
+      make_surface(spec);
+    } catch (const std::invalid_argument& e) {
+      std::string what = e.what();
+      const std::string prefix = "surface.file: ";
+      if (what.rfind(prefix, 0) != 0) r.fail(f, what);
+      r.fail(r.child(f, "file"), what.substr(prefix.size()));
+    }
+  }
   return spec;
 }
 

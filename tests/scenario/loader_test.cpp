@@ -360,14 +360,17 @@ const Mutation kMutations[] = {
     {"surface_missing", "surface", "*", "", "surface", "found nothing (missing key)", kRoot},
     {"surface_list", "surface", "*", "surface: [circle]\n", "surface", "found a list of 1 item"},
     {"surface_type_missing", "surface", "  type: circle\n", "", "surface.type",
-     "expected one of circle, line, ellipse, found nothing (missing key)", kSection},
+     "expected one of circle, line, ellipse, plane, sphere, cylinder, heightfield, mesh, found "
+     "nothing (missing key)",
+     kSection},
     {"surface_type_bad", "surface", "type: circle", "type: square", "surface.type",
-     "expected one of circle, line, ellipse, found 'square'"},
+     "expected one of circle, line, ellipse, plane, sphere, cylinder, heightfield, mesh, found "
+     "'square'"},
     {"surface_type_typo", "surface", "type: circle", "type: cirle", "surface.type",
      "found 'cirle' (did you mean 'circle'?)"},
     {"surface_type_key_typo", "surface", "  type: circle", "  tpye: circle", "surface.tpye",
-     "unknown key, expected one of type, center, radius, solid, point, normal, semi_axes, angle "
-     "(did you mean 'type'?)"},
+     "unknown key, expected one of type, center, radius, solid, point, normal, semi_axes, angle, "
+     "axis, file, origin, spacing, scale (did you mean 'type'?)"},
     {"surface_center_missing", "surface", "  center: [0.8, -0.4]\n", "", "surface.center",
      "expected a list of 2 numbers (m), found nothing (missing key)", kSection},
     {"surface_center_scalar", "surface", "center: [0.8, -0.4]", "center: 0.8", "surface.center",
@@ -399,7 +402,7 @@ const Mutation kMutations[] = {
     {"line_with_radius", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
      "type: line\n  point: [0.8, -0.1]\n  normal: [0, 1]\n  radius: 0.3", "surface.radius",
      "unknown key, expected one of type, point, normal, solid ('radius' applies to type circle, "
-     "not line)",
+     "sphere, cylinder, not line)",
      3},
     {"line_normal_zero", "surface", "type: circle\n  center: [0.8, -0.4]\n  radius: 0.3",
      "type: line\n  point: [0.8, -0.1]\n  normal: [0, 0.0]", "surface.normal",

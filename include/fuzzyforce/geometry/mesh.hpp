@@ -62,9 +62,6 @@ inline constexpr long kMaxMeshTriangles = 2'000'000;
 /// \throws std::invalid_argument "PATH:LINE: expected ..., found ..." (ASCII) or "PATH: ...".
 TriangleSoup read_stl(const std::string& path);
 
-/// The soup scaled by `scale` about the origin, then moved by `offset`: x' = scale x + offset.
-TriangleSoup transformed(const TriangleSoup& soup, double scale, const Eigen::Vector3d& offset);
-
 /// Writes a binary STL (used by tests and the workpiece scripts' checks).
 /// \throws std::invalid_argument if the file cannot be written.
 void write_binary_stl(const std::string& path, const TriangleSoup& soup);
@@ -83,9 +80,12 @@ struct MeshHit {
 /// The mesh surface (dim 3).
 class TriangleMesh final : public Surface {
  public:
-  /// Welds, checks and orients the soup and builds the tree (see the file comment).
+  /// Welds, checks and orients the soup and builds the tree (see the file comment). The soup's
+  /// coordinates are scaled by `scale` > 0 about the origin, then moved by `offset`:
+  /// x = scale x_file + offset (m); messages give the soup's own coordinates.
   /// \throws std::invalid_argument "make_mesh: expected ..., found ..." on a refused mesh.
-  TriangleMesh(const TriangleSoup& soup, Solid solid);
+  TriangleMesh(const TriangleSoup& soup, Solid solid, double scale = 1.0,
+               const Eigen::Vector3d& offset = Eigen::Vector3d::Zero());
 
   int dim() const noexcept override { return 3; }
   const char* type_name() const noexcept override { return "mesh"; }
@@ -127,6 +127,7 @@ class TriangleMesh final : public Surface {
 };
 
 /// A mesh surface from a soup (see TriangleMesh).
-std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid);
+std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid, double scale = 1.0,
+                                   const Eigen::Vector3d& offset = Eigen::Vector3d::Zero());
 
 }  // namespace fuzzyforce
