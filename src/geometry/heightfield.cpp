@@ -50,18 +50,20 @@ std::string_view trim(std::string_view s) {
 
 std::string read_text(const std::string& path, std::uintmax_t max_bytes, std::string_view what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(fmt::format("{}: expected {}, found a file that cannot be read", path, what));
+  if (!in)
+    throw std::invalid_argument(
+        fmt::format("{}: expected {}, found a file that cannot be read", path, what));
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0 || static_cast<std::uintmax_t>(size) > max_bytes) {
-    throw std::invalid_argument(
-        fmt::format("{}: expected {} of at most {} bytes, found {} bytes", path, what, max_bytes,
-                    static_cast<long long>(size)));
+    throw std::invalid_argument(fmt::format("{}: expected {} of at most {} bytes, found {} bytes",
+                                            path, what, max_bytes, static_cast<long long>(size)));
   }
   in.seekg(0, std::ios::beg);
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), size);
-  if (!in) throw std::invalid_argument(fmt::format("{}: expected {}, found a read error", path, what));
+  if (!in)
+    throw std::invalid_argument(fmt::format("{}: expected {}, found a read error", path, what));
   return text;
 }
 
@@ -127,18 +129,17 @@ HeightGrid read_height_csv(const std::string& path) {
     std::size_t start = 0;
     while (true) {
       const std::size_t comma = line.find(',', start);
-      const std::string_view field =
-          trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos
-                                                                    : comma - start));
+      const std::string_view field = trim(line.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
       ++count;
       std::string_view digits = field;
       if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
       double value = 0.0;
       const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
       if (field.empty()) {
-        throw std::invalid_argument(fmt::format(
-            "{}:{}: column {}: expected a number (a height in m), found an empty field", path,
-            line_no, count));
+        throw std::invalid_argument(
+            fmt::format("{}:{}: column {}: expected a number (a height in m), found an empty field",
+                        path, line_no, count));
       }
       if (ec != std::errc() || ptr != digits.data() + digits.size() || !std::isfinite(value)) {
         throw std::invalid_argument(
@@ -240,8 +241,8 @@ void Heightfield::patch(double u, double v, double* d) const noexcept {
                                static_cast<std::size_t>(i + k / 2);
       const bool sx = k % 2 == 1;
       const bool sy = l % 2 == 1;
-      C[k][l] = sx ? (sy ? fxy_[node] * dx_ * dy_ : fx_[node] * dx_)
-                   : (sy ? fy_[node] * dy_ : f_[node]);
+      C[k][l] =
+          sx ? (sy ? fxy_[node] * dx_ * dy_ : fx_[node] * dx_) : (sy ? fy_[node] * dy_ : f_[node]);
     }
   }
   // derivative (ax, by) = sum_kl C_kl a^(ax)_k b^(by)_l / (dx^ax dy^by)

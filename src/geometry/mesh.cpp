@@ -36,7 +36,8 @@ constexpr double kMinSine = 1e-12;
 constexpr double kMinPseudoNormal = 1e-9;
 /// Triangles per leaf of the tree.
 constexpr int kLeafSize = 4;
-/// Depth bound of the tree; a median split gives log2(n / kLeafSize) + 1 (22 for kMaxMeshTriangles).
+/// Depth bound of the tree; a median split gives log2(n / kLeafSize) + 1 (22 for
+/// kMaxMeshTriangles).
 constexpr int kMaxTreeDepth = 60;
 /// Size of the traversal stack: one pending sibling a level and the root.
 constexpr int kStackSize = kMaxTreeDepth + 2;
@@ -138,7 +139,9 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
   geometry_detail::require_finite3("make_mesh", "offset", offset);
   // a point of the mesh in the soup's own coordinates, for messages
   const auto show = [&](const Eigen::Vector3d& x) { return show_point((x - offset) / scale); };
-  const auto placed = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return scale * v + offset; };
+  const auto placed = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+    return scale * v + offset;
+  };
   const long count = static_cast<long>(soup.triangles.size());
   if (count < 4 || count > kMaxMeshTriangles) {
     refuse(fmt::format("expected a closed mesh of 4 to {} triangles, found {}", kMaxMeshTriangles,
@@ -208,9 +211,10 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
   };
   const std::size_t n = tris_.size();
   if (n < 4) {
-    refuse(fmt::format("expected a closed mesh of at least 4 triangles, found {} after welding "
-                       "corners within {:.3g} m",
-                       n, tolerance));
+    refuse(
+        fmt::format("expected a closed mesh of at least 4 triangles, found {} after welding "
+                    "corners within {:.3g} m",
+                    n, tolerance));
   }
 
   // face normals and the enclosed volume (the divergence theorem over the oriented faces)
@@ -225,9 +229,10 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
         std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     const double length = cross.norm();
     if (!(length > kMinSine * longest)) {
-      refuse(fmt::format("expected triangles of nonzero area, found triangle {} with collinear "
-                         "corners {}, {}, {}",
-                         file_index[t], show(a), show(b), show(c)));
+      refuse(
+          fmt::format("expected triangles of nonzero area, found triangle {} with collinear "
+                      "corners {}, {}, {}",
+                      file_index[t], show(a), show(b), show(c)));
     }
     face_normal_[t] = cross / length;
     volume_ += a.dot(b.cross(c)) / 6.0;
@@ -262,19 +267,21 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
     std::size_t j = i;
     while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
     const EdgeUse& u = uses[i];
-    const std::string where = fmt::format(
-        "from {} to {}", show(vertices_[static_cast<std::size_t>(u.lo)]),
-        show(vertices_[static_cast<std::size_t>(u.hi)]));
+    const std::string where =
+        fmt::format("from {} to {}", show(vertices_[static_cast<std::size_t>(u.lo)]),
+                    show(vertices_[static_cast<std::size_t>(u.hi)]));
     if (j - i == 1) {
       if (open++ == 0) first_open = i;
     } else if (j - i > 2) {
       std::string list;
       for (std::size_t k = i; k < j; ++k) {
-        list += fmt::format("{}{}", k > i ? ", " : "", file_index[static_cast<std::size_t>(uses[k].tri)]);
+        list += fmt::format("{}{}", k > i ? ", " : "",
+                            file_index[static_cast<std::size_t>(uses[k].tri)]);
       }
-      refuse(fmt::format("expected a watertight mesh (every edge shared by exactly two "
-                         "triangles), found the edge {} shared by {} triangles ({})",
-                         where, j - i, list));
+      refuse(
+          fmt::format("expected a watertight mesh (every edge shared by exactly two "
+                      "triangles), found the edge {} shared by {} triangles ({})",
+                      where, j - i, list));
     } else {
       const EdgeUse& v = uses[i + 1];
       if (u.forward == v.forward) {
@@ -282,11 +289,13 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
             "expected consistently oriented triangles (the two triangles of an edge traverse it "
             "in opposite directions), found triangles {} and {} both traversing the edge {} the "
             "same way",
-            file_index[static_cast<std::size_t>(u.tri)], file_index[static_cast<std::size_t>(v.tri)],
-            where));
+            file_index[static_cast<std::size_t>(u.tri)],
+            file_index[static_cast<std::size_t>(v.tri)], where));
       }
-      neighbour[static_cast<std::size_t>(u.tri)][static_cast<std::size_t>(u.slot)] = {v.tri, v.slot};
-      neighbour[static_cast<std::size_t>(v.tri)][static_cast<std::size_t>(v.slot)] = {u.tri, u.slot};
+      neighbour[static_cast<std::size_t>(u.tri)][static_cast<std::size_t>(u.slot)] = {v.tri,
+                                                                                      v.slot};
+      neighbour[static_cast<std::size_t>(v.tri)][static_cast<std::size_t>(v.slot)] = {u.tri,
+                                                                                      u.slot};
     }
     i = j;
   }
@@ -296,7 +305,8 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
         "expected a watertight mesh (every edge shared by exactly two triangles), found {} open "
         "edge{}, the first from {} to {} on triangle {} only",
         open, open == 1 ? "" : "s", show(vertices_[static_cast<std::size_t>(u.lo)]),
-        show(vertices_[static_cast<std::size_t>(u.hi)]), file_index[static_cast<std::size_t>(u.tri)]));
+        show(vertices_[static_cast<std::size_t>(u.hi)]),
+        file_index[static_cast<std::size_t>(u.tri)]));
   }
 
   // one fan around every vertex: walking from one triangle across the edges leaving the vertex
@@ -313,7 +323,8 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
     if (incident[v] == 0) continue;  // only on dropped slivers
     int t = first[v];
     int k = 0;
-    while (tris_[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] != static_cast<int>(v)) ++k;
+    while (tris_[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] != static_cast<int>(v))
+      ++k;
     int steps = 0;
     do {
       // the edge leaving v in t is slot k; across it v is the far end of the neighbour's slot
@@ -323,10 +334,11 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
       ++steps;
     } while (t != first[v] && steps <= incident[v]);
     if (steps != incident[v]) {
-      refuse(fmt::format("expected one fan of triangles around each vertex, found the vertex {} "
-                         "where separate sheets of the surface touch ({} of its {} triangles in "
-                         "one fan)",
-                         show(vertices_[v]), steps, incident[v]));
+      refuse(
+          fmt::format("expected one fan of triangles around each vertex, found the vertex {} "
+                      "where separate sheets of the surface touch ({} of its {} triangles in "
+                      "one fan)",
+                      show(vertices_[v]), steps, incident[v]));
     }
   }
 
@@ -339,10 +351,11 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
       const Eigen::Vector3d sum = face_normal_[t] + face_normal_[static_cast<std::size_t>(nt)];
       const double length = sum.norm();
       if (!(length > kMinPseudoNormal)) {
-        refuse(fmt::format("expected a solid of nonzero thickness, found triangles {} and {} "
-                           "folded flat onto each other along the edge from {} to {}",
-                           file_index[t], file_index[static_cast<std::size_t>(nt)],
-                           show(corner(t, k)), show(corner(t, (k + 1) % 3))));
+        refuse(
+            fmt::format("expected a solid of nonzero thickness, found triangles {} and {} "
+                        "folded flat onto each other along the edge from {} to {}",
+                        file_index[t], file_index[static_cast<std::size_t>(nt)], show(corner(t, k)),
+                        show(corner(t, (k + 1) % 3))));
       }
       edge_normal_[t][static_cast<std::size_t>(k)] = sum / length;
     }
@@ -362,9 +375,10 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
     if (incident[v] == 0) continue;
     const double length = vertex_normal_[v].norm();
     if (!(length > kMinPseudoNormal)) {
-      refuse(fmt::format("expected a solid of nonzero thickness, found the faces around vertex {} "
-                         "folded onto each other",
-                         show(vertices_[v])));
+      refuse(
+          fmt::format("expected a solid of nonzero thickness, found the faces around vertex {} "
+                      "folded onto each other",
+                      show(vertices_[v])));
     }
     vertex_normal_[v] /= length;
   }
@@ -374,7 +388,8 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
 
   // the tree over the triangles' centroids; the triangles are stored in its leaf order
   std::vector<Eigen::Vector3d> centroids(n);
-  for (std::size_t t = 0; t < n; ++t) centroids[t] = (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3.0;
+  for (std::size_t t = 0; t < n; ++t)
+    centroids[t] = (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3.0;
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   nodes_.reserve(2 * n / kLeafSize + 2);
@@ -460,8 +475,8 @@ MeshHit TriangleMesh::closest(const Eigen::Vector3d& x) const noexcept {
       for (int t = node.first; t < node.first + node.count; ++t) {
         const std::array<int, 3>& tri = tris_[static_cast<std::size_t>(t)];
         int feature = kFace;
-        const Eigen::Vector3d c = closest_on_triangle(x, vertex(tri[0]), vertex(tri[1]),
-                                                      vertex(tri[2]), feature);
+        const Eigen::Vector3d c =
+            closest_on_triangle(x, vertex(tri[0]), vertex(tri[1]), vertex(tri[2]), feature);
         const double d2 = (x - c).squaredNorm();
         if (d2 < best) {
           best = d2;
@@ -510,10 +525,10 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
   const std::array<int, 3>& tri = tris_[static_cast<std::size_t>(hit.triangle)];
   const std::size_t t = static_cast<std::size_t>(hit.triangle);
   const std::size_t k = static_cast<std::size_t>(hit.index);
-  const Eigen::Vector3d& pseudo =
-      hit.feature == MeshHit::Feature::kFace   ? face_normal_[t]
-      : hit.feature == MeshHit::Feature::kEdge ? edge_normal_[t][k]
-                                               : vertex_normal_[static_cast<std::size_t>(tri[k])];
+  const Eigen::Vector3d& pseudo = hit.feature == MeshHit::Feature::kFace ? face_normal_[t]
+                                  : hit.feature == MeshHit::Feature::kEdge
+                                      ? edge_normal_[t][k]
+                                      : vertex_normal_[static_cast<std::size_t>(tri[k])];
   const Eigen::Vector3d m = x - hit.point;
   const double delta = hit.distance;
   // +1 outside the closed surface, -1 inside (Baerentzen and Aanaes)

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -15,8 +16,6 @@
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
-
-#include <Eigen/Geometry>
 
 #include "fuzzyforce/geometry/mesh.hpp"
 
@@ -38,13 +37,15 @@ std::string read_bytes(const std::string& path) {
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0 || static_cast<std::uintmax_t>(size) > kMaxStlBytes) {
-    throw std::invalid_argument(fmt::format("{}: expected an STL file of at most {} bytes, found {} bytes",
-                                            path, kMaxStlBytes, static_cast<long long>(size)));
+    throw std::invalid_argument(
+        fmt::format("{}: expected an STL file of at most {} bytes, found {} bytes", path,
+                    kMaxStlBytes, static_cast<long long>(size)));
   }
   in.seekg(0, std::ios::beg);
   std::string data(static_cast<std::size_t>(size), '\0');
   in.read(data.data(), size);
-  if (!in) throw std::invalid_argument(fmt::format("{}: expected an STL file, found a read error", path));
+  if (!in)
+    throw std::invalid_argument(fmt::format("{}: expected an STL file, found a read error", path));
   return data;
 }
 
@@ -67,8 +68,9 @@ void put_float(std::string& out, double v) {
 
 TriangleSoup read_binary(const std::string& path, const std::string& data, std::uint32_t count) {
   if (count > static_cast<std::uint32_t>(kMaxMeshTriangles)) {
-    throw std::invalid_argument(fmt::format(
-        "{}: expected a binary STL of at most {} triangles, found {}", path, kMaxMeshTriangles, count));
+    throw std::invalid_argument(
+        fmt::format("{}: expected a binary STL of at most {} triangles, found {}", path,
+                    kMaxMeshTriangles, count));
   }
   TriangleSoup soup;
   soup.triangles.resize(count);
@@ -79,9 +81,9 @@ TriangleSoup read_binary(const std::string& path, const std::string& data, std::
       Eigen::Vector3d& v = soup.triangles[t][static_cast<std::size_t>(k)];
       for (int a = 0; a < 3; ++a) v[a] = little_float(p + 4 * (3 * k + a));
       if (!v.allFinite()) {
-        throw std::invalid_argument(fmt::format(
-            "{}: triangle {}: expected finite vertex coordinates, found ({}, {}, {})", path, t + 1,
-            v.x(), v.y(), v.z()));
+        throw std::invalid_argument(
+            fmt::format("{}: triangle {}: expected finite vertex coordinates, found ({}, {}, {})",
+                        path, t + 1, v.x(), v.y(), v.z()));
       }
     }
   }
@@ -118,8 +120,9 @@ bool parse_double(std::string_view s, double& v) {
 TriangleSoup read_ascii(const std::string& path, const std::string& data) {
   enum class Expect { kSolid, kFacet, kOuterLoop, kVertex, kEndLoop, kEndFacet };
   static constexpr std::string_view kSay[] = {
-      "'solid NAME'", "'facet normal nx ny nz' or 'endsolid'", "'outer loop'", "'vertex x y z'",
-      "'endloop'", "'endfacet'"};
+      "'solid NAME'", "'facet normal nx ny nz' or 'endsolid'",
+      "'outer loop'", "'vertex x y z'",
+      "'endloop'",    "'endfacet'"};
   TriangleSoup soup;
   Expect expect = Expect::kSolid;
   bool any_solid = false;
@@ -155,8 +158,9 @@ TriangleSoup read_ascii(const std::string& path, const std::string& data) {
         if (n != 5 || !same_word(w[0], "facet") || !same_word(w[1], "normal")) fail(quoted);
         soup.triangles.emplace_back();
         if (static_cast<long>(soup.triangles.size()) > kMaxMeshTriangles) {
-          throw std::invalid_argument(fmt::format("{}:{}: expected at most {} triangles, found more",
-                                                  path, line_no, kMaxMeshTriangles));
+          throw std::invalid_argument(
+              fmt::format("{}:{}: expected at most {} triangles, found more", path, line_no,
+                          kMaxMeshTriangles));
         }
         expect = Expect::kOuterLoop;
         break;
@@ -170,9 +174,9 @@ TriangleSoup read_ascii(const std::string& path, const std::string& data) {
         Eigen::Vector3d& v = soup.triangles.back()[static_cast<std::size_t>(corner)];
         for (int a = 0; a < 3; ++a) {
           if (!parse_double(w[a + 1], v[a]) || !std::isfinite(v[a])) {
-            throw std::invalid_argument(fmt::format(
-                "{}:{}: expected 'vertex x y z' with 3 finite numbers (m), found {}", path,
-                line_no, quoted));
+            throw std::invalid_argument(
+                fmt::format("{}:{}: expected 'vertex x y z' with 3 finite numbers (m), found {}",
+                            path, line_no, quoted));
           }
         }
         if (++corner == 3) expect = Expect::kEndLoop;
@@ -213,14 +217,15 @@ TriangleSoup read_stl(const std::string& path) {
     }
   }
   std::string_view head(data);
-  while (!head.empty() && std::isspace(static_cast<unsigned char>(head.front()))) head.remove_prefix(1);
+  while (!head.empty() && std::isspace(static_cast<unsigned char>(head.front())))
+    head.remove_prefix(1);
   if (head.size() >= 5 && same_word(head.substr(0, 5), "solid")) return read_ascii(path, data);
   const std::string declared =
       data.size() >= kHeaderBytes + 4
           ? fmt::format(" whose header declares {} triangles ({} bytes)",
                         little_u32(data.data() + kHeaderBytes),
-                        kHeaderBytes + 4 + std::uint64_t{little_u32(data.data() + kHeaderBytes)} *
-                                               kTriangleBytes)
+                        kHeaderBytes + 4 +
+                            std::uint64_t{little_u32(data.data() + kHeaderBytes)} * kTriangleBytes)
           : std::string();
   throw std::invalid_argument(fmt::format(
       "{}: expected an STL file (binary: 84 + 50 n bytes for its n triangles; ASCII: starting "

@@ -105,9 +105,9 @@ Eigen::Vector3d require_direction3(std::string_view where, std::string_view what
   require_finite3(where, what, v);
   const double length = std::hypot(v.x(), v.y(), v.z());
   if (!(length > 0.0) || !std::isfinite(length)) {
-    throw std::invalid_argument(fmt::format(
-        "{}: {} must be nonzero (expected a nonzero finite vector, got ({}, {}, {}))", where, what,
-        v.x(), v.y(), v.z()));
+    throw std::invalid_argument(
+        fmt::format("{}: {} must be nonzero (expected a nonzero finite vector, got ({}, {}, {}))",
+                    where, what, v.x(), v.y(), v.z()));
   }
   return v / length;
 }

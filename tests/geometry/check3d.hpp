@@ -32,7 +32,8 @@ inline Eigen::Matrix3d h3(const SurfaceQuery& q) { return q.hessian.topLeftCorne
 
 /// Sizes, unit normal, orthonormal right-handed tangents (t1 x t2 = n), a symmetric Hessian that
 /// annihilates the normal, and p = closest - d n.
-inline void expect_well_formed(const SurfaceQuery& q, const Eigen::Vector3d& p, double tol = 1e-12) {
+inline void expect_well_formed(const SurfaceQuery& q, const Eigen::Vector3d& p,
+                               double tol = 1e-12) {
   ASSERT_EQ(q.closest.size(), 3);
   ASSERT_EQ(q.normal.size(), 3);
   ASSERT_EQ(q.tangents.rows(), 3);

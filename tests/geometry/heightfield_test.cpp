@@ -75,8 +75,8 @@ struct Bumps {
   struct Bump {
     double cx, cy, a, sigma;
   };
-  std::vector<Bump> bumps{{0.15, 0.15, 3e-3, 0.03}, {0.26, 0.22, -2e-3, 0.03},
-                          {0.2, 0.28, 2.5e-3, 0.025}};
+  std::vector<Bump> bumps{
+      {0.15, 0.15, 3e-3, 0.03}, {0.26, 0.22, -2e-3, 0.03}, {0.2, 0.28, 2.5e-3, 0.025}};
   HeightSample at(double x, double y) const {
     HeightSample s;
     s.z = 0.0;
@@ -108,8 +108,7 @@ const Eigen::Vector3d kOrigin(0.3, -0.2, 0.05);
 
 /// The closest point of p on the graph z = z0 + f by the test's own Gauss-Newton on the defining
 /// function (started at `start`), returned with its distance.
-Eigen::Vector3d project_on_function(const Bumps& f, const Eigen::Vector3d& p,
-                                    Eigen::Vector2d xy) {
+Eigen::Vector3d project_on_function(const Bumps& f, const Eigen::Vector3d& p, Eigen::Vector2d xy) {
   for (int it = 0; it < 100; ++it) {
     const HeightSample s = f.at(xy.x() - kOrigin.x(), xy.y() - kOrigin.y());
     const double e = kOrigin.z() + s.z - p.z();
@@ -125,12 +124,13 @@ Eigen::Vector3d project_on_function(const Bumps& f, const Eigen::Vector3d& p,
   return {xy.x(), xy.y(), kOrigin.z() + s.z};
 }
 
-// ---- the CSV file --------------------------------------------------------------------------------
+// ---- the CSV file
+// --------------------------------------------------------------------------------
 
 TEST(HeightfieldCsv, ReadsRowsAlongY) {
   TempDir dir;
-  const std::string path = dir.write(
-      "grid.csv", "# heights in m\n\n0, 0.001, +2e-3\r\n  1e-3 ,0.0,-0.004\n\n# end\n");
+  const std::string path =
+      dir.write("grid.csv", "# heights in m\n\n0, 0.001, +2e-3\r\n  1e-3 ,0.0,-0.004\n\n# end\n");
   const HeightGrid g = read_height_csv(path);
   EXPECT_EQ(g.columns, 3);
   EXPECT_EQ(g.rows, 2);
@@ -152,12 +152,15 @@ TEST(HeightfieldCsv, EachProblemIsOneLineWithItsPlace) {
       {"0,1\nnan,1\n", ":2: column 1: expected a finite number (a height in m), found 'nan'"},
       {"0,1\n1e999,1\n", ":2: column 1: expected a finite number (a height in m), found '1e999'"},
       {"0;1\n0;1\n", ":1: column 1: expected a finite number (a height in m), found '0;1'"},
-      {"0,1,2\n", ": expected a grid of at least 2 x 2 heights (lines of comma-separated numbers), "
-                  "found 1 row(s) of 3"},
-      {"0\n1\n2\n", ": expected a grid of at least 2 x 2 heights (lines of comma-separated "
-                    "numbers), found 3 row(s) of 1"},
-      {"", ": expected a grid of at least 2 x 2 heights (lines of comma-separated numbers), found 0 "
-           "row(s) of 0"},
+      {"0,1,2\n",
+       ": expected a grid of at least 2 x 2 heights (lines of comma-separated numbers), "
+       "found 1 row(s) of 3"},
+      {"0\n1\n2\n",
+       ": expected a grid of at least 2 x 2 heights (lines of comma-separated "
+       "numbers), found 3 row(s) of 1"},
+      {"",
+       ": expected a grid of at least 2 x 2 heights (lines of comma-separated numbers), found 0 "
+       "row(s) of 0"},
   };
   for (const Bad& b : cases) {
     const std::string path = dir.write("bad.csv", b.text);
@@ -170,7 +173,8 @@ TEST(HeightfieldCsv, EachProblemIsOneLineWithItsPlace) {
             "be read");
 }
 
-// ---- the spline ----------------------------------------------------------------------------------
+// ---- the spline
+// ----------------------------------------------------------------------------------
 
 TEST(HeightfieldSpline, InterpolatesTheGrid) {
   std::mt19937_64 rng(kSeed);
@@ -207,9 +211,9 @@ TEST(HeightfieldSpline, ReproducesPlanesEverywhere) {
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     for (int i = 0; i < 400; ++i) {
       // the grid covers [0, 0.25] x [0, 0.12]; sample from -0.2 to 0.45 and -0.2 to 0.32
-      const Eigen::Vector3d p = kOrigin + Eigen::Vector3d(0.125 + 0.325 * unit(rng),
-                                                          0.06 + 0.26 * unit(rng),
-                                                          0.01 + 0.05 * unit(rng));
+      const Eigen::Vector3d p =
+          kOrigin + Eigen::Vector3d(0.125 + 0.325 * unit(rng), 0.06 + 0.26 * unit(rng),
+                                    0.01 + 0.05 * unit(rng));
       const SurfaceQuery q = query3(hf, p);
       const SurfaceQuery r = query3(*plane, p);
       expect_well_formed(q, p);
@@ -230,8 +234,8 @@ TEST(HeightfieldSpline, FollowsItsDefiningFunction) {
   const Heightfield hf(f.grid(kNodes), kOrigin, {h, h}, Solid::kInside);
   std::mt19937_64 rng(kSeed + 2);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  // the spline's error: (5/384) h^4 f'''' ~ 1e-8 m, h^3 f'''' / 24 ~ 4e-6 on slopes, h^2 f'''' / 12 ~
-  // 1e-2 1/m on second derivatives (f'''' ~ 3 a / sigma^4 = 2.3e4 1/m^3)
+  // the spline's error: (5/384) h^4 f'''' ~ 1e-8 m, h^3 f'''' / 24 ~ 4e-6 on slopes, h^2 f'''' / 12
+  // ~ 1e-2 1/m on second derivatives (f'''' ~ 3 a / sigma^4 = 2.3e4 1/m^3)
   double worst_z = 0.0, worst_slope = 0.0, worst_second = 0.0;
   for (int i = 0; i < 2000; ++i) {
     const double x = 0.4 * unit(rng), y = 0.4 * unit(rng);
@@ -239,8 +243,8 @@ TEST(HeightfieldSpline, FollowsItsDefiningFunction) {
     const HeightSample e = f.at(x, y);
     worst_z = std::max(worst_z, std::abs(s.z - kOrigin.z() - e.z));
     worst_slope = std::max({worst_slope, std::abs(s.hx - e.hx), std::abs(s.hy - e.hy)});
-    worst_second = std::max({worst_second, std::abs(s.hxx - e.hxx), std::abs(s.hxy - e.hxy),
-                             std::abs(s.hyy - e.hyy)});
+    worst_second = std::max(
+        {worst_second, std::abs(s.hxx - e.hxx), std::abs(s.hxy - e.hxy), std::abs(s.hyy - e.hyy)});
   }
   EXPECT_LT(worst_z, 1e-8);
   EXPECT_LT(worst_slope, 1e-5);
@@ -260,9 +264,9 @@ TEST(HeightfieldSpline, FollowsItsDefiningFunction) {
     const Eigen::Vector3d n(-e.hx / W, -e.hy / W, 1.0 / W);
     const double d = n.dot(c - p);
     // mean curvature of a graph, positive on a bump (solid below)
-    const double k = -((1 + e.hy * e.hy) * e.hxx - 2 * e.hx * e.hy * e.hxy +
-                       (1 + e.hx * e.hx) * e.hyy) /
-                     (2.0 * W * W * W);
+    const double k =
+        -((1 + e.hy * e.hy) * e.hxx - 2 * e.hx * e.hy * e.hxy + (1 + e.hx * e.hx) * e.hyy) /
+        (2.0 * W * W * W);
     worst_d = std::max(worst_d, std::abs(q.distance - d));
     worst_n = std::max(worst_n, (n3(q) - n).norm());
     worst_k = std::max(worst_k, std::abs(q.curvature - k));
@@ -335,7 +339,8 @@ TEST(HeightfieldSpline, IsTwiceContinuouslyDifferentiable) {
   }
 }
 
-// ---- the surface -----------------------------------------------------------------------------------
+// ---- the surface
+// -----------------------------------------------------------------------------------
 
 Heightfield plate(Solid solid) {
   const Bumps f;
@@ -372,8 +377,8 @@ TEST(HeightfieldSurface, SolidSideFlipsSigns) {
   std::mt19937_64 rng(kSeed + 5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d p = kOrigin + Eigen::Vector3d(0.4 * unit(rng), 0.4 * unit(rng),
-                                                        0.01 * (unit(rng) - 0.5));
+    const Eigen::Vector3d p =
+        kOrigin + Eigen::Vector3d(0.4 * unit(rng), 0.4 * unit(rng), 0.01 * (unit(rng) - 0.5));
     const SurfaceQuery qi = query3(in, p);
     const SurfaceQuery qo = query3(out, p);
     EXPECT_EQ(qo.distance, -qi.distance);
@@ -436,7 +441,8 @@ TEST(HeightfieldSurface, RejectsBadArguments) {
   }
 }
 
-// ---- make_surface and the shipped plate -------------------------------------------------------------
+// ---- make_surface and the shipped plate
+// -------------------------------------------------------------
 
 TEST(HeightfieldBuild, MakeSurfaceReadsTheFileAndNamesItInErrors) {
   TempDir dir;

@@ -39,7 +39,8 @@ using Tri = std::array<Eigen::Vector3d, 3>;
 constexpr std::uint64_t kSeed = 20240613;
 constexpr double kPi = std::numbers::pi;
 
-// ---- meshes with a closed form -------------------------------------------------------------------
+// ---- meshes with a closed form
+// -------------------------------------------------------------------
 
 /// Axis-aligned box of half sizes h about c, 12 triangles counter-clockwise from outside.
 TriangleSoup box(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
@@ -82,8 +83,8 @@ TriangleSoup uv_sphere(const Eigen::Vector3d& c, double r, int rings, int segmen
 TriangleSoup torus(double major, double minor, int nu, int nv) {
   const auto at = [&](int i, int j) -> Eigen::Vector3d {
     const double u = 2 * kPi * (i % nu) / nu, v = 2 * kPi * (j % nv) / nv;
-    return {(major + minor * std::cos(v)) * std::cos(u), (major + minor * std::cos(v)) * std::sin(u),
-            minor * std::sin(v)};
+    return {(major + minor * std::cos(v)) * std::cos(u),
+            (major + minor * std::cos(v)) * std::sin(u), minor * std::sin(v)};
   };
   TriangleSoup s;
   for (int i = 0; i < nu; ++i) {
@@ -182,7 +183,8 @@ double part_implicit(const Eigen::Vector3d& x) {
          std::pow(std::abs((x.z() - c) / c), 4) - 1.0;
 }
 
-// ---- distance and sign ---------------------------------------------------------------------------
+// ---- distance and sign
+// ---------------------------------------------------------------------------
 
 TEST(MeshDistance, MatchesBruteForceOverAllTriangles) {
   const TriangleMesh ring(torus(0.1, 0.03, 48, 24), Solid::kInside);
@@ -218,7 +220,8 @@ TEST(MeshDistance, BoxIsExactIncludingEdgesAndCorners) {
     std::mt19937_64 rng(kSeed + 1);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     for (int i = 0; i < 2000; ++i) {
-      const Eigen::Vector3d p = c + 2.0 * h.cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+      const Eigen::Vector3d p =
+          c + 2.0 * h.cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
       const Eigen::Vector3d a = (p - c).cwiseAbs();
       const Eigen::Vector3d beyond = (a - h).cwiseMax(0.0);
       // the box's signed distance, positive inside
@@ -234,7 +237,8 @@ TEST(MeshDistance, BoxIsExactIncludingEdgesAndCorners) {
         const Eigen::Vector3d u = m / m.norm();
         Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
         for (int k = 0; k < 3; ++k) {
-          if (beyond[k] == 0.0) P -= Eigen::Vector3d::Unit(k) * Eigen::Vector3d::Unit(k).transpose();
+          if (beyond[k] == 0.0)
+            P -= Eigen::Vector3d::Unit(k) * Eigen::Vector3d::Unit(k).transpose();
         }
         EXPECT_LE((n3(q) - side * u).norm(), 1e-12);
         EXPECT_LE((h3(q) - side * (-1.0 / m.norm()) * P).norm(), 1e-9 / m.norm()) << p.transpose();
@@ -464,7 +468,8 @@ TEST(MeshBuild, RefusesMeshesThatAreNotWatertight) {
   {
     TriangleSoup s = cube;
     s.triangles.resize(3);
-    cases.push_back({"too few", s, "make_mesh: expected a closed mesh of 4 to 2000000 triangles, found 3"});
+    cases.push_back(
+        {"too few", s, "make_mesh: expected a closed mesh of 4 to 2000000 triangles, found 3"});
   }
   {
     TriangleSoup s = cube;
@@ -501,7 +506,8 @@ TEST(MeshBuild, WeldsCornersAndTurnsAnInsideOutMeshOver) {
   }
   // a sliver whose corners weld together is dropped
   TriangleSoup sliver = cube;
-  sliver.triangles.push_back({cube.triangles[0][0], cube.triangles[0][0] + Eigen::Vector3d(1e-10, 0, 0),
+  sliver.triangles.push_back({cube.triangles[0][0],
+                              cube.triangles[0][0] + Eigen::Vector3d(1e-10, 0, 0),
                               cube.triangles[0][1]});
   EXPECT_EQ(TriangleMesh(sliver, Solid::kInside).triangles().size(), 12u);
 }
@@ -536,7 +542,8 @@ std::string ascii_stl(const TriangleSoup& s) {
   std::string out = "solid test part\n";
   for (const Tri& t : s.triangles) {
     out += "  facet normal 0 0 0\n    outer loop\n";
-    for (const Eigen::Vector3d& v : t) out += fmt::format("      vertex {} {} {}\n", v.x(), v.y(), v.z());
+    for (const Eigen::Vector3d& v : t)
+      out += fmt::format("      vertex {} {} {}\n", v.x(), v.y(), v.z());
     out += "    endloop\n  endfacet\n";
   }
   return out + "endsolid test part\n";
@@ -584,7 +591,9 @@ TEST(MeshStl, BinaryAndAsciiReadBack) {
 
 TEST(MeshStl, EachProblemIsOneLineWithItsPlace) {
   TempDir dir;
-  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  const std::string facet =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 "
+      "0\nendloop\nendfacet\n";
   struct Bad {
     std::string text;
     std::string message;  // after the path
@@ -592,21 +601,26 @@ TEST(MeshStl, EachProblemIsOneLineWithItsPlace) {
   const Bad cases[] = {
       {"solid x\n" + facet + "facet normal 0 0 1\nouter loop\nvertex 0 0 zero\n",
        ":11: expected 'vertex x y z' with 3 finite numbers (m), found 'vertex 0 0 zero'"},
-      {"solid x\n" + facet + "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 "
-       "1 0\nvertex 1 1 0\n",
+      {"solid x\n" + facet +
+           "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 "
+           "1 0\nvertex 1 1 0\n",
        ":14: expected 'endloop' after a facet's 3 vertices (triangles only), found 'vertex 1 1 0'"},
       {"solid x\nfacet normal 0 0 1\nloop\n", ":3: expected 'outer loop', found 'loop'"},
-      {"solid x\n" + facet, ":9: expected 'facet normal nx ny nz' or 'endsolid', found the end of the file"},
-      {"solid x\nfacet 0 0 1\n", ":2: expected 'facet normal nx ny nz' or 'endsolid', found 'facet 0 0 1'"},
+      {"solid x\n" + facet,
+       ":9: expected 'facet normal nx ny nz' or 'endsolid', found the end of the file"},
+      {"solid x\nfacet 0 0 1\n",
+       ":2: expected 'facet normal nx ny nz' or 'endsolid', found 'facet 0 0 1'"},
       {"solid x\n" + facet + "vertex 1 1 1\n",
        ":9: expected 'facet normal nx ny nz' or 'endsolid', found 'vertex 1 1 1'"},
       {"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 nan\n",
        ":4: expected 'vertex x y z' with 3 finite numbers (m), found 'vertex 0 0 nan'"},
-      {"not an stl\n", ": expected an STL file (binary: 84 + 50 n bytes for its n triangles; ASCII: "
-                       "starting with 'solid'), found 11 bytes"},
-      {std::string(84, '\0') + "x", ": expected an STL file (binary: 84 + 50 n bytes for its n "
-                                    "triangles; ASCII: starting with 'solid'), found 85 bytes "
-                                    "whose header declares 0 triangles (84 bytes)"},
+      {"not an stl\n",
+       ": expected an STL file (binary: 84 + 50 n bytes for its n triangles; ASCII: "
+       "starting with 'solid'), found 11 bytes"},
+      {std::string(84, '\0') + "x",
+       ": expected an STL file (binary: 84 + 50 n bytes for its n "
+       "triangles; ASCII: starting with 'solid'), found 85 bytes "
+       "whose header declares 0 triangles (84 bytes)"},
   };
   for (const Bad& b : cases) {
     const std::string path = dir.write("bad.stl", b.text);
@@ -621,7 +635,7 @@ TEST(MeshStl, EachProblemIsOneLineWithItsPlace) {
 TEST(MeshStl, ShippedPartIsTheDocumentedBlock) {
   const TriangleSoup soup = read_stl(shipped_part());
   EXPECT_EQ(soup.triangles.size(), 4800u);  // workpieces/README.md
-  EXPECT_GT(signed_volume(soup), 0.0);     // written outward
+  EXPECT_GT(signed_volume(soup), 0.0);      // written outward
   const TriangleMesh part(soup, Solid::kInside);
   EXPECT_EQ(part.vertices().size(), 2402u);
   // 8 a b c Gamma(1 + 1/4)^3 / Gamma(1 + 3/4), less the chords

@@ -226,7 +226,9 @@ TEST_P(Surface3dTest, NameAndDimension) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSurfaces, Surface3dTest, ::testing::ValuesIn(all_cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 // ---- degenerate points and the documented frames -----------------------------------------------
 
@@ -322,20 +324,36 @@ TEST(Surface3dFactories, RejectBadArguments) {
   const Eigen::Vector3d ok(0.1, 0.2, 0.3);
   const auto bad_solid = static_cast<Solid>(7);
   const std::vector<std::function<void()>> calls = {
-      [&] { make_plane({kNan, 0, 0}, ok, Solid::kInside); },
-      [&] { make_plane(ok, {0, 0, 0}, Solid::kInside); },
-      [&] { make_plane(ok, {0, kInf, 1}, Solid::kInside); },
+      [&] {
+        make_plane({kNan, 0, 0}, ok, Solid::kInside);
+      },
+      [&] {
+        make_plane(ok, {0, 0, 0}, Solid::kInside);
+      },
+      [&] {
+        make_plane(ok, {0, kInf, 1}, Solid::kInside);
+      },
       [&] { make_plane(ok, ok, bad_solid); },
-      [&] { make_sphere({0, kInf, 0}, 1.0, Solid::kInside); },
+      [&] {
+        make_sphere({0, kInf, 0}, 1.0, Solid::kInside);
+      },
       [&] { make_sphere(ok, 0.0, Solid::kInside); },
       [&] { make_sphere(ok, -1.0, Solid::kInside); },
       [&] { make_sphere(ok, kNan, Solid::kInside); },
       [&] { make_sphere(ok, kInf, Solid::kInside); },
       [&] { make_sphere(ok, 1.0, bad_solid); },
-      [&] { make_cylinder(ok, {0, 0, 0}, 1.0, Solid::kInside); },
-      [&] { make_cylinder(ok, {0, 0, 1}, 0.0, Solid::kInside); },
-      [&] { make_cylinder({0, 0, kNan}, {0, 0, 1}, 1.0, Solid::kInside); },
-      [&] { make_cylinder(ok, {0, 0, 1}, 1.0, bad_solid); },
+      [&] {
+        make_cylinder(ok, {0, 0, 0}, 1.0, Solid::kInside);
+      },
+      [&] {
+        make_cylinder(ok, {0, 0, 1}, 0.0, Solid::kInside);
+      },
+      [&] {
+        make_cylinder({0, 0, kNan}, {0, 0, 1}, 1.0, Solid::kInside);
+      },
+      [&] {
+        make_cylinder(ok, {0, 0, 1}, 1.0, bad_solid);
+      },
   };
   for (std::size_t i = 0; i < calls.size(); ++i) {
     EXPECT_THROW(calls[i](), std::invalid_argument) << "call " << i;

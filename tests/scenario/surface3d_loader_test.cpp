@@ -78,7 +78,8 @@ robot:
   inertias: [0.3, 0.3]
   gravity: [0.0, -9.81]
 surface:
-)" + surface + R"(contact: {model: kelvin_voigt, stiffness: 1.0e4}
+)" + surface +
+         R"(contact: {model: kelvin_voigt, stiffness: 1.0e4}
 trajectory: {type: hold, point: [0.8, -0.1]}
 force: {desired: 10.0, max: 12.0, min: 1.0}
 controller: {type: impedance, inertia: 1.2, damping: 15.0, stiffness: 60.0}
@@ -86,16 +87,19 @@ simulation: {duration: 1.0, dt: 1.0e-4}
 )";
 }
 
-const char* const kPlane = "  type: plane\n  point: [0.5, 0.0, 0.1]\n  normal: [0, 0, 1]\n  solid: inside\n";
+const char* const kPlane =
+    "  type: plane\n  point: [0.5, 0.0, 0.1]\n  normal: [0, 0, 1]\n  solid: inside\n";
 const char* const kSphere =
     "  type: sphere\n  center: [0.5, 0.0, 0.1]\n  radius: 0.2\n  solid: outside\n";
 const char* const kCylinder =
-    "  type: cylinder\n  point: [0.5, 0.0, 0.1]\n  axis: [0, 1, 0]\n  radius: 0.05\n  solid: inside\n";
+    "  type: cylinder\n  point: [0.5, 0.0, 0.1]\n  axis: [0, 1, 0]\n  radius: 0.05\n  solid: "
+    "inside\n";
 const char* const kHeightfield =
     "  type: heightfield\n  file: parts/plate.csv\n  origin: [0.3, -0.2, 0.1]\n"
     "  spacing: [0.005, 0.005]\n  solid: inside\n";
 const char* const kMesh =
-    "  type: mesh\n  file: parts/part.stl\n  scale: 1.0\n  origin: [0.5, 0.0, 0.0]\n  solid: inside\n";
+    "  type: mesh\n  file: parts/part.stl\n  scale: 1.0\n  origin: [0.5, 0.0, 0.0]\n  solid: "
+    "inside\n";
 
 Scenario load(const Folder& folder, const std::string& surface,
               const std::vector<Override>& overrides = {}) {
@@ -175,8 +179,7 @@ TEST(Surface3dLoader, EachTypeLoadsWithItsKeys) {
 
 TEST(Surface3dLoader, MeshScaleAndOriginAreOptional) {
   const Folder folder;
-  const Scenario s =
-      load(folder, "  type: mesh\n  file: parts/part.stl\n  solid: outside\n");
+  const Scenario s = load(folder, "  type: mesh\n  file: parts/part.stl\n  solid: outside\n");
   EXPECT_EQ(s.surface.scale, 1.0);
   EXPECT_EQ(s.surface.origin, (std::vector<double>{0.0, 0.0, 0.0}));
   EXPECT_EQ(s.surface.solid, Solid::kOutside);
@@ -184,8 +187,8 @@ TEST(Surface3dLoader, MeshScaleAndOriginAreOptional) {
 
 TEST(Surface3dLoader, FilesFromSetAreRelativeToTheScenarioToo) {
   const Folder folder;
-  const Scenario s =
-      load(folder, kMesh, {parse_override("surface.file=parts/../parts/part.stl"),
+  const Scenario s = load(folder, kMesh,
+                          {parse_override("surface.file=parts/../parts/part.stl"),
                            parse_override("surface.scale=0.5")});
   EXPECT_EQ(s.surface.file, (fs::path(folder.dir()) / "parts" / "part.stl").string());
   EXPECT_EQ(s.surface.scale, 0.5);
@@ -199,7 +202,8 @@ TEST(Surface3dLoader, FilesFromSetAreRelativeToTheScenarioToo) {
   EXPECT_TRUE(circle.surface.file.empty());
 }
 
-// ---- bad input: one line, FILE:LINE: key: expected ..., found ... --------------------------------
+// ---- bad input: one line, FILE:LINE: key: expected ..., found ...
+// --------------------------------
 
 struct Bad {
   const char* name;
@@ -323,8 +327,8 @@ TEST_P(Surface3dBadInput, IsOneLineAtItsKey) {
   const Folder folder;
   const std::string block = replace_once(b.block, b.find, with_dir(b.replace, folder.dir()));
   const std::string error = error_of(folder, block);
-  const std::string expected =
-      fmt::format("{}:{}: {}", folder.scenario(), kSurfaceLine + b.line, with_dir(b.message, folder.dir()));
+  const std::string expected = fmt::format("{}:{}: {}", folder.scenario(), kSurfaceLine + b.line,
+                                           with_dir(b.message, folder.dir()));
   // mesh_file_csv: the byte count depends on the shipped file; the rest of the line is exact
   EXPECT_EQ(error.substr(0, expected.size()), expected);
   if (std::string(b.name) != "mesh_file_csv") EXPECT_EQ(error, expected);

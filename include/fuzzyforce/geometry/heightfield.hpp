@@ -66,8 +66,8 @@ class Heightfield final : public Surface {
  public:
   /// \param grid at least 2 x 2 finite heights.  \param origin (x0, y0, z0), m.
   /// \param spacing (dx, dy) > 0, m.  \throws std::invalid_argument on bad arguments.
-  Heightfield(const HeightGrid& grid, const Eigen::Vector3d& origin,
-              const Eigen::Vector2d& spacing, Solid solid);
+  Heightfield(const HeightGrid& grid, const Eigen::Vector3d& origin, const Eigen::Vector2d& spacing,
+              Solid solid);
 
   int dim() const noexcept override { return 3; }
   const char* type_name() const noexcept override { return "heightfield"; }
@@ -83,7 +83,7 @@ class Heightfield final : public Surface {
   int nx_ = 0, ny_ = 0;
   Eigen::Vector3d origin_;
   double dx_ = 0.0, dy_ = 0.0;
-  double side_ = 1.0;  // +1 solid below, -1 solid above
+  double side_ = 1.0;                      // +1 solid below, -1 solid above
   std::vector<double> f_, fx_, fy_, fxy_;  // per node: height, slopes (m/m), twist (1/m)
 };
 

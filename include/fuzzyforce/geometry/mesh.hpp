@@ -70,11 +70,11 @@ void write_binary_stl(const std::string& path, const TriangleSoup& soup);
 struct MeshHit {
   /// Where on the triangle: its interior, an edge, a corner.
   enum class Feature { kFace, kEdge, kVertex };
-  int triangle = 0;                ///< index into TriangleMesh::triangles()
+  int triangle = 0;  ///< index into TriangleMesh::triangles()
   Feature feature = Feature::kFace;
-  int index = 0;                   ///< kEdge: slot k, corner k to corner k + 1; kVertex: corner k
+  int index = 0;  ///< kEdge: slot k, corner k to corner k + 1; kVertex: corner k
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the closest point, m
-  double distance = 0.0;           ///< |p - point|, m
+  double distance = 0.0;                            ///< |p - point|, m
 };
 
 /// The mesh surface (dim 3).
