@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sweep/cluster.hpp"
 #include "fuzzyforce/sweep/runner.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
@@ -20,25 +21,31 @@ using namespace fuzzyforce;
 
 namespace {
 
-constexpr int kExitInterrupted = 130;  // 128 + SIGINT
+// the first SIGINT (Ctrl-C) or SIGTERM (scancel, a time limit, a shutdown): stop starting runs;
+// the handler then resets itself, so a second one kills. Exit status 128 + the signal.
+std::atomic<bool> stop_requested{false};
+std::atomic<int> stop_signal{0};
 
-std::atomic<bool> sigint_received{false};
-
-// first Ctrl-C: stop starting runs; the handler then resets itself, so a second one kills
-void on_sigint(int) {
-  sigint_received.store(true);
-  constexpr char kMessage[] =
+void on_stop_signal(int sig) {
+  stop_requested.store(true);
+  stop_signal.store(sig);
+  static constexpr char kInt[] =
       "\ninterrupted: finishing the running runs and writing results.csv (Ctrl-C again to "
       "abort)\n";
-  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  static constexpr char kTerm[] =
+      "\nSIGTERM: finishing the running runs and writing results.csv\n";
+  const char* message = sig == SIGINT ? kInt : kTerm;
+  const std::size_t size = sig == SIGINT ? sizeof kInt - 1 : sizeof kTerm - 1;
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message, size);
 }
 
-void install_sigint() {
+void install_stop_signals() {
   struct sigaction sa {};
-  sa.sa_handler = on_sigint;
+  sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESETHAND;
   sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
 void parse_shard(const std::string& text, std::size_t& k, std::size_t& n) {
@@ -55,6 +62,11 @@ void parse_shard(const std::string& text, std::size_t& k, std::size_t& n) {
 }
 
 int cmd_sweep(const SweepCommands& o) {
+  if (o.status) {
+    fmt::print("{}", format_cluster_status(cluster_status(o.file)));
+    return 0;
+  }
+  if (o.slurm) return run_slurm_sweep(o);
   const SweepSpec spec = load_sweep(o.file);
   SweepOptions opt;
   opt.out_dir = o.out.empty()
@@ -67,10 +79,11 @@ int cmd_sweep(const SweepCommands& o) {
   opt.plot = !o.no_plot;
   opt.keep_timeseries = o.keep_timeseries;
   opt.max_runs = o.max_runs;
-  opt.stop = &sigint_received;
-  install_sigint();
+  opt.stop = &stop_requested;
+  install_stop_signals();
   const SweepSummary s = run_sweep(spec, opt);
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   for (const std::string& w : s.warnings) fmt::print(stderr, "warning: run rejected: {}\n", w);
   const double rate = s.wall_s > 0.0 ? static_cast<double>(s.done_now) / s.wall_s : 0.0;
   fmt::print("{}: {} of {} runs in {} ({} new in {:.1f} s, {:.1f} runs/s)\n", o.file,
@@ -79,10 +92,10 @@ int cmd_sweep(const SweepCommands& o) {
     fmt::print("  failed {}, invalid {}, not bracketed {}\n", s.failed, s.invalid, s.not_bracketed);
   }
   for (const std::string& image : s.images) fmt::print("  figure {}/{}\n", opt.out_dir, image);
-  if (sigint_received.load()) {
+  if (stop_requested.load()) {
     fmt::print(stderr, "error: interrupted: {} of {} runs in {}; continue with --resume\n",
                s.done_before + s.done_now, s.total, s.results);
-    return kExitInterrupted;
+    return 128 + stop_signal.load();
   }
   if (s.interrupted) {
     fmt::print("  stopped after --max-runs {}; continue with --resume\n", o.max_runs);
@@ -96,8 +109,15 @@ int cmd_merge(const SweepCommands& o) {
   opt.shard_dirs = o.merge_dirs;
   opt.force = o.merge_force;
   opt.plot = !o.merge_no_plot;
+  opt.allow_partial = o.merge_allow_partial;
   const MergeSummary s = merge_sweep(opt);
   fmt::print("merged {} shard folders: {} runs in {}\n", o.merge_dirs.size(), s.rows, s.results);
+  if (!s.missing.empty()) {
+    std::string list;
+    for (const std::string& m : s.missing) list += (list.empty() ? "" : "; ") + m;
+    fmt::print(stderr, "warning: --allow-partial: {} of {} runs merged, missing: {}\n", s.rows,
+               s.runs, list);
+  }
   for (const std::string& image : s.images) fmt::print("  figure {}/{}\n", opt.out_dir, image);
   return 0;
 }
@@ -106,7 +126,9 @@ int cmd_merge(const SweepCommands& o) {
 
 void add_sweep_commands(CLI::App& app, SweepCommands& o) {
   o.sweep = app.add_subcommand("sweep", "run a parameter sweep, Monte Carlo or margin search");
-  o.sweep->add_option("sweep", o.file, "sweep YAML file (docs/sweeps.md)")->required();
+  o.sweep->add_option("sweep", o.file,
+                      "sweep YAML file (docs/sweeps.md); with --status a sweep folder")
+      ->required();
   o.sweep->add_option("--out", o.out, "output folder (default: out/<sweep file name>)");
   o.sweep->add_option("--jobs", o.jobs, "worker threads (0: all cores)")->capture_default_str();
   o.sweep->add_option("--shard", o.shard, "run only every N-th run starting at K: K/N");
@@ -116,6 +138,26 @@ void add_sweep_commands(CLI::App& app, SweepCommands& o) {
   o.sweep->add_flag("--keep-timeseries", o.keep_timeseries,
                     "write each run's timeseries.csv and metrics.json to OUT/runs/<run>/");
   o.sweep->add_option("--max-runs", o.max_runs, "stop after this many new runs (0: no limit)");
+  CLI::Option* status = o.sweep->add_flag(
+      "--status", o.status, "report the progress of the sweep folder SWEEP (a --slurm --out folder)");
+  CLI::Option* slurm = o.sweep->add_flag(
+      "--slurm", o.slurm,
+      "write and submit a Slurm job array (task K: shard K of N into OUT/shards/K/) and a merge "
+      "job; --jobs is the CPUs of each task");
+  slurm->excludes(status);
+  CLI::Option* nodes =
+      o.sweep->add_option("--nodes", o.nodes, "with --slurm: N array tasks, each a whole node")
+          ->needs(slurm);
+  o.sweep->add_option("--array", o.array, "with --slurm: N array tasks of --jobs CPUs each")
+      ->needs(slurm)
+      ->excludes(nodes);
+  o.sweep->add_option("--partition", o.partition, "with --slurm: sbatch --partition")
+      ->needs(slurm);
+  o.sweep->add_option("--time", o.time, "with --slurm: sbatch --time of each job (e.g. 2:00:00)")
+      ->needs(slurm);
+  o.sweep->add_flag("--dry-run", o.dry_run,
+                    "with --slurm: print the batch scripts, write and submit nothing")
+      ->needs(slurm);
 
   o.merge = app.add_subcommand("merge", "join the shard folders of a sweep into one");
   o.merge->add_option("out", o.merge_out, "output folder for the merged results.csv")->required();
@@ -123,6 +165,8 @@ void add_sweep_commands(CLI::App& app, SweepCommands& o) {
       ->required();
   o.merge->add_flag("--force", o.merge_force, "overwrite results.csv in OUT");
   o.merge->add_flag("--no-plot", o.merge_no_plot, "skip the gnuplot figure");
+  o.merge->add_flag("--allow-partial", o.merge_allow_partial,
+                    "merge the shards and runs that exist and say what is missing");
 }
 
 int run_sweep_commands(const SweepCommands& o, bool& handled) {

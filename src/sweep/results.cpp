@@ -79,8 +79,9 @@ std::vector<Stretch> scan_stretches(const std::string& path, std::string& header
   long line_no = 1;
   while (reader.next(line, complete)) {
     ++line_no;
+    if (!complete) break;  // a last line still being written (or cut by a kill): not a row yet
     std::size_t index = 0;
-    if (!complete || !sweep_detail::csv_run_index(line, index)) {
+    if (!sweep_detail::csv_run_index(line, index)) {
       throw std::invalid_argument(
           fmt::format("{}:{}: expected a row starting with a run index, "
                       "found '{}'",
@@ -260,6 +261,31 @@ std::vector<char> read_done_runs(const std::string& path, const std::string& hea
   } else if (cut && ::truncate(path.c_str(), good_end) != 0) {
     throw std::runtime_error(
         fmt::format("{}: cannot cut the partial last line ({})", path, std::strerror(errno)));
+  }
+  return done;
+}
+
+std::size_t count_done_runs(const std::string& path, const std::string& header, std::size_t runs,
+                            std::size_t shard, std::size_t shards) {
+  std::FILE* raw = std::fopen(path.c_str(), "rb");
+  if (raw == nullptr || shards == 0) {
+    if (raw != nullptr) std::fclose(raw);
+    return 0;
+  }
+  File f(raw, &std::fclose);
+  LineReader reader(f.get());
+  std::string_view line;
+  bool complete = false;
+  if (!reader.next(line, complete) || !complete || line != header) return 0;
+  std::vector<char> seen(runs, 0);
+  std::size_t done = 0;
+  while (reader.next(line, complete) && complete) {
+    std::size_t index = 0;
+    if (sweep_detail::csv_run_index(line, index) && index < runs && index % shards == shard &&
+        !seen[index]) {
+      seen[index] = 1;
+      ++done;
+    }
   }
   return done;
 }

@@ -8,7 +8,13 @@
 #include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <condition_variable>
 #include <exception>
 #include <filesystem>
@@ -83,9 +89,44 @@ class Collector {
   std::vector<std::string> warnings_;
 };
 
+// one writer per sweep folder: an exclusive flock on OUT/.sweep.lock, held while the sweep
+// runs, so a second sweep into the same folder (a resubmitted cluster task while the first one
+// still runs, say) fails at once instead of writing rows twice. The file stays; the lock goes
+// with the process, however it ends.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) {
+    const std::string path = (fs::path(dir) / ".sweep.lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw std::runtime_error(fmt::format("{}: cannot open ({})", path, std::strerror(errno)));
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      ::close(fd_);
+      fd_ = -1;
+      if (err == EWOULDBLOCK) {
+        throw std::runtime_error(fmt::format(
+            "{}: another fuzzyforce sweep is writing this folder (it holds {}); wait for it to "
+            "end or use another --out",
+            dir, path));
+      }
+      throw std::runtime_error(fmt::format("{}: cannot lock ({})", path, std::strerror(err)));
+    }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // the to-do list: this shard's runs not yet in results.csv; prepares the folder
 std::vector<std::size_t> prepare(const SweepSpec& spec, const SweepOptions& opt,
-                                 SweepSummary& summary) {
+                                 SweepSummary& summary, std::optional<FolderLock>& lock) {
   const fs::path out(opt.out_dir);
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
@@ -97,6 +138,7 @@ std::vector<std::size_t> prepare(const SweepSpec& spec, const SweepOptions& opt,
     throw std::runtime_error(
         fmt::format("{}: cannot create folder ({})", opt.out_dir, ec.message()));
   }
+  lock.emplace(opt.out_dir);
   const SweepInfo info = sweep_info(spec, opt.shard, opt.shards);
   const std::string info_path = (out / "sweep.json").string();
   summary.results = (out / "results.csv").string();
@@ -147,7 +189,8 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   const bool plotting = opt.plot && opt.shards == 1 && spec.plot.kind != PlotSpec::Kind::kNone;
   if (plotting) require_sweep_gnuplot();
   SweepSummary summary;
-  const std::vector<std::size_t> todo = prepare(spec, opt, summary);
+  std::optional<FolderLock> lock;
+  const std::vector<std::size_t> todo = prepare(spec, opt, summary, lock);
 
   Collector collector;
   std::atomic<std::size_t> next{0}, finished{0};

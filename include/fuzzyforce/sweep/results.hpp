@@ -38,6 +38,12 @@ class ResultsAppender {
 std::vector<char> read_done_runs(const std::string& path, const std::string& header,
                                  std::size_t run_count);
 
+/// Distinct runs of shard `shard` of `shards` (indices below `runs`) that have a whole row in the
+/// results file `path`; 0 when its header is not `header` or the file cannot be read. Read only:
+/// a last line without its '\n' (still being written) is not counted.
+std::size_t count_done_runs(const std::string& path, const std::string& header, std::size_t runs,
+                            std::size_t shard, std::size_t shards);
+
 /// Puts the rows of results.csv in run-index order (a streaming merge of its increasing
 /// stretches, written under a temporary name and renamed); a row index seen twice keeps the first.
 /// Does nothing when the rows are in order already. Throws std::runtime_error.

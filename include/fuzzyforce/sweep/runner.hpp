@@ -78,17 +78,26 @@ struct MergeOptions {
   std::vector<std::string> shard_dirs;
   bool force = false;
   bool plot = true;
+  /// Merge what exists: shard folders that are missing (or hold no sweep folder yet) and rows
+  /// that are missing are listed in MergeSummary::missing instead of being an error. The
+  /// result is a sweep folder of the unsharded sweep that `--resume` can complete.
+  bool allow_partial = false;
 };
 
 struct MergeSummary {
   std::size_t rows = 0;
+  std::size_t runs = 0;  ///< runs of the whole sweep
   std::string results;
   std::vector<std::string> images;
+  /// allow_partial: what is missing, one entry per shard ("shard 2/4: 31 of 50 runs", "shard
+  /// 3/4: no sweep folder at DIR"); empty when everything was there.
+  std::vector<std::string> missing;
 };
 
 /// Joins the results.csv of shard folders (each with its sweep.json) into out_dir, the same
-/// file an unsharded sweep writes. Throws std::invalid_argument when the folders are not the
-/// complete set of shards of one sweep or rows are missing.
+/// file an unsharded sweep writes. Throws std::invalid_argument (one line) when a folder holds
+/// a shard of another sweep (fingerprint) or the same shard twice, and, unless allow_partial,
+/// when a shard is missing or incomplete (naming it and how many of its runs are missing).
 MergeSummary merge_sweep(const MergeOptions& options);
 
 }  // namespace fuzzyforce
