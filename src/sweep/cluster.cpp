@@ -54,12 +54,14 @@ std::string common_directives(const SlurmJob& job) {
   return out;
 }
 
-void check_chars(std::string_view value, std::string_view option, std::string_view allowed,
-                 std::string_view what) {
+// each character of `value` a digit, a letter when `letters`, or one of `allowed`
+void check_chars(std::string_view value, std::string_view option, bool letters,
+                 std::string_view allowed, std::string_view what) {
   for (char c : value) {
-    const bool alnum =
-        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-    if (!alnum && allowed.find(c) == std::string_view::npos) {
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+    const bool ok = (c >= '0' && c <= '9') || (letters && letter) ||
+                    allowed.find(c) != std::string_view::npos;
+    if (!ok) {
       throw std::invalid_argument(
           fmt::format("{}: expected {}, found '{}'", option, what, std::string(value)));
     }
@@ -279,8 +281,12 @@ void check_slurm_job(const SlurmJob& job) {
   }
   // the only path on an #SBATCH line: the logs under --out
   sbatch_path(job.dir);
-  check_chars(job.partition, "--partition", "_-.,", "a Slurm partition name (letters, digits, _-.,)");
-  check_chars(job.time, "--time", ":-", "a Slurm time limit such as 30, 2:00:00 or 1-12:00:00");
+  check_chars(job.partition, "--partition", true, "_-.,",
+              "a Slurm partition name (letters, digits, _-.,)");
+  if (job.time != "UNLIMITED" && job.time != "INFINITE") {
+    check_chars(job.time, "--time", false, ":-",
+                "a Slurm time limit such as 30, 2:00:00, 1-12:00:00 or UNLIMITED");
+  }
   if (job.cpus_per_task < 0) {
     throw std::invalid_argument(
         fmt::format("--jobs: expected CPUs per array task >= 0, found {}", job.cpus_per_task));
@@ -363,7 +369,7 @@ std::string slurm_merge_script(const SlurmJob& job, const std::string& after_job
   const std::string plot =
       job.plot ? "plot=()\n"
                  "if ! command -v gnuplot > /dev/null 2>&1; then\n"
-                 "  echo \"gnuplot not found on $(hostname): merging without the figure\" >&2\n"
+                 "  echo \"gnuplot not found on ${HOSTNAME:-this node}: merging without the figure\" >&2\n"
                  "  plot=(--no-plot)\n"
                  "fi\n"
                : "plot=(--no-plot)\n";
