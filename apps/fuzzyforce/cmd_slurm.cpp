@@ -60,9 +60,8 @@ std::string sbatch(const std::string& dir, const std::string& script) {
         "Debian package slurm-client); --dry-run prints the scripts without submitting"));
   }
   if (status != 0 || lines.empty()) {
-    throw std::runtime_error(
-        fmt::format("sbatch {}: failed (exit status {}): {}", script, status,
-                    lines.empty() ? std::string("no output") : lines.back()));
+    throw std::runtime_error(fmt::format("sbatch {}: failed (exit status {}): {}", script, status,
+                                         lines.empty() ? std::string("no output") : lines.back()));
   }
   std::string id = lines.back().substr(0, lines.back().find(';'));
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
@@ -115,8 +114,8 @@ int run_slurm_sweep(const SweepCommands& o) {
   }
   if (o.max_runs > 0) throw std::invalid_argument("--max-runs: not with --slurm");
   const SweepSpec spec = load_sweep(o.file);
-  const std::string dir = absolute_path(
-      o.out.empty() ? (fs::path("out") / fs::path(o.file).stem()).string() : o.out);
+  const std::string dir =
+      absolute_path(o.out.empty() ? (fs::path("out") / fs::path(o.file).stem()).string() : o.out);
   const std::string record_path = (fs::path(dir) / "slurm.json").string();
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
@@ -192,25 +191,27 @@ int run_slurm_sweep(const SweepCommands& o) {
   std::vector<std::size_t> todo;
   for (const ShardProgress& p : status.shard) {
     if (!p.problem.empty()) {
-      throw std::invalid_argument(fmt::format(
-          "{}: shard {}/{} {}; use another --out, or --force to start over",
-          shard_folder(dir, p.shard), p.shard, shards, p.problem));
+      throw std::invalid_argument(
+          fmt::format("{}: shard {}/{} {}; use another --out, or --force to start over",
+                      shard_folder(dir, p.shard), p.shard, shards, p.problem));
     }
     if (!p.complete()) todo.push_back(p.shard);
   }
   if (todo.empty() && status.merged) {
-    fmt::print("{}: all {} runs of the {} shards are done and merged into {}/results.csv; "
-               "nothing to submit\n",
-               dir, record.runs, shards, dir);
+    fmt::print(
+        "{}: all {} runs of the {} shards are done and merged into {}/results.csv; "
+        "nothing to submit\n",
+        dir, record.runs, shards, dir);
     return 0;
   }
 
   const std::string array_script = (fs::path(dir) / "slurm-array.sh").string();
   const std::string merge_script = (fs::path(dir) / "slurm-merge.sh").string();
   if (o.dry_run) {
-    fmt::print("# --dry-run: nothing is written or submitted. fuzzyforce sweep --slurm would "
-               "write these two files\n# and submit them from {}.\n",
-               dir);
+    fmt::print(
+        "# --dry-run: nothing is written or submitted. fuzzyforce sweep --slurm would "
+        "write these two files\n# and submit them from {}.\n",
+        dir);
     if (!todo.empty()) {
       fmt::print("\n# ==== {} (sbatch --parsable slurm-array.sh)\n{}", array_script,
                  slurm_array_script(job, todo));
@@ -244,8 +245,8 @@ int run_slurm_sweep(const SweepCommands& o) {
   if (record.array_job.empty()) {
     fmt::print("merge job {}: {}/results.csv (every shard is complete)\n", record.merge_job, dir);
   } else {
-    fmt::print("merge job {}: {}/results.csv once job {} has ended (afterany)\n",
-               record.merge_job, dir, record.array_job);
+    fmt::print("merge job {}: {}/results.csv once job {} has ended (afterany)\n", record.merge_job,
+               dir, record.array_job);
   }
   fmt::print("progress: fuzzyforce sweep {} --status\n", shell_quote(dir));
   return 0;

@@ -59,8 +59,8 @@ void check_chars(std::string_view value, std::string_view option, bool letters,
                  std::string_view allowed, std::string_view what) {
   for (char c : value) {
     const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-    const bool ok = (c >= '0' && c <= '9') || (letters && letter) ||
-                    allowed.find(c) != std::string_view::npos;
+    const bool ok =
+        (c >= '0' && c <= '9') || (letters && letter) || allowed.find(c) != std::string_view::npos;
     if (!ok) {
       throw std::invalid_argument(
           fmt::format("{}: expected {}, found '{}'", option, what, std::string(value)));
@@ -182,20 +182,19 @@ std::string format_cluster_status(const ClusterStatus& st) {
   std::string out;
   if (!st.cluster) {
     const ShardProgress& p = st.shard.front();
-    out += fmt::format("{}: {} of {} runs done ({:.0f}%) of {}", st.dir, p.done, p.total,
-                       p.total > 0 ? 100.0 * static_cast<double>(p.done) /
-                                         static_cast<double>(p.total)
-                                   : 100.0,
-                       st.sweep);
+    out += fmt::format(
+        "{}: {} of {} runs done ({:.0f}%) of {}", st.dir, p.done, p.total,
+        p.total > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.total) : 100.0,
+        st.sweep);
     if (st.shards > 1) out += fmt::format(", shard {}/{}", p.shard, st.shards);
     out += p.done == p.total ? "; complete\n" : "; continue with fuzzyforce sweep ... --resume\n";
     return out;
   }
-  out += fmt::format("{}: {} of {} runs done ({:.0f}%) in {} shards of {}; {}\n", st.dir, done,
-                     st.runs, percent, st.shards, st.sweep,
-                     st.merged ? fmt::format("merged into {}",
-                                             (fs::path(st.dir) / "results.csv").string())
-                               : std::string("not merged"));
+  out += fmt::format(
+      "{}: {} of {} runs done ({:.0f}%) in {} shards of {}; {}\n", st.dir, done, st.runs, percent,
+      st.shards, st.sweep,
+      st.merged ? fmt::format("merged into {}", (fs::path(st.dir) / "results.csv").string())
+                : std::string("not merged"));
   std::vector<std::string> incomplete;
   for (const ShardProgress& p : st.shard) {
     std::string what;
@@ -224,8 +223,9 @@ std::string format_cluster_status(const ClusterStatus& st) {
         "(when no job of it is still queued or running)\n",
         incomplete.size() == 1 ? "" : "s", list, incomplete.size() == 1 ? "it" : "them");
   } else if (!st.merged) {
-    out += "  every shard is complete; the merge job (or the same fuzzyforce sweep --slurm "
-           "command) writes results.csv\n";
+    out +=
+        "  every shard is complete; the merge job (or the same fuzzyforce sweep --slurm "
+        "command) writes results.csv\n";
   }
   return out;
 }
@@ -234,8 +234,8 @@ std::string slurm_record_json(const SlurmRecord& r) {
   return fmt::format(
       "{{\n  \"sweep\": {},\n  \"fingerprint\": {},\n  \"runs\": {},\n  \"shards\": {},\n"
       "  \"array_job\": {},\n  \"merge_job\": {}\n}}\n",
-      json_string(r.sweep), json_string(r.fingerprint), r.runs, r.shards,
-      json_string(r.array_job), json_string(r.merge_job));
+      json_string(r.sweep), json_string(r.fingerprint), r.runs, r.shards, json_string(r.array_job),
+      json_string(r.merge_job));
 }
 
 SlurmRecord read_slurm_record(const std::string& path) {
@@ -320,9 +320,12 @@ std::string sbatch_path(std::string_view path) {
   }
   std::string out = "\"";
   for (char c : path) {
-    if (c == '"') out += "\\\"";
-    else if (c == '%') out += "%%";
-    else out += c;
+    if (c == '"')
+      out += "\\\"";
+    else if (c == '%')
+      out += "%%";
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -332,7 +335,8 @@ std::string slurm_array_script(const SlurmJob& job, const std::vector<std::size_
   std::string resources;
   if (job.whole_nodes) resources += "#SBATCH --nodes=1\n#SBATCH --exclusive\n";
   resources += "#SBATCH --ntasks=1\n";
-  if (job.cpus_per_task > 0) resources += fmt::format("#SBATCH --cpus-per-task={}\n", job.cpus_per_task);
+  if (job.cpus_per_task > 0)
+    resources += fmt::format("#SBATCH --cpus-per-task={}\n", job.cpus_per_task);
   const std::string output = sbatch_output(job.dir, "shards/%a/slurm-%A_%a.out");
   return fmt::format(
       "#!/bin/bash\n"
@@ -363,16 +367,16 @@ std::string slurm_array_script(const SlurmJob& job, const std::vector<std::size_
 std::string slurm_merge_script(const SlurmJob& job, const std::string& after_job) {
   check_slurm_job(job);
   const std::string output = sbatch_output(job.dir, "slurm-merge-%j.out");
-  const std::string dependency =
-      after_job.empty() ? std::string()
-                        : fmt::format("#SBATCH --dependency=afterany:{}\n", after_job);
-  const std::string plot =
-      job.plot ? "plot=()\n"
-                 "if ! command -v gnuplot > /dev/null 2>&1; then\n"
-                 "  echo \"gnuplot not found on ${HOSTNAME:-this node}: merging without the figure\" >&2\n"
-                 "  plot=(--no-plot)\n"
-                 "fi\n"
-               : "plot=(--no-plot)\n";
+  const std::string dependency = after_job.empty()
+                                     ? std::string()
+                                     : fmt::format("#SBATCH --dependency=afterany:{}\n", after_job);
+  const std::string plot = job.plot ? "plot=()\n"
+                                      "if ! command -v gnuplot > /dev/null 2>&1; then\n"
+                                      "  echo \"gnuplot not found on ${HOSTNAME:-this node}: "
+                                      "merging without the figure\" >&2\n"
+                                      "  plot=(--no-plot)\n"
+                                      "fi\n"
+                                    : "plot=(--no-plot)\n";
   return fmt::format(
       "#!/bin/bash\n"
       "# Written by fuzzyforce sweep --slurm (docs/sweeps.md). Merges the {shards} shard folders\n"
@@ -390,11 +394,22 @@ std::string slurm_merge_script(const SlurmJob& job, const std::string& after_job
       "shards=()\n"
       "for ((k = 0; k < {shards}; ++k)); do shards+=(\"$dir/shards/$k\"); done\n"
       "cd \"$dir\"\n"
-      "exec {binary} merge \"$dir\" \"${{shards[@]}}\" --force ${{plot[@]+\"${{plot[@]}}\"}}\n",
+      "status=0\n"
+      "{binary} merge \"$dir\" \"${{shards[@]}}\" --force ${{plot[@]+\"${{plot[@]}}\"}} || "
+      "status=$?\n"
+      "if [ \"$status\" != 0 ]; then\n"
+      "  echo {hint} >&2\n"
+      "fi\n"
+      "exit \"$status\"\n",
       fmt::arg("shards", job.shards), fmt::arg("name", job_name(job.name)),
       fmt::arg("dependency", dependency), fmt::arg("common", common_directives(job)),
-      fmt::arg("output", output), fmt::arg("dir", shell_quote(job.dir)),
-      fmt::arg("plot", plot), fmt::arg("binary", shell_quote(job.binary)));
+      fmt::arg("output", output), fmt::arg("dir", shell_quote(job.dir)), fmt::arg("plot", plot),
+      fmt::arg("binary", shell_quote(job.binary)),
+      fmt::arg("hint", shell_quote(fmt::format(
+                           "not merged: submit the same fuzzyforce sweep --slurm command again "
+                           "to run the incomplete shards (fuzzyforce sweep {} --status lists "
+                           "them)",
+                           shell_quote(job.dir)))));
 }
 
 }  // namespace fuzzyforce

@@ -99,20 +99,25 @@ std::string slurm_output_path(const std::string& value, std::size_t task, std::s
       continue;
     }
     const char c = unquoted[++i];
-    if (c == '%') out += '%';
-    else if (c == 'a') out += std::to_string(task);
-    else if (c == 'A' || c == 'j') out += std::to_string(job);
-    else out += std::string("%") + c;
+    if (c == '%')
+      out += '%';
+    else if (c == 'a')
+      out += std::to_string(task);
+    else if (c == 'A' || c == 'j')
+      out += std::to_string(job);
+    else
+      out += std::string("%") + c;
   }
   return out;
 }
 
 // a stand-in for fuzzyforce at an odd path: writes its working directory and then each
-// argument on its own line to $FF_ARGS
+// argument on its own line to $FF_ARGS, exits with $FF_EXIT
 std::string fake_binary(const std::string& dir) {
   const std::string bin = dir + "/bin dir's/fuzzy force";
   fs::create_directories(fs::path(bin).parent_path());
-  write(bin, "#!/bin/bash\n{ pwd; printf '%s\\n' \"$@\"; } > \"$FF_ARGS\"\n");
+  write(bin,
+        "#!/bin/bash\n{ pwd; printf '%s\\n' \"$@\"; } > \"$FF_ARGS\"\nexit \"${FF_EXIT:-0}\"\n");
   fs::permissions(bin, fs::perms::owner_all);
   return bin;
 }
@@ -136,9 +141,11 @@ std::vector<std::string> run_script(const std::string& root, const std::string& 
   const std::string args = root + "/args.txt";
   write(path, script);
   fs::remove(args);
-  const int s = shell("env -u SLURM_ARRAY_TASK_ID -u SLURM_CPUS_PER_TASK -u SLURM_CPUS_ON_NODE "
-                      "FF_ARGS=" + shell_quote(args) + " " + env + " /bin/bash " + shell_quote(path) +
-                      " 2> " + shell_quote(root + "/script-err.txt"));
+  const int s = shell(
+      "env -u SLURM_ARRAY_TASK_ID -u SLURM_CPUS_PER_TASK -u SLURM_CPUS_ON_NODE "
+      "FF_ARGS=" +
+      shell_quote(args) + " " + env + " /bin/bash " + shell_quote(path) + " 2> " +
+      shell_quote(root + "/script-err.txt"));
   if (status != nullptr) *status = s;
   return split(read(args), '\n');
 }
@@ -175,9 +182,9 @@ TEST(SlurmArraySpec, ListsRangesAndSinglesThatExpandBackToTheTasks) {
 
 TEST(SlurmQuoting, ShellQuoteRoundTripsThroughBash) {
   const std::string root = tmp_dir("quote");
-  for (const std::string s : {std::string("plain"), kOddName, std::string("it's"),
-                              std::string("a\\b \"c\" $(echo no) !x"), std::string("new\nline"),
-                              std::string("")}) {
+  for (const std::string s :
+       {std::string("plain"), kOddName, std::string("it's"),
+        std::string("a\\b \"c\" $(echo no) !x"), std::string("new\nline"), std::string("")}) {
     write(root + "/q.sh", "printf %s " + shell_quote(s) + " > " + shell_quote(root + "/out"));
     ASSERT_EQ(shell("bash " + shell_quote(root + "/q.sh")), 0) << s;
     EXPECT_EQ(read(root + "/out"), s);
@@ -211,9 +218,9 @@ TEST(SlurmScripts, ArrayTaskRunsItsShardWithSlurmsCpus) {
             job.dir + "/shards/2/slurm-41_2.out");
 
   const std::string shard2 = job.dir + "/shards/2";
-  const std::vector<std::string> expected = {
-      job.dir,   "sweep", job.sweep_file, "--shard",  "2/4",      "--out",
-      shard2,    "--jobs", "3",           "--resume", "--no-plot"};
+  const std::vector<std::string> expected = {job.dir, "sweep",    job.sweep_file, "--shard",
+                                             "2/4",   "--out",    shard2,         "--jobs",
+                                             "3",     "--resume", "--no-plot"};
   EXPECT_EQ(run_script(root, script, "SLURM_ARRAY_TASK_ID=2 SLURM_CPUS_PER_TASK=3"), expected);
   // a whole node: no --cpus-per-task, the node's CPUs
   std::vector<std::string> on_node = expected;
@@ -272,6 +279,16 @@ TEST(SlurmScripts, MergeJobDependsOnTheArrayAndMergesEveryShard) {
   expected.push_back("--no-plot");
   EXPECT_EQ(run_script(root, script, "PATH=/nonexistent"), expected);
   EXPECT_NE(read(root + "/script-err.txt").find("gnuplot not found"), std::string::npos);
+  // a failed merge keeps its status and says how to continue
+  int status = 0;
+  run_script(root, script, "FF_EXIT=2", &status);
+  EXPECT_EQ(status, 2);
+  const std::string err = read(root + "/script-err.txt");
+  EXPECT_NE(err.find("not merged: submit the same fuzzyforce sweep --slurm command again"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("fuzzyforce sweep " + shell_quote(job.dir) + " --status"), std::string::npos)
+      << err;
   SlurmJob no_plot = job;
   no_plot.plot = false;
   EXPECT_EQ(run_script(root, slurm_merge_script(no_plot, "41"), "PATH=" + shell_quote(gnuplot_dir)),
@@ -327,12 +344,11 @@ TEST(ShardRunCount, CountsTheIndicesOfEachShard) {
 
 // 2 x 6 = 12 short runs in 3 shards of 4
 SweepSpec small_sweep(double duration = 0.5) {
-  return load_sweep_from_string(
-      "base: " + kFuzzy + "\nset: {simulation.duration: " + std::to_string(duration) +
-          ", metrics.from: 0.1}\n" +
-          "axes:\n  - {key: contact.stiffness, values: [1e4, 3e4]}\n"
-          "  - {key: force.desired, range: [5, 7.5, 6]}\n",
-      "small.yaml");
+  return load_sweep_from_string("base: " + kFuzzy + "\nset: {simulation.duration: " +
+                                    std::to_string(duration) + ", metrics.from: 0.1}\n" +
+                                    "axes:\n  - {key: contact.stiffness, values: [1e4, 3e4]}\n"
+                                    "  - {key: force.desired, range: [5, 7.5, 6]}\n",
+                                "small.yaml");
 }
 
 SweepOptions quiet(const std::string& dir, std::size_t shard, std::size_t shards) {

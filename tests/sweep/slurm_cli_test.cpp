@@ -63,22 +63,26 @@ struct Cluster {
     const std::string q = shell_quote(dir);
     write(bin + "/sbatch",
           "#!/bin/bash\n"
-          "d=" + q + "\n"
-          "if [ -e \"$d/sbatch.fail\" ]; then\n"
-          "  echo 'sbatch: error: Batch job submission failed: Invalid partition name "
-          "specified' >&2; exit 1\n"
-          "fi\n"
-          "id=$(( $(cat \"$d/sbatch.next\" 2>/dev/null || echo 101) ))\n"
-          "echo $((id + 1)) > \"$d/sbatch.next\"\n"
-          "echo \"$PWD|$*\" >> \"$d/sbatch.log\"\n"
-          "cp \"${@: -1}\" \"$d/job-$id.sh\"\n"
-          "echo \"$id;testcluster\"\n");
+          "d=" +
+              q +
+              "\n"
+              "if [ -e \"$d/sbatch.fail\" ]; then\n"
+              "  echo 'sbatch: error: Batch job submission failed: Invalid partition name "
+              "specified' >&2; exit 1\n"
+              "fi\n"
+              "id=$(( $(cat \"$d/sbatch.next\" 2>/dev/null || echo 101) ))\n"
+              "echo $((id + 1)) > \"$d/sbatch.next\"\n"
+              "echo \"$PWD|$*\" >> \"$d/sbatch.log\"\n"
+              "cp \"${@: -1}\" \"$d/job-$id.sh\"\n"
+              "echo \"$id;testcluster\"\n");
     write(bin + "/squeue",
           "#!/bin/bash\n"
-          "d=" + q + "\n"
-          "echo \"$*\" >> \"$d/squeue.log\"\n"
-          "cat \"$d/squeue.active\" 2>/dev/null\n"
-          "exit 0\n");
+          "d=" +
+              q +
+              "\n"
+              "echo \"$*\" >> \"$d/squeue.log\"\n"
+              "cat \"$d/squeue.active\" 2>/dev/null\n"
+              "exit 0\n");
     fs::permissions(bin + "/sbatch", fs::perms::owner_all);
     fs::permissions(bin + "/squeue", fs::perms::owner_all);
   }
@@ -92,9 +96,9 @@ struct Cluster {
   }
   // runs array task `k` as Slurm would: the submitted script with its environment
   int task(const std::string& script, std::size_t k) const {
-    const std::string cmd = "cd " + shell_quote(dir) + " && SLURM_ARRAY_TASK_ID=" +
-                            std::to_string(k) + " SLURM_CPUS_PER_TASK=1 bash " +
-                            shell_quote(script) + " > task.txt 2>&1";
+    const std::string cmd =
+        "cd " + shell_quote(dir) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(k) +
+        " SLURM_CPUS_PER_TASK=1 bash " + shell_quote(script) + " > task.txt 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
@@ -199,8 +203,7 @@ TEST(SlurmCli, ResubmissionRunsOnlyIncompleteShards) {
 
   // the same command again (the shard count comes from the folder): shards 1 and 2 only
   ASSERT_EQ(c.run("sweep s.yaml --slurm --out " + out), 0) << c.err();
-  EXPECT_NE(c.out().find("array job 103: shards 1-2 of 4 (6 of 16 runs to do)"),
-            std::string::npos)
+  EXPECT_NE(c.out().find("array job 103: shards 1-2 of 4 (6 of 16 runs to do)"), std::string::npos)
       << c.out();
   const std::string array = read(c.dir + "/job-103.sh");
   EXPECT_NE(array.find("#SBATCH --array=1-2\n"), std::string::npos) << array;
@@ -287,8 +290,7 @@ TEST(SlurmCli, MergeRefusesMissingShardsOrMergesPartially) {
   EXPECT_NE(c.err().find("shard 3/4 missing (4 runs); pass --allow-partial"), std::string::npos)
       << c.err();
   EXPECT_EQ(count(c.err(), "\n"), 1u);
-  ASSERT_EQ(c.run("merge all shard0 shard1 shard2 shard3 --no-plot --allow-partial"), 0)
-      << c.err();
+  ASSERT_EQ(c.run("merge all shard0 shard1 shard2 shard3 --no-plot --allow-partial"), 0) << c.err();
   EXPECT_NE(c.out().find("9 runs in all/results.csv"), std::string::npos) << c.out();
   EXPECT_EQ(c.err(),
             "warning: --allow-partial: 9 of 16 runs merged, missing: shard3: no sweep folder "

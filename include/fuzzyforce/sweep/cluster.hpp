@@ -46,8 +46,8 @@ struct ClusterStatus {
   std::size_t shards = 1;
   bool cluster = false;  ///< the folder has shards/ (else a plain sweep folder: one "shard")
   std::vector<ShardProgress> shard;  ///< every shard 0..shards-1, started or not
-  bool merged = false;      ///< DIR/results.csv holds every run of this sweep
-  std::string array_job;    ///< the last submission's job ids (slurm.json), or empty
+  bool merged = false;               ///< DIR/results.csv holds every run of this sweep
+  std::string array_job;             ///< the last submission's job ids (slurm.json), or empty
   std::string merge_job;
 
   std::size_t done() const;  ///< runs done over all shards (or merged)
@@ -83,11 +83,11 @@ ClusterStatus cluster_status(const std::string& dir, const SlurmRecord& record);
 
 /// What the batch scripts of a cluster sweep run, and what they ask Slurm for.
 struct SlurmJob {
-  std::string binary;      ///< fuzzyforce, as the compute nodes see it (absolute path)
-  std::string sweep_file;  ///< absolute path
-  std::string dir;         ///< the cluster sweep folder (absolute path)
-  std::string name;        ///< --job-name of the array (the merge job adds "-merge")
-  std::size_t shards = 1;  ///< N: array task K runs shard K/N
+  std::string binary;        ///< fuzzyforce, as the compute nodes see it (absolute path)
+  std::string sweep_file;    ///< absolute path
+  std::string dir;           ///< the cluster sweep folder (absolute path)
+  std::string name;          ///< --job-name of the array (the merge job adds "-merge")
+  std::size_t shards = 1;    ///< N: array task K runs shard K/N
   bool whole_nodes = false;  ///< --nodes: each task a whole node (--nodes=1 --exclusive)
   int cpus_per_task = 0;     ///< --cpus-per-task (0: Slurm's default, one CPU)
   std::string partition;     ///< --partition (empty: the cluster's default)
