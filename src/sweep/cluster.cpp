@@ -218,10 +218,19 @@ std::string format_cluster_status(const ClusterStatus& st) {
   if (!incomplete.empty()) {
     std::string list;
     for (const std::string& k : incomplete) list += (list.empty() ? "" : ", ") + k;
-    out += fmt::format(
-        "  incomplete: shard{} {}; the same fuzzyforce sweep --slurm command resubmits {} "
-        "(when no job of it is still queued or running)\n",
-        incomplete.size() == 1 ? "" : "s", list, incomplete.size() == 1 ? "it" : "them");
+    if (st.array_job.empty() && st.merge_job.empty()) {
+      // shards run by hand (no --slurm submission recorded)
+      out += fmt::format(
+          "  incomplete: shard{} {}; continue each with fuzzyforce sweep {} --shard K/{} --out "
+          "{} --resume\n",
+          incomplete.size() == 1 ? "" : "s", list, shell_quote(st.sweep), st.shards,
+          shell_quote((fs::path(st.dir) / "shards").string()) + "/K");
+    } else {
+      out += fmt::format(
+          "  incomplete: shard{} {}; the same fuzzyforce sweep --slurm command resubmits {} "
+          "(when no job of it is still queued or running)\n",
+          incomplete.size() == 1 ? "" : "s", list, incomplete.size() == 1 ? "it" : "them");
+    }
   } else if (!st.merged) {
     out +=
         "  every shard is complete; the merge job (or the same fuzzyforce sweep --slurm "

@@ -373,8 +373,9 @@ struct PartialCluster {
   std::string dir;
   SweepSpec spec = small_sweep();
   SlurmRecord record;
-  PartialCluster() {
-    dir = tmp_dir("status/" + kOddName);
+  // `name`: a folder of its own per test (ctest runs tests in parallel)
+  explicit PartialCluster(const std::string& name) {
+    dir = tmp_dir(name + "/" + kOddName);
     record.sweep = spec.source;
     record.fingerprint = spec.fingerprint;
     record.runs = spec.run_count();
@@ -391,7 +392,7 @@ struct PartialCluster {
 };
 
 TEST(ClusterStatus, CountsWholeRowsOfEachShardFolder) {
-  const PartialCluster c;
+  const PartialCluster c("status-count");
   EXPECT_EQ(read_slurm_record(c.dir + "/slurm.json").array_job, "41");
   const ClusterStatus st = cluster_status(c.dir);
   ASSERT_EQ(st.shard.size(), 3u);
@@ -418,11 +419,15 @@ TEST(ClusterStatus, CountsWholeRowsOfEachShardFolder) {
   // without slurm.json the shard folders name the sweep
   fs::remove(c.dir + "/slurm.json");
   EXPECT_EQ(cluster_status(c.dir).done(), 6u);
+  const std::string by_hand = format_cluster_status(cluster_status(c.dir));
+  EXPECT_NE(by_hand.find("continue each with fuzzyforce sweep 'small.yaml' --shard K/3 --out"),
+            std::string::npos)
+      << by_hand;
   EXPECT_THROW(cluster_status(tmp_dir("empty")), std::invalid_argument);
 }
 
 TEST(ClusterStatus, ReportsAShardOfAnotherSweep) {
-  const PartialCluster c;
+  const PartialCluster c("status-foreign");
   const SweepSpec other = small_sweep(0.4);
   ASSERT_NE(other.fingerprint, c.spec.fingerprint);
   run_sweep(other, quiet(shard_folder(c.dir, 2), 2, 3));
@@ -442,7 +447,7 @@ std::string merge_error(const MergeOptions& m) {
 }
 
 TEST(ClusterMerge, RefusesMissingIncompleteAndForeignShardsInOneLine) {
-  const PartialCluster c;
+  const PartialCluster c("merge-refuse");
   MergeOptions m;
   m.out_dir = c.dir;
   m.plot = false;
@@ -463,7 +468,7 @@ TEST(ClusterMerge, RefusesMissingIncompleteAndForeignShardsInOneLine) {
   EXPECT_NE(incomplete.find("--shard 1/3"), std::string::npos) << incomplete;
   EXPECT_FALSE(fs::exists(c.dir + "/results.csv"));
   // a shard of another sweep in place of shard 1
-  const std::string foreign = tmp_dir("foreign");
+  const std::string foreign = tmp_dir("merge-refuse-foreign");
   run_sweep(small_sweep(0.4), quiet(foreign, 1, 3));
   m.shard_dirs[1] = foreign;
   const std::string other = merge_error(m);
@@ -472,7 +477,7 @@ TEST(ClusterMerge, RefusesMissingIncompleteAndForeignShardsInOneLine) {
 }
 
 TEST(ClusterMerge, AllowPartialMergesWhatExistsAndResumeCompletesIt) {
-  const PartialCluster c;
+  const PartialCluster c("merge-partial");
   MergeOptions m;
   m.out_dir = c.dir;
   m.plot = false;
@@ -507,7 +512,7 @@ TEST(ClusterMerge, AllowPartialMergesWhatExistsAndResumeCompletesIt) {
   SweepOptions o = quiet(c.dir, 0, 1);
   o.resume = true;
   EXPECT_EQ(run_sweep(c.spec, o).done_now, 6u);
-  const std::string whole = tmp_dir("whole");
+  const std::string whole = tmp_dir("merge-partial-whole");
   run_sweep(c.spec, quiet(whole, 0, 1));
   EXPECT_EQ(read(c.dir + "/results.csv"), read(whole + "/results.csv"));
   EXPECT_TRUE(cluster_status(c.dir).merged);
