@@ -163,6 +163,12 @@ std::string reference_cell(const TrajectorySpec& t, const SurfaceSpec& s) {
       return fmt::format("line from ({}) m at ({}) m/s", joined(t.start), joined(t.velocity));
     case TrajectoryType::kHold:
       return fmt::format("hold at ({}) m", joined(t.point));
+    case TrajectoryType::kRaster:
+      return fmt::format("raster from ({}) m, {} x {} m, lanes {} m apart at {} m/s",
+                         joined(t.origin), t.length, t.width, t.lane_spacing, t.speed);
+    case TrajectoryType::kWaypoints:
+      return fmt::format("{} waypoints ({})", t.points.size(),
+                         t.time_law == TimeLaw::kQuintic ? "quintic" : "trapezoidal");
   }
   return "-";
 }

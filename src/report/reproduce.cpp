@@ -119,7 +119,8 @@ CompliantNormalMode compliant_normal_mode(double m_m, double d_m, double k_m,
 
 double max_gravity_torque_on_reference(const Scenario& sc) {
   const auto arm = make_robot(sc.robot);
-  const Trajectory traj(sc.trajectory, arm->task_dim());
+  const auto surface = make_surface(sc.surface);
+  const Trajectory traj(sc.trajectory, arm->task_dim(), surface.get());
   Reference ref = make_reference(arm->task_dim());
   auto d = make_data(*arm);
   VectorQ q = VectorQ::Zero(arm->dof());
@@ -226,7 +227,7 @@ double n_Mrinv_n_at_pulse(const Scenario& sc) {
   if (sc.disturbances.empty()) return 0.0;
   const auto arm = make_robot(sc.robot);
   const auto surface = make_surface(sc.surface);
-  const Trajectory traj(sc.trajectory, arm->task_dim());
+  const Trajectory traj(sc.trajectory, arm->task_dim(), surface.get());
   Reference ref = make_reference(arm->task_dim());
   traj.evaluate(sc.disturbances[0].start, ref);
   VectorQ q;

@@ -74,7 +74,10 @@ Simulator::Simulator(const Scenario& sc)
                           return make_controller(sc.controller, nominal_,
                                                  make_force_targets(sc.force));
                         })),
-      trajectory_(built(sc.source, [&] { return Trajectory(sc.trajectory, plant_->task_dim()); })),
+      trajectory_(built(sc.source,
+                        [&] {
+                          return Trajectory(sc.trajectory, plant_->task_dim(), surface_.get());
+                        })),
       sensors_(sc.sensor, sc.simulation.dt, plant_->task_dim(), plant_->dof(),
                sc.controller.normal, sc.controller.normal_min_force) {
   const std::string& src = sc.source;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "fuzzyforce/sim/simulator.hpp"
+
 namespace fuzzyforce {
 namespace {
 
@@ -99,6 +101,13 @@ const int kAfterBase = 1 + static_cast<int>(std::count(kBase.begin(), kBase.end(
 const char* const kImpedanceBlock =
     "  type: impedance\n  inertia: 1.2\n  damping: 15.0\n  stiffness: 60.0\n";
 #define FF_FUZZY(type, body) "  type: " type "\n  inertia: 1.2\n  fuzzy:\n" body
+// a raster trajectory section (type on the edit line + 1, origin + 2, ..., ramp_time + 9) and a
+// waypoints section (points + 2, time_law + 3, the timing keys from + 4)
+#define FF_RASTER(origin, u, v, length, width, spacing, speed, ramp)                            \
+  "trajectory:\n  type: raster\n  origin: " origin "\n  u: " u "\n  v: " v "\n  length: " length \
+  "\n  width: " width "\n  lane_spacing: " spacing "\n  speed: " speed "\n  ramp_time: " ramp "\n"
+#define FF_WAYPOINTS(points, law, timing) \
+  "trajectory:\n  type: waypoints\n  points: " points "\n  time_law: " law "\n" timing
 
 std::string error_of(const std::string& text, const std::vector<Override>& overrides = {},
                      const std::string& source = kSource) {
@@ -478,9 +487,10 @@ const Mutation kMutations[] = {
     {"trajectory_missing", "trajectory", "*", "", "trajectory", "found nothing (missing key)",
      kRoot},
     {"trajectory_type_missing", "trajectory", "  type: circle\n", "", "trajectory.type",
-     "expected one of circle, line, hold, found nothing (missing key)", kSection},
+     "expected one of circle, line, hold, raster, waypoints, found nothing (missing key)",
+     kSection},
     {"trajectory_type_bad", "trajectory", "type: circle", "type: spiral", "trajectory.type",
-     "expected one of circle, line, hold, found 'spiral'"},
+     "expected one of circle, line, hold, raster, waypoints, found 'spiral'"},
     {"trajectory_center_missing", "trajectory", "  center: [0.8, -0.4]\n", "", "trajectory.center",
      "found nothing (missing key)", kSection},
     {"trajectory_center_string", "trajectory", "center: [0.8, -0.4]", "center: origin",
@@ -508,11 +518,132 @@ const Mutation kMutations[] = {
     {"line_trajectory_radius", "trajectory", "type: circle\n  center: [0.8, -0.4]",
      "type: line\n  start: [0.5, 0]\n  velocity: [0, 0.1]\n  center: [0.8, -0.4]",
      "trajectory.center",
-     "unknown key, expected one of type, start, velocity ('center' applies to type circle, not "
-     "line)",
+     "unknown key, expected one of type, start, velocity, project, orientation ('center' applies "
+     "to type circle, not line)",
      3},
     {"hold_point_short", "trajectory", "*", "trajectory:\n  type: hold\n  point: [1]\n",
      "trajectory.point", "expected a list of 2 numbers (m), found a list of 1 item", 2},
+    // trajectory: the keys of every type (the surface is planar here, so are the vectors)
+    {"circle_normal_planar", "trajectory", "phase: 0.0", "phase: 0.0\n  normal: [0, 0, 1]",
+     "trajectory.normal",
+     "expected no normal with a 2-D surface (a planar circle lies in the task's plane), found a "
+     "list of 3 items",
+     1},
+    {"project_not_bool", "trajectory", "phase: 0.0", "phase: 0.0\n  project: yes",
+     "trajectory.project", "expected one of true, false, found 'yes'", 1},
+    {"project_misspelt", "trajectory", "phase: 0.0", "phase: 0.0\n  projet: true",
+     "trajectory.projet", "(did you mean 'project'?)", 1},
+    {"orientation_planar_robot", "trajectory", "phase: 0.0",
+     "phase: 0.0\n  orientation: {mode: fixed, rpy: [0, 0, 0]}", "trajectory.orientation",
+     "expected orientation only with robot.task: pose (no other task holds the tool's "
+     "orientation), found it with robot.type: planar_2link",
+     1},
+    {"raster_origin_short", "trajectory", "*",
+     FF_RASTER("[0.6]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "0.5"),
+     "trajectory.origin", "expected a list of 2 numbers (m), found a list of 1 item", 2},
+    {"raster_u_zero", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 0]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "0.5"),
+     "trajectory.u", "expected a nonzero vector [x, y], found [0, 0]", 3},
+    {"raster_v_parallel", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[0, -2]", "0.2", "0.04", "0.02", "0.1", "0.5"),
+     "trajectory.v",
+     "expected a direction not parallel to trajectory.u (the lanes step across it), found "
+     "[0, -2], parallel to [0, 1]",
+     4},
+    {"raster_length_zero", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0", "0.04", "0.02", "0.1", "0.5"),
+     "trajectory.length", "expected a number > 0 (m), found 0", 5},
+    {"raster_width_negative", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "-0.04", "0.02", "0.1", "0.5"),
+     "trajectory.width", "expected a number >= 0 (m), found -0.04", 6},
+    {"raster_spacing_zero", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0", "0.1", "0.5"),
+     "trajectory.lane_spacing", "expected a number > 0 (m), found 0", 7},
+    {"raster_too_many_lanes", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "1.0e-9", "0.1", "0.5"),
+     "trajectory.lane_spacing",
+     "expected a spacing that gives at most 1000000 lanes over width 0.04 (m), found 1e-09 "
+     "(40000001 lanes)",
+     7},
+    {"raster_speed_string", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "fast", "0.5"),
+     "trajectory.speed", "expected a number > 0 (m/s), found 'fast'", 8},
+    {"raster_speed_missing", "trajectory", "*",
+     "trajectory:\n  type: raster\n  origin: [0.6, -0.3]\n  u: [0, 1]\n  v: [-1, 0]\n"
+     "  length: 0.2\n  width: 0.04\n  lane_spacing: 0.02\n",
+     "trajectory.speed", "expected a number > 0 (m/s), found nothing (missing key)", 1},
+    {"raster_ramp_too_long", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "3"),
+     "trajectory.ramp_time", "expected a number in [0, length / speed] = [0, 2] (s), found 3", 9},
+    {"raster_radius", "trajectory", "*",
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "0.5")
+     "  radius: 0.3\n",
+     "trajectory.radius", "('radius' applies to type circle, not raster)", 10},
+    {"waypoints_one_point", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1]]", "quintic", "  durations: []\n"), "trajectory.points",
+     "expected a list of at least 2 points (each a list of 2 numbers, m), found a list of 1 item",
+     2},
+    {"waypoints_point_3d", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2, 0.1], [0.7, -0.3]]", "quintic",
+                  "  durations: [1.0, 2.0]\n"),
+     "trajectory.points[1]", "expected a list of 2 numbers (m), found a list of 3 items", 2},
+    {"waypoints_points_map", "trajectory", "*",
+     FF_WAYPOINTS("{a: 1}", "quintic", "  durations: [1.0, 2.0]\n"), "trajectory.points",
+     "expected a list of at least 2 points (each a list of 2 numbers, m), found a map", 2},
+    {"waypoints_time_law_bad", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintc",
+                  "  durations: [1.0, 2.0]\n"),
+     "trajectory.time_law",
+     "expected one of quintic, trapezoidal, found 'quintc' (did you mean 'quintic'?)", 3},
+    {"waypoints_durations_count", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic", "  durations: [1.0]\n"),
+     "trajectory.durations", "expected a list of 2 numbers > 0 (s), found a list of 1 item", 4},
+    {"waypoints_duration_zero", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic",
+                  "  durations: [1.0, 0]\n"),
+     "trajectory.durations[1]", "expected a number > 0 (s), found 0", 4},
+    {"waypoints_no_timing", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic", ""),
+     "trajectory.durations",
+     "expected durations (a list of 2 numbers > 0, s, one per segment) or times (a list of 3 "
+     "increasing numbers >= 0, s, one per point) with time_law quintic, found nothing (missing "
+     "key)",
+     1},
+    {"waypoints_durations_and_times", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic",
+                  "  durations: [1.0, 2.0]\n  times: [0, 1, 3]\n"),
+     "trajectory.times", "expected either durations or times, found both", 5},
+    {"waypoints_times_out_of_order", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic",
+                  "  times: [0.5, 1.5, 1.5]\n"),
+     "trajectory.times[2]",
+     "expected a number > trajectory.times[1] = 1.5 (s, the points in order), found 1.5", 4},
+    {"waypoints_times_negative", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic",
+                  "  times: [-0.5, 1.5, 2.5]\n"),
+     "trajectory.times[0]", "expected a number >= 0 (s), found -0.5", 4},
+    {"waypoints_vmax_with_quintic", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic",
+                  "  durations: [1.0, 2.0]\n  max_velocity: 0.1\n"),
+     "trajectory.max_velocity",
+     "expected max_velocity only with time_law trapezoidal (set trajectory.time_law: "
+     "trapezoidal), found it with time_law quintic",
+     5},
+    {"waypoints_trapezoidal_durations", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "trapezoidal",
+                  "  durations: [1.0, 2.0]\n  max_velocity: 0.1\n  max_acceleration: 0.5\n"),
+     "trajectory.durations",
+     "expected no durations with time_law trapezoidal (its segments take the least time within "
+     "max_velocity and max_acceleration), found a list of 2 items",
+     4},
+    {"waypoints_trapezoidal_no_vmax", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "trapezoidal",
+                  "  max_acceleration: 0.5\n"),
+     "trajectory.max_velocity", "expected a number > 0 (m/s), found nothing (missing key)", 1},
+    {"waypoints_trapezoidal_amax_zero", "trajectory", "*",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "trapezoidal",
+                  "  max_velocity: 0.1\n  max_acceleration: 0\n"),
+     "trajectory.max_acceleration", "expected a number > 0 (m/s^2), found 0", 5},
     // force
     {"force_missing", "force", "*", "", "force", "expected a map with desired, max and min", kRoot},
     {"force_list", "force", "*", "force: [10, 12, 1]\n", "force",
@@ -1404,6 +1535,57 @@ TEST(ValidScenarios, OtherVariants) {
   EXPECT_DOUBLE_EQ(s.contact.baumgarte_frequency, ContactSpec{}.baumgarte_frequency);
   EXPECT_EQ(s.trajectory.type, TrajectoryType::kHold);
   EXPECT_EQ(s.trajectory.point, (std::vector<double>{0.8, -0.1}));
+}
+
+// raster and waypoints load with every key, and the simulator projects the reference onto the
+// scenario's surface (the paper's circle: the reference stays on it, 0.3 m from the centre)
+TEST(ValidScenarios, RasterAndWaypoints) {
+  const std::string circle_block =
+      "trajectory:\n  type: circle\n  center: [0.8, -0.4]\n  radius: 0.3\n"
+      "  angular_velocity: 1.0\n  phase: 0.0";
+  std::string text = replace_once(kBase, circle_block,
+                                  "trajectory:\n  type: raster\n  origin: [0.7, -0.12]\n"
+                                  "  u: [1, 0]\n  v: [0, 1]\n  length: 0.2\n  width: 0.04\n"
+                                  "  lane_spacing: 0.02\n  speed: 0.1\n  ramp_time: 0.5\n"
+                                  "  project: true");
+  text = replace_once(text, "duration: 10.0", "duration: 0.05");
+  Scenario s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.trajectory.type, TrajectoryType::kRaster);
+  EXPECT_EQ(s.trajectory.origin, (std::vector<double>{0.7, -0.12}));
+  EXPECT_EQ(s.trajectory.u, (std::vector<double>{1.0, 0.0}));
+  EXPECT_EQ(s.trajectory.v, (std::vector<double>{0.0, 1.0}));
+  EXPECT_DOUBLE_EQ(s.trajectory.length, 0.2);
+  EXPECT_DOUBLE_EQ(s.trajectory.width, 0.04);
+  EXPECT_DOUBLE_EQ(s.trajectory.lane_spacing, 0.02);
+  EXPECT_DOUBLE_EQ(s.trajectory.speed, 0.1);
+  EXPECT_DOUBLE_EQ(s.trajectory.ramp_time, 0.5);
+  EXPECT_TRUE(s.trajectory.project);
+  EXPECT_EQ(s.trajectory.orientation.mode, OrientationMode::kNormal);
+  Simulator sim(s);
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_EQ(sim.step(), Status::kOk);
+    const VectorX& x = sim.sample().ref.x;
+    EXPECT_NEAR(std::hypot(x[0] - 0.8, x[1] + 0.4), 0.3, 1e-12) << "t " << sim.time();
+  }
+
+  text = replace_once(kBase, circle_block,
+                      "trajectory:\n  type: waypoints\n  points: [[0.8, -0.1], [0.9, -0.15], "
+                      "[0.7, -0.12]]\n  times: [0.5, 1.5, 3]");
+  s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.trajectory.type, TrajectoryType::kWaypoints);
+  EXPECT_EQ(s.trajectory.points.size(), 3u);
+  EXPECT_EQ(s.trajectory.points[1], (std::vector<double>{0.9, -0.15}));
+  EXPECT_EQ(s.trajectory.time_law, TimeLaw::kQuintic);
+  EXPECT_EQ(s.trajectory.times, (std::vector<double>{0.5, 1.5, 3.0}));
+  EXPECT_TRUE(s.trajectory.durations.empty());
+  EXPECT_FALSE(s.trajectory.project);
+  text = replace_once(text, "times: [0.5, 1.5, 3]",
+                      "time_law: trapezoidal\n  max_velocity: 0.2\n  max_acceleration: 1.5");
+  s = load_scenario_from_string(text, kSource);
+  EXPECT_EQ(s.trajectory.time_law, TimeLaw::kTrapezoidal);
+  EXPECT_DOUBLE_EQ(s.trajectory.max_velocity, 0.2);
+  EXPECT_DOUBLE_EQ(s.trajectory.max_acceleration, 1.5);
+  EXPECT_TRUE(s.trajectory.times.empty());
 }
 
 TEST(ValidScenarios, MultiplesToleratePeriodRounding) {

@@ -448,6 +448,48 @@ TEST_P(BadUrdfKey, IsOneLineAtTheKey) {
 INSTANTIATE_TEST_SUITE_P(Keys, BadUrdfKey, ::testing::ValuesIn(kBad),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// ---- trajectory.orientation (a pose task's) -----------------------------------------------------
+
+// `{mode: normal}` (the default) or `{mode: fixed, rpy}`; only with a pose task; every problem one
+// line at its key (the map is on line 24, after angular_velocity)
+TEST(UrdfLoader, TrajectoryOrientation) {
+  const Folder folder;
+  const auto with = [&](const std::string& task, const std::string& orientation) {
+    return replace_once(scenario_text(kPanda, task), "  angular_velocity: 1.0\n",
+                        "  angular_velocity: 1.0\n  orientation: " + orientation + "\n");
+  };
+  folder.write("scenario.yaml", with("pose", "{mode: fixed, rpy: [3.14159, 0, 0.5]}"));
+  Scenario s = load_scenario(folder.scenario());
+  EXPECT_EQ(s.trajectory.orientation.mode, OrientationMode::kFixed);
+  EXPECT_EQ(s.trajectory.orientation.rpy, (std::vector<double>{3.14159, 0.0, 0.5}));
+  folder.write("scenario.yaml", with("pose", "{mode: normal}"));
+  s = load_scenario(folder.scenario());
+  EXPECT_EQ(s.trajectory.orientation.mode, OrientationMode::kNormal);
+  folder.write("scenario.yaml", scenario_text(kPanda, "pose"));
+  EXPECT_EQ(load_scenario(folder.scenario()).trajectory.orientation.mode, OrientationMode::kNormal);
+
+  const std::string at = folder.scenario() + ":24: trajectory.orientation";
+  EXPECT_EQ(error_of(folder, with("position", "{mode: fixed, rpy: [0, 0, 0]}")),
+            at + ": expected orientation only with robot.task: pose (no other task holds the "
+                 "tool's orientation), found it with robot.task: position");
+  EXPECT_EQ(error_of(folder, with("pose", "fixed")),
+            at + ": expected a map with mode (normal or fixed) and, for fixed, rpy (rad), found "
+                 "'fixed'");
+  EXPECT_EQ(error_of(folder, with("pose", "{rpy: [0, 0, 0]}")),
+            at + ".mode: expected one of normal, fixed, found nothing (missing key)");
+  EXPECT_EQ(error_of(folder, with("pose", "{mode: fixd}")),
+            at + ".mode: expected one of normal, fixed, found 'fixd' (did you mean 'fixed'?)");
+  EXPECT_EQ(error_of(folder, with("pose", "{mode: fixed}")),
+            at + ".rpy: expected a list of 3 numbers (rad), found nothing (missing key)");
+  EXPECT_EQ(error_of(folder, with("pose", "{mode: fixed, rpy: [0, 0]}")),
+            at + ".rpy: expected a list of 3 numbers (rad), found a list of 2 items");
+  EXPECT_EQ(error_of(folder, with("pose", "{mode: normal, rpy: [0, 0, 0]}")),
+            at + ".rpy: expected rpy only with mode fixed (set trajectory.orientation.mode: "
+                 "fixed), found it with mode normal");
+  EXPECT_EQ(error_of(folder, with("pose", "{mode: fixed, rpy: [0, 0, 0], axis: z}")),
+            at + ".axis: unknown key, expected one of mode, rpy");
+}
+
 // ---- plant of a urdf robot ------------------------------------------------------------------------
 
 TEST(UrdfLoader, PlantErrors) {
