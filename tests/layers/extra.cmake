@@ -32,3 +32,10 @@ ff_layer_probe(sim_cannot_see_scenario AREAS ${FF_SIM_AREAS}
   HEADER fuzzyforce/scenario/loader.hpp EXPECT fails)
 ff_layer_probe(scenario_cannot_see_report AREAS scenario ${FF_SIM_AREAS}
   HEADER fuzzyforce/report/reproduce.hpp EXPECT fails)
+# trajectory projects onto a surface (geometry) and sees nothing above it
+ff_layer_probe(trajectory_sees_geometry AREAS trajectory geometry core
+  HEADER fuzzyforce/geometry/surface.hpp EXPECT compiles)
+ff_layer_probe(trajectory_cannot_see_sim AREAS trajectory geometry core
+  HEADER fuzzyforce/sim/simulator.hpp EXPECT fails)
+ff_layer_probe(geometry_cannot_see_trajectory AREAS geometry core
+  HEADER fuzzyforce/trajectory/trajectory.hpp EXPECT fails)

@@ -1548,7 +1548,7 @@ TEST(ValidScenarios, RasterAndWaypoints) {
                                   "  u: [1, 0]\n  v: [0, 1]\n  length: 0.2\n  width: 0.04\n"
                                   "  lane_spacing: 0.02\n  speed: 0.1\n  ramp_time: 0.5\n"
                                   "  project: true");
-  text = replace_once(text, "duration: 10.0", "duration: 0.05");
+  text = replace_once(text, "duration: 10.0", "duration: 1.0");
   Scenario s = load_scenario_from_string(text, kSource);
   EXPECT_EQ(s.trajectory.type, TrajectoryType::kRaster);
   EXPECT_EQ(s.trajectory.origin, (std::vector<double>{0.7, -0.12}));
