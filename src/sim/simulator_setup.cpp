@@ -92,7 +92,10 @@ Simulator::Simulator(const Scenario& sc)
                                                  payload_of(sc.robot));
                         })),
       trajectory_(built(sc.source,
-                        [&] { return Trajectory(sc.trajectory, position_rows(plant_->task_dim())); })),
+                        [&] {
+                          return Trajectory(sc.trajectory, position_rows(plant_->task_dim()),
+                                            surface_.get());
+                        })),
       sensors_(sc.sensor, sc.simulation.dt, plant_->task_dim(), plant_->dof(),
                sc.controller.normal, sc.controller.normal_min_force) {
   const std::string& src = sc.source;
