@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "fuzzyforce/core/error.hpp"
+#include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 
@@ -110,6 +111,11 @@ Simulator::Simulator(const Scenario& sc)
   const int n = plant_->dof(), m = plant_->task_dim();
   space_ = position_rows(m);
   pose_ = m == 6;
+  if (sc.trajectory.orientation.mode == OrientationMode::kFixed) {
+    const auto& a = sc.trajectory.orientation.rpy;
+    fixed_R_ = rpy_rotation(a.at(0), a.at(1), a.at(2));
+    fixed_orientation_ = true;
+  }
   friction_ = sc.contact.friction.coefficient > 0.0;
   // the force/torque sensor at the tool carries the plant's payload: its weight is measured
   if (const auto p = payload_of(sc.plant_given ? sc.plant : sc.robot); p && p->mass > 0.0) {
@@ -217,7 +223,9 @@ Simulator::Simulator(const Scenario& sc)
 }
 
 Eigen::Matrix3d Simulator::desired_rotation(const VectorX& normal) const noexcept {
-  // the tool z axis along the inward normal, its x axis the reference axis made orthogonal
+  // trajectory.orientation fixed: the given frame; normal (the default): the tool z axis along
+  // the inward normal, its x axis the reference axis made orthogonal
+  if (fixed_orientation_) return fixed_R_;
   const Eigen::Vector3d z = -normal.head<3>().normalized();
   Eigen::Vector3d x = tool_x_ref_ - tool_x_ref_.dot(z) * z;
   if (x.norm() < 1e-6) {

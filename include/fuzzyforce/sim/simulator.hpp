@@ -172,6 +172,8 @@ class Simulator {
   VectorX vt_, ft_;         // tangential velocity and friction force (position rows)
   bool pose_ = false;       // a pose task: the controller also gets R_d
   Eigen::Vector3d tool_x_ref_ = Eigen::Vector3d::UnitX();  // the tool x axis R_d keeps near
+  bool fixed_orientation_ = false;  // trajectory.orientation.mode fixed
+  Eigen::Matrix3d fixed_R_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d desired_rotation(const VectorX& normal) const noexcept;
   State st_;                // everything that evolves outside the sensors (snapshot/restore)
   SimSample stage_, probe_;
