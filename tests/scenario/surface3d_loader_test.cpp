@@ -80,7 +80,7 @@ robot:
 surface:
 )" + surface +
          R"(contact: {model: kelvin_voigt, stiffness: 1.0e4}
-trajectory: {type: hold, point: [0.8, -0.1]}
+trajectory: {type: hold, point: [0.8, -0.1, 0.1]}
 force: {desired: 10.0, max: 12.0, min: 1.0}
 controller: {type: impedance, inertia: 1.2, damping: 15.0, stiffness: 60.0}
 simulation: {duration: 1.0, dt: 1.0e-4}
@@ -196,7 +196,8 @@ TEST(Surface3dLoader, FilesFromSetAreRelativeToTheScenarioToo) {
   EXPECT_EQ(load(folder, kHeightfield, {parse_override("surface.file=" + abs)}).surface.file, abs);
   // a 2-D scenario's surface is untouched
   const Scenario circle =
-      load(folder, "  type: circle\n  center: [0.8, -0.4]\n  radius: 0.3\n  solid: inside\n");
+      load(folder, "  type: circle\n  center: [0.8, -0.4]\n  radius: 0.3\n  solid: inside\n",
+           {parse_override("trajectory.point=[0.8, -0.1]")});
   EXPECT_EQ(circle.surface.type, "circle");
   EXPECT_EQ(circle.surface.center, (std::vector<double>{0.8, -0.4}));
   EXPECT_TRUE(circle.surface.file.empty());

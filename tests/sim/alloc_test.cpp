@@ -33,6 +33,7 @@
 #include "fuzzyforce/control/fuzzy.hpp"
 #include "fuzzyforce/model/planar_2link.hpp"
 #include "fuzzyforce/model/urdf.hpp"
+#include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 #include "support/paper_scenario.hpp"
@@ -510,6 +511,79 @@ std::vector<StepCase> all_cases() {
 
 INSTANTIATE_TEST_SUITE_P(EveryControllerAndContact, SimulatorStepAllocation,
                          ::testing::ValuesIn(all_cases()), case_name);
+
+
+// the 3-D scenarios (6- and 7-joint arms, pose tasks, plane, sphere with friction, heightfield,
+// mesh) under every contact model and the paper's controllers: a thousand steps through the
+// first contact transient allocate nothing
+struct SpatialCase {
+  const char* scenario;
+  const char* contact;
+  const char* controller;
+};
+
+void PrintTo(const SpatialCase& c, std::ostream* os) {
+  *os << c.scenario << '/' << c.contact << '/' << c.controller;
+}
+
+class SpatialStepAllocation : public ::testing::TestWithParam<SpatialCase> {};
+
+TEST_P(SpatialStepAllocation, ThousandStepsAllocateNothing) {
+  const SpatialCase c = GetParam();
+  std::vector<Override> o{{"simulation.duration", "0.2"}, {"metrics.from", "0"}};
+  const std::string contact = c.contact;
+  if (contact == "hunt_crossley") {
+    o.push_back({"contact", "{model: hunt_crossley, stiffness: 1.0e5, exponent: 1.5, damping: 0.2}"});
+  } else if (contact != "kelvin_voigt") {
+    o.push_back({"contact", "{model: " + contact + "}"});
+  }
+  if (std::string(c.scenario) == "ur5e-sphere-polish") {
+    o.push_back({"contact.friction", "{coefficient: 0.3, model: stick_slip}"});
+  }
+  const std::string ctrl = c.controller;
+  if (ctrl == "impedance") {
+    o.push_back({"controller", "{type: impedance, inertia: 1.2, damping: 15, stiffness: 60}"});
+  } else if (ctrl == "fuzzy_rule_set_1") {
+    o.push_back({"controller", "{type: fuzzy_rule_set_1, inertia: 1.2}"});
+  }
+  Simulator sim(load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml", o));
+  long failed_at = -1;
+  AllocationCounter counter;
+  for (long k = 0; k < 1000; ++k) {
+    if (sim.step() != Status::kOk) {
+      failed_at = k;
+      break;
+    }
+  }
+  counter.stop();
+  ASSERT_EQ(failed_at, -1) << sim.failure();
+  EXPECT_EQ(counter.new_calls(), 0);
+  EXPECT_EQ(counter.malloc_calls(), 0);
+}
+
+std::vector<SpatialCase> spatial_cases() {
+  std::vector<SpatialCase> cases;
+  for (const char* sc : {"panda-plane-circle", "ur5e-sphere-polish", "panda-heightfield-raster",
+                         "ur5e-mesh-contour"}) {
+    for (const char* cm : {"kelvin_voigt", "hunt_crossley", "rigid_bilateral", "rigid_unilateral"}) {
+      for (const char* ctrl : {"impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1"}) {
+        cases.push_back({sc, cm, ctrl});
+      }
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySpatialScenario, SpatialStepAllocation,
+                         ::testing::ValuesIn(spatial_cases()),
+                         [](const ::testing::TestParamInfo<SpatialCase>& i) {
+                           std::string n = std::string(i.param.scenario) + "_" + i.param.contact +
+                                           "_" + i.param.controller;
+                           for (char& ch : n) {
+                             if (ch == '-') ch = '_';
+                           }
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace fuzzyforce

@@ -1,0 +1,175 @@
+// The 3-D scenarios: the paper's controllers in operational space on the 6- and 7-joint arms
+// against 3-D workpieces (issue 13's checks): contact kept through the pulse, the force near f_dm
+// and the tool axis near the normal in steady state, the static penetration of the impedance law
+// on a plane, friction against the sliding, rigid unilateral events on a sphere.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sim/simulator.hpp"
+
+namespace fuzzyforce {
+namespace {
+
+std::string scenario_file(const std::string& name) {
+  return std::string(FF_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+// the worst deviations over the steady windows [1, 1.9] s and [3, T] s (before the pulse and
+// after it has died out), and the smallest normal force over the whole run
+struct Steady {
+  double force_dev = 0.0, rot_err = 0.0, min_fn = 1e300;
+  long separations = 0;
+};
+
+Steady run_steady(Simulator& sim, double f_dm) {
+  Steady s;
+  bool in_contact = true;
+  while (sim.step_index() < sim.total_steps()) {
+    EXPECT_EQ(sim.step(), Status::kOk) << sim.failure();
+    if (!sim.failure().empty()) break;
+    const SimSample& x = sim.sample();
+    s.min_fn = std::min(s.min_fn, x.fn);
+    const bool c = x.fn > 0.0;
+    if (in_contact && !c) ++s.separations;
+    in_contact = c;
+    const bool steady = (x.t >= 1.0 && x.t <= 1.9) || x.t >= 3.0;
+    if (steady) {
+      s.force_dev = std::max(s.force_dev, std::abs(x.fn - f_dm));
+      s.rot_err = std::max(s.rot_err, x.ctrl.rot_err);
+    }
+  }
+  return s;
+}
+
+class ShippedSpatial : public ::testing::TestWithParam<const char*> {};
+
+// each shipped 3-D scenario keeps contact through the printed 2 N pulse; the normal force stays
+// within 2 % of f_dm in steady state on the plane and the heightfield, and within what was
+// measured elsewhere (docs/scenario.md, the 3-D scenarios): 2.2 % on the sphere (the raster's turns
+// with friction 0.3 against the paper's k_m), 6.3 % on the mesh (its normal is faceted: the
+// pseudo-normal of each triangle, so the force direction jumps at every edge); the tool axis stays
+// within 1 degree of the normal except on the mesh (5 degrees)
+TEST_P(ShippedSpatial, KeepsContactAndHoldsForceAndAxis) {
+  const std::string name = GetParam();
+  Simulator sim(load_scenario(scenario_file(name), {{"simulation.duration", "4.0"}}));
+  const double f_dm = sim.scenario().force.desired;
+  const Steady s = run_steady(sim, f_dm);
+  EXPECT_EQ(s.separations, 0) << name;
+  EXPECT_GT(s.min_fn, 0.0) << name;
+  const double force_tol = name == "ur5e-mesh-contour" ? 0.08 : name == "ur5e-sphere-polish" ? 0.03 : 0.02;
+  EXPECT_LT(s.force_dev, force_tol * f_dm) << name;
+  const double axis_tol = name == "ur5e-mesh-contour" ? 5.0 : 1.0;
+  EXPECT_LT(s.rot_err, axis_tol * M_PI / 180.0) << name;
+  RecordProperty("force_dev_N", std::to_string(s.force_dev));
+  RecordProperty("rot_err_rad", std::to_string(s.rot_err));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedSpatial,
+                         ::testing::Values("panda-plane-circle", "ur5e-sphere-polish",
+                                           "panda-heightfield-raster", "ur5e-mesh-contour"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                           std::string n = i.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+// the impedance law at rest on a Kelvin-Voigt plane: k_m delta + k_e delta = f_dm, so the static
+// penetration is f_dm / (k_e + k_m), on each arm (the reference held on the plane)
+TEST(SpatialStatic, KelvinVoigtPenetrationIsTheClosedForm) {
+  struct Arm {
+    const char* robot;
+    const char* q_rest;
+  };
+  const Arm arms[] = {
+      {"{type: urdf, file: ../robots/panda.urdf, base: panda_link0, tip: panda_link8, task: pose, "
+       "tool: {xyz: [0, 0, 0.1]}}",
+       "[0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.785]"},
+      {"{type: urdf, file: ../robots/panda.urdf, base: panda_link0, tip: panda_link8, task: "
+       "position, tool: {xyz: [0, 0, 0.1]}}",
+       "[0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.785]"},
+      {"{type: urdf, file: ../robots/ur5e.urdf, base: base_link, tip: tool0, task: pose, tool: "
+       "{xyz: [0, 0, 0.1]}}",
+       "[3.14159, -1.57, 1.57, -1.57, -1.57, 0.0]"}};
+  constexpr double k_e = 1e4, k_m = 60.0, f_dm = 10.0;
+  for (const Arm& a : arms) {
+    const std::vector<Override> o{
+        {"robot", a.robot},
+        {"initial.q_rest", a.q_rest},
+        {"surface", "{type: plane, point: [0.5, 0.0, 0.3], normal: [0, 0, 1], solid: inside}"},
+        {"trajectory", "{type: hold, point: [0.5, 0.05, 0.3]}"},
+        {"disturbances", "[]"},
+        {"controller", "{type: impedance, inertia: 1.2, damping: 60, stiffness: 60}"},
+        {"simulation.duration", "3.0"}};
+    Simulator sim(load_scenario(scenario_file("panda-plane-circle"), o));
+    while (sim.step_index() < sim.total_steps()) ASSERT_EQ(sim.step(), Status::kOk) << sim.failure();
+    const double want = f_dm / (k_e + k_m);
+    EXPECT_NEAR(sim.sample().delta, want, 1e-6 * want) << a.robot;
+    EXPECT_NEAR(sim.sample().fn, k_e * want, 1e-6 * f_dm) << a.robot;
+  }
+}
+
+// friction opposes the sliding: its power is never positive, its work is negative, and the
+// tangential force along the motion reverses with the motion (a line on a plane, both ways)
+TEST(SpatialFriction, OpposesAndReversesWithTheSliding) {
+  for (const char* model : {"regularized", "stick_slip"}) {
+    double mean_along[2] = {0.0, 0.0};
+    for (int dir = 0; dir < 2; ++dir) {
+      const double v = dir == 0 ? 0.05 : -0.05;
+      const std::vector<Override> o{
+          {"surface", "{type: plane, point: [0.5, 0.0, 0.3], normal: [0, 0, 1], solid: inside}"},
+          {"trajectory", "{type: line, start: [0.5, 0.0, 0.3], velocity: [" + std::to_string(v) +
+                             ", 0, 0]}"},
+          {"disturbances", "[]"},
+          {"contact.friction", std::string("{coefficient: 0.3, model: ") + model + "}"},
+          {"simulation.duration", "2.0"}};
+      Simulator sim(load_scenario(scenario_file("panda-plane-circle"), o));
+      double max_power = -1e300, sum = 0.0;
+      long n = 0;
+      while (sim.step_index() < sim.total_steps()) {
+        ASSERT_EQ(sim.step(), Status::kOk) << sim.failure();
+        const SimSample& s = sim.sample();
+        max_power = std::max(max_power, s.friction_power);
+        if (s.t > 1.0) {
+          // the tangential part of the contact force on the tool, along x
+          sum += s.force[0] - s.fn * s.normal[0];
+          ++n;
+        }
+      }
+      EXPECT_LE(max_power, 1e-12) << model;
+      mean_along[dir] = sum / static_cast<double>(n);
+    }
+    // sliding at +x: friction toward -x, about mu f_n = 3 N; at -x the opposite
+    EXPECT_LT(mean_along[0], -2.5) << model;
+    EXPECT_GT(mean_along[1], 2.5) << model;
+  }
+}
+
+// a strong outward pulse lifts the tool off a rigid unilateral sphere and it comes back through
+// an impact; both events are located inside steps and the penetration stays at rounding level
+TEST(SpatialRigid, UnilateralSphereOpensAndImpacts) {
+  const std::vector<Override> o{
+      {"contact", "{model: rigid_unilateral}"},
+      {"disturbances", "[{start: 1.0, duration: 0.06, magnitude: 60.0, direction: outward_normal}]"},
+      {"contact.friction", "{coefficient: 0.0}"},
+      {"simulation.duration", "2.0"}};
+  Simulator sim(load_scenario(scenario_file("ur5e-sphere-polish"), o));
+  double max_pen = 0.0;
+  bool flew = false;
+  while (sim.step_index() < sim.total_steps()) {
+    ASSERT_EQ(sim.step(), Status::kOk) << sim.failure();
+    max_pen = std::max(max_pen, sim.sample().delta);
+    flew = flew || !sim.sample().contact_mode;
+  }
+  EXPECT_TRUE(flew);
+  EXPECT_GE(sim.openings(), 1);
+  EXPECT_GE(sim.impacts(), 1);
+  EXPECT_LT(max_pen, 1e-8);
+}
+
+}  // namespace
+}  // namespace fuzzyforce
