@@ -178,7 +178,8 @@ std::string reference_cell(const TrajectorySpec& t, const SurfaceSpec& s) {
 std::pair<std::string, std::string> initial_cells(const Scenario& sc) {
   // the paper's planar task: two axes
   Reference ref = make_reference(2);
-  Trajectory(sc.trajectory, 2).evaluate(0.0, ref);
+  const auto surface = make_surface(sc.surface);
+  Trajectory(sc.trajectory, 2, surface.get()).evaluate(0.0, ref);
   const std::string elbow = fmt::format("elbow q2 {} 0", sc.initial.elbow_positive ? ">" : "<");
   std::string here;
   if (sc.initial.at_reference) {

@@ -464,18 +464,18 @@ OrientationSpec read_orientation(const Reader& r, const Field& f, const RobotSpe
   r.require_map(f, "a map with mode (normal or fixed) and, for fixed, rpy (rad)");
   r.check_keys(f, {"mode", "rpy"});
   if (robot.type != "urdf" || robot.task != TaskKind::kPose) {
-    r.fail(f, fmt::format("expected orientation only with robot.task: pose (no other task holds "
-                          "the tool's orientation), found it with {}",
-                          robot.type != "urdf"
-                              ? fmt::format("robot.type: {}", robot.type)
-                              : fmt::format("robot.task: {}",
-                                            robot.task == TaskKind::kPlanar ? "planar"
-                                                                            : "position")));
+    r.fail(f,
+           fmt::format("expected orientation only with robot.task: pose (no other task holds "
+                       "the tool's orientation), found it with {}",
+                       robot.type != "urdf"
+                           ? fmt::format("robot.type: {}", robot.type)
+                           : fmt::format("robot.task: {}",
+                                         robot.task == TaskKind::kPlanar ? "planar" : "position")));
   }
   OrientationSpec spec;
   const Field mode = r.child(f, "mode");
-  spec.mode = r.choice(mode, {"normal", "fixed"}) == 0 ? OrientationMode::kNormal
-                                                        : OrientationMode::kFixed;
+  spec.mode =
+      r.choice(mode, {"normal", "fixed"}) == 0 ? OrientationMode::kNormal : OrientationMode::kFixed;
   const Field rpy = r.child(f, "rpy");
   if (spec.mode == OrientationMode::kFixed) {
     spec.rpy = r.numbers(rpy, 3, detail::any_number("rad"));
@@ -502,9 +502,9 @@ void read_raster(const Reader& r, const Field& f, std::size_t space, TrajectoryS
   }
   const double sine2 = 1.0 - uv * uv / (uu * vv);
   if (!(sine2 >= Trajectory::kParallelSine * Trajectory::kParallelSine)) {
-    r.expected(v, fmt::format("a direction not parallel to {} (the lanes step across it)", u.path),
-               fmt::format("[{}], parallel to [{}]", fmt::join(spec.v, ", "),
-                           fmt::join(spec.u, ", ")));
+    r.expected(
+        v, fmt::format("a direction not parallel to {} (the lanes step across it)", u.path),
+        fmt::format("[{}], parallel to [{}]", fmt::join(spec.v, ", "), fmt::join(spec.u, ", ")));
   }
   spec.length = r.number(r.child(f, "length"), positive("m"));
   spec.width = r.number(r.child(f, "width"), non_negative("m"));
@@ -519,11 +519,11 @@ void read_raster(const Reader& r, const Field& f, std::size_t space, TrajectoryS
   }
   spec.speed = r.number(r.child(f, "speed"), positive("m/s"));
   const double lane_time = spec.length / spec.speed;
-  spec.ramp_time = r.number_or(r.child(f, "ramp_time"),
-                               between(0.0, false, lane_time, false, "s",
-                                       fmt::format("in [0, length / speed] = [0, {}]",
-                                                   show(lane_time))),
-                               spec.ramp_time);
+  spec.ramp_time =
+      r.number_or(r.child(f, "ramp_time"),
+                  between(0.0, false, lane_time, false, "s",
+                          fmt::format("in [0, length / speed] = [0, {}]", show(lane_time))),
+                  spec.ramp_time);
 }
 
 // waypoints: the points and their time law
@@ -539,8 +539,8 @@ void read_waypoints(const Reader& r, const Field& f, std::size_t space, Trajecto
   const std::size_t n = items.size();
   const Field law = r.child(f, "time_law");
   if (law.node) {
-    spec.time_law = r.choice(law, {"quintic", "trapezoidal"}) == 0 ? TimeLaw::kQuintic
-                                                                    : TimeLaw::kTrapezoidal;
+    spec.time_law =
+        r.choice(law, {"quintic", "trapezoidal"}) == 0 ? TimeLaw::kQuintic : TimeLaw::kTrapezoidal;
   }
   const Field durations = r.child(f, "durations"), times = r.child(f, "times");
   const Field vmax = r.child(f, "max_velocity"), amax = r.child(f, "max_acceleration");
@@ -581,9 +581,8 @@ void read_waypoints(const Reader& r, const Field& f, std::size_t space, Trajecto
   const std::vector<Field> time_items = r.items(times, "a list");
   for (std::size_t i = 1; i < n; ++i) {
     if (!(spec.times[i] > spec.times[i - 1])) {
-      r.expected(time_items[i],
-                 fmt::format("a number > {} = {} (s, the points in order)",
-                             time_items[i - 1].path, show(spec.times[i - 1])));
+      r.expected(time_items[i], fmt::format("a number > {} = {} (s, the points in order)",
+                                            time_items[i - 1].path, show(spec.times[i - 1])));
     }
   }
 }
@@ -938,8 +937,7 @@ Scenario build(const Reader& r, const detail::TreeNode& root_node) {
   s.plant = s.plant_given ? read_plant(r, plant, s.robot, dof) : s.robot;
   s.surface = read_surface(r, r.child(root, "surface"));
   s.contact = read_contact(r, r.child(root, "contact"));
-  s.trajectory =
-      read_trajectory(r, r.child(root, "trajectory"), surface_space(s.surface), s.robot);
+  s.trajectory = read_trajectory(r, r.child(root, "trajectory"), surface_space(s.surface), s.robot);
   s.force = read_force(r, r.child(root, "force"));
   const Field disturbances = r.child(root, "disturbances");
   if (disturbances.node) s.disturbances = read_disturbances(r, disturbances);

@@ -150,8 +150,8 @@ Trajectory::Trajectory(const TrajectorySpec& spec, int dim, const Surface* surfa
       }
       const double lanes = raster_lanes(spec.width, spec.lane_spacing);
       if (!(lanes <= kMaxLanes)) {
-        invalid("lane_spacing", fmt::format("expected at most {} lanes over the width, got {}",
-                                            kMaxLanes, lanes));
+        invalid("lane_spacing",
+                fmt::format("expected at most {} lanes over the width, got {}", kMaxLanes, lanes));
       }
       lanes_ = static_cast<int>(lanes);
       lane_time_ = spec.length / spec.speed;
@@ -178,13 +178,14 @@ Trajectory::Trajectory(const TrajectorySpec& spec, int dim, const Surface* surfa
       std::vector<double> t(n, 0.0);
       if (spec.time_law == TimeLaw::kQuintic) {
         if (spec.durations.empty() == spec.times.empty()) {
-          invalid("durations", "expected either durations (one per segment) or times (one per "
-                               "point) with time_law quintic");
+          invalid("durations",
+                  "expected either durations (one per segment) or times (one per "
+                  "point) with time_law quintic");
         }
         if (!spec.durations.empty()) {
           if (spec.durations.size() != n - 1) {
-            invalid("durations", fmt::format("expected {} values (one per segment), got {}",
-                                             n - 1, spec.durations.size()));
+            invalid("durations", fmt::format("expected {} values (one per segment), got {}", n - 1,
+                                             spec.durations.size()));
           }
           for (std::size_t i = 0; i + 1 < n; ++i) {
             require_positive(spec.durations[i], "durations", "s");
@@ -230,8 +231,7 @@ Trajectory::Trajectory(const TrajectorySpec& spec, int dim, const Surface* surfa
           s.t_acc = std::min(spec.max_velocity / a, std::sqrt(s.distance / a));
           s.v_peak = a * s.t_acc;
           const double cruise =
-              s.v_peak > 0.0 ? std::max(0.0, (s.distance - a * s.t_acc * s.t_acc) / s.v_peak)
-                             : 0.0;
+              s.v_peak > 0.0 ? std::max(0.0, (s.distance - a * s.t_acc * s.t_acc) / s.v_peak) : 0.0;
           s.duration = 2.0 * s.t_acc + cruise;
           t[i + 1] = t[i] + s.duration;
         }

@@ -103,7 +103,7 @@ const char* const kImpedanceBlock =
 #define FF_FUZZY(type, body) "  type: " type "\n  inertia: 1.2\n  fuzzy:\n" body
 // a raster trajectory section (type on the edit line + 1, origin + 2, ..., ramp_time + 9) and a
 // waypoints section (points + 2, time_law + 3, the timing keys from + 4)
-#define FF_RASTER(origin, u, v, length, width, spacing, speed, ramp)                            \
+#define FF_RASTER(origin, u, v, length, width, spacing, speed, ramp)                             \
   "trajectory:\n  type: raster\n  origin: " origin "\n  u: " u "\n  v: " v "\n  length: " length \
   "\n  width: " width "\n  lane_spacing: " spacing "\n  speed: " speed "\n  ramp_time: " ramp "\n"
 #define FF_WAYPOINTS(points, law, timing) \
@@ -576,7 +576,7 @@ const Mutation kMutations[] = {
      FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "3"),
      "trajectory.ramp_time", "expected a number in [0, length / speed] = [0, 2] (s), found 3", 9},
     {"raster_radius", "trajectory", "*",
-     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "0.5")
+     FF_RASTER("[0.6, -0.3]", "[0, 1]", "[-1, 0]", "0.2", "0.04", "0.02", "0.1", "0.5")  //
      "  radius: 0.3\n",
      "trajectory.radius", "('radius' applies to type circle, not raster)", 10},
     {"waypoints_one_point", "trajectory", "*",
@@ -591,20 +591,17 @@ const Mutation kMutations[] = {
      FF_WAYPOINTS("{a: 1}", "quintic", "  durations: [1.0, 2.0]\n"), "trajectory.points",
      "expected a list of at least 2 points (each a list of 2 numbers, m), found a map", 2},
     {"waypoints_time_law_bad", "trajectory", "*",
-     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintc",
-                  "  durations: [1.0, 2.0]\n"),
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintc", "  durations: [1.0, 2.0]\n"),
      "trajectory.time_law",
      "expected one of quintic, trapezoidal, found 'quintc' (did you mean 'quintic'?)", 3},
     {"waypoints_durations_count", "trajectory", "*",
      FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic", "  durations: [1.0]\n"),
      "trajectory.durations", "expected a list of 2 numbers > 0 (s), found a list of 1 item", 4},
     {"waypoints_duration_zero", "trajectory", "*",
-     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic",
-                  "  durations: [1.0, 0]\n"),
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic", "  durations: [1.0, 0]\n"),
      "trajectory.durations[1]", "expected a number > 0 (s), found 0", 4},
     {"waypoints_no_timing", "trajectory", "*",
-     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic", ""),
-     "trajectory.durations",
+     FF_WAYPOINTS("[[0.8, -0.1], [0.9, -0.2], [0.7, -0.3]]", "quintic", ""), "trajectory.durations",
      "expected durations (a list of 2 numbers > 0, s, one per segment) or times (a list of 3 "
      "increasing numbers >= 0, s, one per point) with time_law quintic, found nothing (missing "
      "key)",

@@ -239,8 +239,8 @@ TEST(TrajectoryAllocations, EvaluateAllocatesNothing) {
           sum += ref.a.sum();
         }
         const long n = c.stop();
-        EXPECT_EQ(n, 0) << "type " << static_cast<int>(spec.type) << " dim " << dim
-                        << " project " << project;
+        EXPECT_EQ(n, 0) << "type " << static_cast<int>(spec.type) << " dim " << dim << " project "
+                        << project;
         EXPECT_TRUE(std::isfinite(sum));
       }
     }

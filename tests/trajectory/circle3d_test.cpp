@@ -27,10 +27,10 @@ TrajectorySpec circle3(const Eigen::Vector3d& normal) {
 
 // the normals tried: the axes, both poles, near the south pole, and seeded random directions
 std::vector<Eigen::Vector3d> normals() {
-  std::vector<Eigen::Vector3d> out{Eigen::Vector3d::UnitZ(),  -Eigen::Vector3d::UnitZ(),
-                                   Eigen::Vector3d::UnitX(),  Eigen::Vector3d::UnitY(),
-                                   {0.0, 1e-9, -1.0},         {1e-12, 0.0, -1.0},
-                                   {0.3, -0.2, 2.0},          {-1.0, 1.0, 0.0}};
+  std::vector<Eigen::Vector3d> out{Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ(),
+                                   Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                   {0.0, 1e-9, -1.0},        {1e-12, 0.0, -1.0},
+                                   {0.3, -0.2, 2.0},         {-1.0, 1.0, 0.0}};
   std::mt19937_64 rng(20240613);
   std::normal_distribution<double> g;
   for (int i = 0; i < 40; ++i) out.emplace_back(g(rng), g(rng), g(rng));

@@ -19,7 +19,8 @@ namespace fuzzyforce::testing {
 
 // an orthonormal tangent pair of the unit n (deterministic, any choice is valid)
 inline void fill_tangents(const Eigen::Vector3d& n, SurfaceQuery& out) {
-  const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d a =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d t1 = (a - a.dot(n) * n).normalized();
   const Eigen::Vector3d t2 = n.cross(t1);
   out.tangents.col(0) = t1;
@@ -78,7 +79,8 @@ class LocalTorus final : public Surface {
   void query(const VectorX& p, SurfaceQuery& out) const noexcept override {
     const Eigen::Vector3d x = p.head<3>();
     const double rho = std::hypot(x.x(), x.y());
-    const Eigen::Vector3d e_rho(x.x() / rho, x.y() / rho, 0.0), e_phi(-x.y() / rho, x.x() / rho, 0.0);
+    const Eigen::Vector3d e_rho(x.x() / rho, x.y() / rho, 0.0),
+        e_phi(-x.y() / rho, x.x() / rho, 0.0);
     const Eigen::Vector3d q = x - Rc_ * e_rho;
     const double r = q.norm();
     const Eigen::Vector3d n = q / r;

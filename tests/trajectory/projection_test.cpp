@@ -105,8 +105,7 @@ Worst check_projection(const Surface& surface, const TrajectorySpec& spec) {
     surface.query(r.x, q);
     w.landing = std::max(w.landing, std::abs(q.distance));
     w.tangency = std::max(w.tangency, std::abs(q.normal.dot(r.v)));
-    w.constraint =
-        std::max(w.constraint, std::abs(q.normal.dot(r.a) - r.v.dot(q.hessian * r.v)));
+    w.constraint = std::max(w.constraint, std::abs(q.normal.dot(r.a) - r.v.dot(q.hessian * r.v)));
   }
   const testing::FdErrors fd = testing::expect_fd(tr, times, h, 1e-9, 1e-8);
   w.fd_v = fd.v;
@@ -132,8 +131,8 @@ std::vector<Case> cases() {
   const auto sphere = std::make_shared<LocalSphere>(Eigen::Vector3d(0.5, 0.0, 0.0), 0.2);
   const auto cavity = std::make_shared<LocalSphere>(Eigen::Vector3d(0.5, 0.0, 0.2), 0.5, false);
   const auto torus = std::make_shared<LocalTorus>(0.4, 0.1);
-  const auto plane = std::make_shared<LocalPlane>(Eigen::Vector3d(0.5, 0.0, 0.1),
-                                                  Eigen::Vector3d(0.2, -0.3, 1.0));
+  const auto plane =
+      std::make_shared<LocalPlane>(Eigen::Vector3d(0.5, 0.0, 0.1), Eigen::Vector3d(0.2, -0.3, 1.0));
   return {
       // a circle in a plane cutting the sphere (inside it: d > 0), one above it (d < 0)
       {"sphere_circle_inside", sphere, circle3({0.5, 0.0, 0.15}, 0.1, {0.0, 0.0, 1.0})},
@@ -171,8 +170,9 @@ TEST(Projection, PlanarOntoAnEllipse) {
   s.radius = 0.25;
   s.angular_velocity = 1.0;
   const Worst w = check_projection(*ellipse, s);
-  std::printf("ellipse_circle         |d| %.1e  |n.v| %.1e  constraint %.1e  fd v %.1e  fd a %.1e\n",
-              w.landing, w.tangency, w.constraint, w.fd_v, w.fd_a);
+  std::printf(
+      "ellipse_circle         |d| %.1e  |n.v| %.1e  constraint %.1e  fd v %.1e  fd a %.1e\n",
+      w.landing, w.tangency, w.constraint, w.fd_v, w.fd_a);
 }
 
 // the term -d dH/dt p_dot: zero on a plane and, for these paths, measurable on the torus, where

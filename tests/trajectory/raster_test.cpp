@@ -76,7 +76,8 @@ TEST(Raster, LanesCoverTheRectangle) {
     for (int k = 0; k < sc.lanes; ++k) {
       SCOPED_TRACE(::testing::Message() << "lane " << k);
       // sample the straight part away from the ramps: u = along, v = k s, speed V along +-u
-      const double t0 = std::max(sc.lane_start(k), s.ramp_time), t1 = std::min(sc.lane_end(k), sc.end - s.ramp_time);
+      const double t0 = std::max(sc.lane_start(k), s.ramp_time),
+                   t1 = std::min(sc.lane_end(k), sc.end - s.ramp_time);
       for (double t : testing::instants(t0, t1, 7)) {
         const Reference r = at(tr, t);
         const VectorX rel = r.x - f.o;
@@ -99,7 +100,8 @@ TEST(Raster, LanesCoverTheRectangle) {
     const int last = sc.lanes - 1;
     for (double t : {sc.end, sc.end + 1.0, 1e6}) {
       const Reference r = at(tr, t);
-      const VectorX expect = f.o + (last % 2 == 0 ? s.length : 0.0) * f.u + last * s.lane_spacing * f.v;
+      const VectorX expect =
+          f.o + (last % 2 == 0 ? s.length : 0.0) * f.u + last * s.lane_spacing * f.v;
       EXPECT_LT((r.x - expect).norm(), 1e-12) << "t " << t;
       EXPECT_EQ(r.v.norm(), 0.0);
       EXPECT_EQ(r.a.norm(), 0.0);
@@ -179,7 +181,8 @@ TEST(Raster, DerivativesAreThoseOfThePosition) {
     // the jerk steps at the lane/turn joins (a_d is continuous, not smooth): no difference
     // quotient straddles one; close to each join on both sides instead
     for (double t : testing::instants(0.0, sc.end, 997)) {
-      if (std::none_of(joins.begin(), joins.end(), [&](double j) { return std::abs(t - j) < 2 * h; })) {
+      if (std::none_of(joins.begin(), joins.end(),
+                       [&](double j) { return std::abs(t - j) < 2 * h; })) {
         times.push_back(t);
       }
     }
@@ -242,9 +245,18 @@ TEST(Raster, BadValuesThrowNamingTheKey) {
     void (*edit)(TrajectorySpec&);
   };
   const Case cases[] = {
-      {"trajectory.origin", [](TrajectorySpec& s) { s.origin = {0.0, 0.0}; }},
-      {"trajectory.u", [](TrajectorySpec& s) { s.u = {0.0, 0.0, 0.0}; }},
-      {"trajectory.v", [](TrajectorySpec& s) { s.v = {4.0, 0.0, 1.0}; }},  // parallel to u
+      {"trajectory.origin",
+       [](TrajectorySpec& s) {
+         s.origin = {0.0, 0.0};
+       }},
+      {"trajectory.u",
+       [](TrajectorySpec& s) {
+         s.u = {0.0, 0.0, 0.0};
+       }},
+      {"trajectory.v",
+       [](TrajectorySpec& s) {
+         s.v = {4.0, 0.0, 1.0};
+       }},  // parallel to u
       {"trajectory.v", [](TrajectorySpec& s) { s.v = {1.0}; }},
       {"trajectory.length", [](TrajectorySpec& s) { s.length = 0.0; }},
       {"trajectory.width", [](TrajectorySpec& s) { s.width = -0.1; }},

@@ -183,7 +183,8 @@ TEST(Waypoints, DerivativesAreThoseOfThePosition) {
   const std::vector<double> t = arrival_times(p);
   for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
     const double D = (point(p.points[i + 1]) - point(p.points[i])).norm();
-    const double ta = std::min(p.max_velocity / p.max_acceleration, std::sqrt(D / p.max_acceleration));
+    const double ta =
+        std::min(p.max_velocity / p.max_acceleration, std::sqrt(D / p.max_acceleration));
     for (double s : {t[i], t[i] + ta, t[i + 1] - ta, t[i + 1]}) switches.push_back(s);
   }
   const double h = 1e-5;
@@ -199,8 +200,8 @@ TEST(Waypoints, Planar) {
   s.durations = {1.0, 2.0};
   const Trajectory tr(s, 2);
   EXPECT_LT((at(tr, 1.0).x - point(s.points[1])).norm(), 1e-15);
-  testing::expect_fd(tr, away_from(testing::instants(0.0, 3.0, 101), {0.0, 1.0, 3.0}, 1e-5),
-                     1e-5, 1e-9, 1e-8);
+  testing::expect_fd(tr, away_from(testing::instants(0.0, 3.0, 101), {0.0, 1.0, 3.0}, 1e-5), 1e-5,
+                     1e-9, 1e-8);
 }
 
 TEST(Waypoints, BadValuesThrowNamingTheKey) {

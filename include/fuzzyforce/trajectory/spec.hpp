@@ -39,13 +39,13 @@ struct TrajectorySpec {
   /// `normal` x_d = c + R (-sin(w t + phase) e1 + cos(w t + phase) e2) in the plane through c
   /// normal to n (Trajectory documents e1, e2)
   std::vector<double> center{0.0, 0.0};
-  double radius = 0.0;                      ///< circle, m
-  double angular_velocity = 0.0;            ///< circle, rad/s (positive: counter-clockwise about n)
-  double phase = 0.0;                       ///< circle, rad
-  std::vector<double> normal;               ///< circle, 3-D only; empty: the legacy planar form
-  std::vector<double> start{0.0, 0.0};      ///< line: x_d = start + velocity t, m
-  std::vector<double> velocity{0.0, 0.0};   ///< line, m/s
-  std::vector<double> point{0.0, 0.0};      ///< hold, m
+  double radius = 0.0;                     ///< circle, m
+  double angular_velocity = 0.0;           ///< circle, rad/s (positive: counter-clockwise about n)
+  double phase = 0.0;                      ///< circle, rad
+  std::vector<double> normal;              ///< circle, 3-D only; empty: the legacy planar form
+  std::vector<double> start{0.0, 0.0};     ///< line: x_d = start + velocity t, m
+  std::vector<double> velocity{0.0, 0.0};  ///< line, m/s
+  std::vector<double> point{0.0, 0.0};     ///< hold, m
 
   /// raster: boustrophedon lanes of `length` along u from `origin`, `lane_spacing` apart along v
   /// up to `width`, at `speed`, joined by rounded turns (Trajectory documents the shape)

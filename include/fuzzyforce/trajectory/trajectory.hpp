@@ -36,7 +36,7 @@
 /// c(p) = p + d(p) n(p) (Surface conventions: d > 0 inside the solid, n outward, grad d = -n,
 /// H the Hessian of d at p). With P_J = I - n n^T - d H (the Jacobian of c):
 /// @f[ x_d = c(p),\quad v_d = P_J \dot p,\quad
-///     a_d = P_J \ddot p + 2 (n^T \dot p) H \dot p + (\dot p^T H \dot p)\, n - d\, \dot H \dot p @f]
+///     a_d = P_J \ddot p + 2 (n^T \dot p) H \dot p + (\dot p^T H \dot p) n - d \dot H \dot p @f]
 /// exactly; only dH/dt p_dot (third derivatives of d, which the Surface interface does not give)
 /// is approximated, by a central difference of two more queries at p +- delta p_dot / |p_dot|,
 /// delta = kHessianStep (1e-6 m): its error is O(delta^2) relative, multiplied by d (it vanishes
@@ -59,9 +59,9 @@ namespace fuzzyforce {
 
 /// Position, velocity and acceleration of the reference at one instant (task_dim each).
 struct Reference {
-  VectorX x;    ///< r_d, m
-  VectorX v;    ///< dr_d/dt, m/s
-  VectorX a;    ///< d^2 r_d/dt^2, m/s^2
+  VectorX x;  ///< r_d, m
+  VectorX v;  ///< dr_d/dt, m/s
+  VectorX a;  ///< d^2 r_d/dt^2, m/s^2
 };
 
 class Trajectory {
