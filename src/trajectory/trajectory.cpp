@@ -134,113 +134,12 @@ Trajectory::Trajectory(const TrajectorySpec& spec, int dim, const Surface* surfa
     case TrajectoryType::kHold:
       point_ = task_vector(spec.point, dim, "point");
       break;
-    case TrajectoryType::kRaster: {
-      origin_ = task_vector(spec.origin, dim, "origin");
-      u_ = unit_vector(spec.u, dim, "u");
-      // v keeps its side of u, made perpendicular to it
-      const VectorX v = unit_vector(spec.v, dim, "v");
-      const VectorX v_perp = v - v.dot(u_) * u_;
-      if (!(v_perp.norm() >= kParallelSine)) invalid("v", "expected a direction not parallel to u");
-      v_ = v_perp.normalized();
-      require_positive(spec.length, "length", "m");
-      require_positive(spec.lane_spacing, "lane_spacing", "m");
-      require_positive(spec.speed, "speed", "m/s");
-      if (!(spec.width >= 0.0) || !std::isfinite(spec.width)) {
-        invalid("width", fmt::format("expected a finite number >= 0 (m), got {}", spec.width));
-      }
-      const double lanes = raster_lanes(spec.width, spec.lane_spacing);
-      if (!(lanes <= kMaxLanes)) {
-        invalid("lane_spacing",
-                fmt::format("expected at most {} lanes over the width, got {}", kMaxLanes, lanes));
-      }
-      lanes_ = static_cast<int>(lanes);
-      lane_time_ = spec.length / spec.speed;
-      turn_time_ = kTurnTimeFactor * spec.lane_spacing / spec.speed;
-      sigma_end_ = lanes_ * lane_time_ + (lanes_ - 1) * turn_time_;
-      if (!(spec.ramp_time >= 0.0) || !(spec.ramp_time <= lane_time_)) {
-        invalid("ramp_time", fmt::format("expected a number in [0, length / speed] = [0, {}] (s), "
-                                         "got {}",
-                                         lane_time_, spec.ramp_time));
-      }
-      end_time_ = sigma_end_ + spec.ramp_time;
+    case TrajectoryType::kRaster:
+      plan_raster(spec, dim);
       break;
-    }
-    case TrajectoryType::kWaypoints: {
-      const std::size_t n = spec.points.size();
-      if (n < 2) invalid("points", fmt::format("expected at least 2 points, got {}", n));
-      std::vector<VectorX> p;
-      for (std::size_t i = 0; i < n; ++i) {
-        p.push_back(task_vector(spec.points[i], dim, fmt::format("points[{}]", i).c_str()));
-      }
-      first_ = p.front();
-      last_ = p.back();
-      // the start time of each point (quintic: given; trapezoidal: from the limits)
-      std::vector<double> t(n, 0.0);
-      if (spec.time_law == TimeLaw::kQuintic) {
-        if (spec.durations.empty() == spec.times.empty()) {
-          invalid("durations",
-                  "expected either durations (one per segment) or times (one per "
-                  "point) with time_law quintic");
-        }
-        if (!spec.durations.empty()) {
-          if (spec.durations.size() != n - 1) {
-            invalid("durations", fmt::format("expected {} values (one per segment), got {}", n - 1,
-                                             spec.durations.size()));
-          }
-          for (std::size_t i = 0; i + 1 < n; ++i) {
-            require_positive(spec.durations[i], "durations", "s");
-            t[i + 1] = t[i] + spec.durations[i];
-          }
-        } else {
-          if (spec.times.size() != n) {
-            invalid("times", fmt::format("expected {} values (one per point), got {}", n,
-                                         spec.times.size()));
-          }
-          t = spec.times;
-          if (!(t[0] >= 0.0) || !std::isfinite(t[0])) {
-            invalid("times", fmt::format("expected times[0] >= 0 (s), got {}", t[0]));
-          }
-          for (std::size_t i = 0; i + 1 < n; ++i) {
-            if (!(t[i + 1] > t[i]) || !std::isfinite(t[i + 1])) {
-              invalid("times", fmt::format("expected increasing times, got times[{}] = {} after {}",
-                                           i + 1, t[i + 1], t[i]));
-            }
-          }
-        }
-      } else {
-        if (!spec.durations.empty() || !spec.times.empty()) {
-          invalid(spec.durations.empty() ? "times" : "durations",
-                  "expected no durations or times with time_law trapezoidal (its segments take "
-                  "the least time within max_velocity and max_acceleration)");
-        }
-        require_positive(spec.max_velocity, "max_velocity", "m/s");
-        require_positive(spec.max_acceleration, "max_acceleration", "m/s^2");
-      }
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        Segment s;
-        s.from = p[i];
-        s.delta = p[i + 1] - p[i];
-        s.distance = s.delta.norm();
-        s.t0 = t[i];
-        if (spec.time_law == TimeLaw::kQuintic) {
-          s.duration = t[i + 1] - t[i];
-        } else {
-          // accelerate to v_peak (max_velocity, or less when the segment is too short), cruise,
-          // brake: D = a t_acc^2 + v_peak t_cruise
-          const double a = spec.max_acceleration;
-          s.t_acc = std::min(spec.max_velocity / a, std::sqrt(s.distance / a));
-          s.v_peak = a * s.t_acc;
-          const double cruise =
-              s.v_peak > 0.0 ? std::max(0.0, (s.distance - a * s.t_acc * s.t_acc) / s.v_peak) : 0.0;
-          s.duration = 2.0 * s.t_acc + cruise;
-          t[i + 1] = t[i] + s.duration;
-        }
-        starts_.push_back(s.t0);
-        segments_.push_back(s);
-      }
-      end_time_ = segments_.back().t0 + segments_.back().duration;
+    case TrajectoryType::kWaypoints:
+      plan_waypoints(spec, dim);
       break;
-    }
   }
   if (spec.project) {
     if (surface == nullptr) {
@@ -256,6 +155,113 @@ Trajectory::Trajectory(const TrajectorySpec& spec, int dim, const Surface* surfa
     sq_plus_ = make_surface_query(dim);
     sq_minus_ = make_surface_query(dim);
   }
+}
+
+void Trajectory::plan_raster(const TrajectorySpec& spec, int dim) {
+  origin_ = task_vector(spec.origin, dim, "origin");
+  u_ = unit_vector(spec.u, dim, "u");
+  // v keeps its side of u, made perpendicular to it
+  const VectorX v = unit_vector(spec.v, dim, "v");
+  const VectorX v_perp = v - v.dot(u_) * u_;
+  if (!(v_perp.norm() >= kParallelSine)) invalid("v", "expected a direction not parallel to u");
+  v_ = v_perp.normalized();
+  require_positive(spec.length, "length", "m");
+  require_positive(spec.lane_spacing, "lane_spacing", "m");
+  require_positive(spec.speed, "speed", "m/s");
+  if (!(spec.width >= 0.0) || !std::isfinite(spec.width)) {
+    invalid("width", fmt::format("expected a finite number >= 0 (m), got {}", spec.width));
+  }
+  const double lanes = raster_lanes(spec.width, spec.lane_spacing);
+  if (!(lanes <= kMaxLanes)) {
+    invalid("lane_spacing",
+            fmt::format("expected at most {} lanes over the width, got {}", kMaxLanes, lanes));
+  }
+  lanes_ = static_cast<int>(lanes);
+  lane_time_ = spec.length / spec.speed;
+  turn_time_ = kTurnTimeFactor * spec.lane_spacing / spec.speed;
+  sigma_end_ = lanes_ * lane_time_ + (lanes_ - 1) * turn_time_;
+  if (!(spec.ramp_time >= 0.0) || !(spec.ramp_time <= lane_time_)) {
+    invalid("ramp_time", fmt::format("expected a number in [0, length / speed] = [0, {}] (s), "
+                                     "got {}",
+                                     lane_time_, spec.ramp_time));
+  }
+  end_time_ = sigma_end_ + spec.ramp_time;
+}
+
+void Trajectory::plan_waypoints(const TrajectorySpec& spec, int dim) {
+  const std::size_t n = spec.points.size();
+  if (n < 2) invalid("points", fmt::format("expected at least 2 points, got {}", n));
+  std::vector<VectorX> p;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.push_back(task_vector(spec.points[i], dim, fmt::format("points[{}]", i).c_str()));
+  }
+  first_ = p.front();
+  last_ = p.back();
+  // the start time of each point (quintic: given; trapezoidal: from the limits)
+  std::vector<double> t(n, 0.0);
+  if (spec.time_law == TimeLaw::kQuintic) {
+    if (spec.durations.empty() == spec.times.empty()) {
+      invalid("durations",
+              "expected either durations (one per segment) or times (one per "
+              "point) with time_law quintic");
+    }
+    if (!spec.durations.empty()) {
+      if (spec.durations.size() != n - 1) {
+        invalid("durations", fmt::format("expected {} values (one per segment), got {}", n - 1,
+                                         spec.durations.size()));
+      }
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        require_positive(spec.durations[i], "durations", "s");
+        t[i + 1] = t[i] + spec.durations[i];
+      }
+    } else {
+      if (spec.times.size() != n) {
+        invalid("times",
+                fmt::format("expected {} values (one per point), got {}", n, spec.times.size()));
+      }
+      t = spec.times;
+      if (!(t[0] >= 0.0) || !std::isfinite(t[0])) {
+        invalid("times", fmt::format("expected times[0] >= 0 (s), got {}", t[0]));
+      }
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (!(t[i + 1] > t[i]) || !std::isfinite(t[i + 1])) {
+          invalid("times", fmt::format("expected increasing times, got times[{}] = {} after {}",
+                                       i + 1, t[i + 1], t[i]));
+        }
+      }
+    }
+  } else {
+    if (!spec.durations.empty() || !spec.times.empty()) {
+      invalid(spec.durations.empty() ? "times" : "durations",
+              "expected no durations or times with time_law trapezoidal (its segments take "
+              "the least time within max_velocity and max_acceleration)");
+    }
+    require_positive(spec.max_velocity, "max_velocity", "m/s");
+    require_positive(spec.max_acceleration, "max_acceleration", "m/s^2");
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    Segment s;
+    s.from = p[i];
+    s.delta = p[i + 1] - p[i];
+    s.distance = s.delta.norm();
+    s.t0 = t[i];
+    if (spec.time_law == TimeLaw::kQuintic) {
+      s.duration = t[i + 1] - t[i];
+    } else {
+      // accelerate to v_peak (max_velocity, or less when the segment is too short), cruise,
+      // brake: D = a t_acc^2 + v_peak t_cruise
+      const double a = spec.max_acceleration;
+      s.t_acc = std::min(spec.max_velocity / a, std::sqrt(s.distance / a));
+      s.v_peak = a * s.t_acc;
+      const double cruise =
+          s.v_peak > 0.0 ? std::max(0.0, (s.distance - a * s.t_acc * s.t_acc) / s.v_peak) : 0.0;
+      s.duration = 2.0 * s.t_acc + cruise;
+      t[i + 1] = t[i] + s.duration;
+    }
+    starts_.push_back(s.t0);
+    segments_.push_back(s);
+  }
+  end_time_ = segments_.back().t0 + segments_.back().duration;
 }
 
 void Trajectory::evaluate(double t, Reference& ref) const noexcept {

@@ -105,6 +105,9 @@ class Trajectory {
     VectorX from, delta;    ///< P_i and P_{i+1} - P_i, m
   };
 
+  /// construction of the raster's lanes and turns, and of the waypoints' segments
+  void plan_raster(const TrajectorySpec& spec, int dim);
+  void plan_waypoints(const TrajectorySpec& spec, int dim);
   void planned(double t, Reference& ref) const noexcept;
   void circle(double t, Reference& ref) const noexcept;
   /// the raster at its own time sigma (at full speed from sigma = 0): x, dx/dsigma, d2x/dsigma2
