@@ -16,7 +16,7 @@
 ///    @f[ p = p_{end} + \pm T V f(\tau)\, u + s\, q(\tau)\, v,\quad
 ///        f = \tau - 2\tau^3 + \tau^4,\ q = 10\tau^3 - 15\tau^4 + 6\tau^5,\ \tau = t'/T @f]
 ///    which matches the lanes' position, velocity and acceleration at both ends (x_d, v_d, a_d
-///    continuous: C2 everywhere), keeps |v_d| <= V (down to 0.887 V mid-turn) and |a_d| <=
+///    continuous across every join), keeps |v_d| <= V (down to 0.886 V in the turn) and |a_d| <=
 ///    2.0006 V^2 / s (the centripetal acceleration of a semicircle of diameter s); the turns
 ///    reach 0.586 s beyond the lane ends (u < 0 or u > length). With ramp_time T_a > 0 the
 ///    raster starts from rest at the origin and stops at rest at the end of the last lane: the
