@@ -16,7 +16,7 @@
 ///    @f[ p = p_{end} + \pm T V f(\tau)\, u + s\, q(\tau)\, v,\quad
 ///        f = \tau - 2\tau^3 + \tau^4,\ q = 10\tau^3 - 15\tau^4 + 6\tau^5,\ \tau = t'/T @f]
 ///    which matches the lanes' position, velocity and acceleration at both ends (x_d, v_d, a_d
-///    continuous: C2 everywhere), keeps |v_d| <= V (down to 0.887 V mid-turn) and |a_d| <=
+///    continuous across every join), keeps |v_d| <= V (down to 0.886 V in the turn) and |a_d| <=
 ///    2.0006 V^2 / s (the centripetal acceleration of a semicircle of diameter s); the turns
 ///    reach 0.586 s beyond the lane ends (u < 0 or u > length). With ramp_time T_a > 0 the
 ///    raster starts from rest at the origin and stops at rest at the end of the last lane: the
@@ -36,7 +36,7 @@
 /// c(p) = p + d(p) n(p) (Surface conventions: d > 0 inside the solid, n outward, grad d = -n,
 /// H the Hessian of d at p). With P_J = I - n n^T - d H (the Jacobian of c):
 /// @f[ x_d = c(p),\quad v_d = P_J \dot p,\quad
-///     a_d = P_J \ddot p + 2 (n^T \dot p) H \dot p + (\dot p^T H \dot p)\, n - d\, \dot H \dot p @f]
+///     a_d = P_J \ddot p + 2 (n^T \dot p) H \dot p + (\dot p^T H \dot p) n - d \dot H \dot p @f]
 /// exactly; only dH/dt p_dot (third derivatives of d, which the Surface interface does not give)
 /// is approximated, by a central difference of two more queries at p +- delta p_dot / |p_dot|,
 /// delta = kHessianStep (1e-6 m): its error is O(delta^2) relative, multiplied by d (it vanishes
@@ -59,9 +59,9 @@ namespace fuzzyforce {
 
 /// Position, velocity and acceleration of the reference at one instant (task_dim each).
 struct Reference {
-  VectorX x;    ///< r_d, m
-  VectorX v;    ///< dr_d/dt, m/s
-  VectorX a;    ///< d^2 r_d/dt^2, m/s^2
+  VectorX x;  ///< r_d, m
+  VectorX v;  ///< dr_d/dt, m/s
+  VectorX a;  ///< d^2 r_d/dt^2, m/s^2
 };
 
 class Trajectory {
@@ -105,6 +105,9 @@ class Trajectory {
     VectorX from, delta;    ///< P_i and P_{i+1} - P_i, m
   };
 
+  /// construction of the raster's lanes and turns, and of the waypoints' segments
+  void plan_raster(const TrajectorySpec& spec, int dim);
+  void plan_waypoints(const TrajectorySpec& spec, int dim);
   void planned(double t, Reference& ref) const noexcept;
   void circle(double t, Reference& ref) const noexcept;
   /// the raster at its own time sigma (at full speed from sigma = 0): x, dx/dsigma, d2x/dsigma2
