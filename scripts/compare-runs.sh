@@ -3,6 +3,8 @@
 # and the realistic sensing variants, timeseries.csv byte for byte and metrics.json without the
 # wall time. For refactors that must not change a number (prints one line per differing run).
 #   scripts/compare-runs.sh OLD_BINARY NEW_BINARY [DURATION_S]
+# COMPARE_SCENARIOS="scenarios/huang2003-*.yaml ..." limits the scenarios (e.g. to those the old
+# binary can read).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 old=$1 new=$2 duration=${3:-3.0}
@@ -25,7 +27,7 @@ sensing=(
   "simulation.integrator=semi_implicit_euler"
 )
 runs=0 differ=0
-for sc in scenarios/*.yaml; do
+for sc in ${COMPARE_SCENARIOS:-scenarios/*.yaml}; do
   for c in "${contacts[@]}"; do
     for s in "${sensing[@]}"; do
       args=(--set "simulation.duration=$duration")
