@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -37,8 +38,10 @@ int main(int argc, char** argv) {
   using namespace fuzzyforce;
   constexpr std::size_t kUpdates = 1'000'000;
   constexpr std::size_t kWarmup = 10'000;
-  const Planar2Link arm{Planar2LinkParams{}};
-  FuzzyUnidirectionalController ctrl(arm, bench::kTargets, bench::kInertia, fuzzy::RuleSetParams{});
+  const auto model = std::make_shared<const Planar2Link>(Planar2LinkParams{});
+  const Planar2Link& arm = *model;
+  FuzzyUnidirectionalController ctrl(model, bench::kTargets, bench::kInertia,
+                                     fuzzy::RuleSetParams{});
   ctrl.activate();
   const std::vector<ControlInput> inputs = bench::control_inputs(arm);
   ControlOutput out = make_control_output(arm);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <exception>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -76,8 +77,9 @@ BENCHMARK(BM_RuleSet2_Engine);
 
 // one whole controller update: nominal dynamics, task-space transform, Rule Set 2, eq. 7
 void BM_FuzzyUpdate_Ours(benchmark::State& state) {
-  const Planar2Link arm{Planar2LinkParams{}};
-  FuzzyUnidirectionalController ctrl(arm, kTargets, kInertia, fuzzy::RuleSetParams{});
+  const auto model = std::make_shared<const Planar2Link>(Planar2LinkParams{});
+  const Planar2Link& arm = *model;
+  FuzzyUnidirectionalController ctrl(model, kTargets, kInertia, fuzzy::RuleSetParams{});
   ctrl.activate();
   const std::vector<ControlInput> inputs = control_inputs(arm);
   ControlOutput out = make_control_output(arm);
