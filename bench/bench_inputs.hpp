@@ -14,6 +14,8 @@
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/fuzzy/rule_sets.hpp"
 #include "fuzzyforce/model/planar_2link.hpp"
+#include "fuzzyforce/model/serial_chain.hpp"
+#include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 
 namespace fuzzyforce::bench {
@@ -94,6 +96,75 @@ inline Scenario paper_fuzzy_scenario(double duration) {
   Scenario sc = load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/huang2003-fuzzy.yaml");
   sc.simulation.duration = duration;
   return sc;
+}
+
+/// A URDF arm of robots/ as the 6- and 7-joint dynamics rows use it: the chain from `base` to
+/// `tip`, a tool centre point at `tool` in the tip link's frame, the `pose` task, gravity
+/// (0, 0, -9.81).
+struct UrdfArm {
+  std::string file;  ///< path of the URDF
+  std::string base, tip;
+  Transform tool;
+};
+
+/// The 7-joint Panda-class arm, panda_link0 -> panda_link8 (the flange), with the tool centre
+/// point of Franka's hand: turned -45 deg about the flange's z axis and 0.1034 m along it
+/// (franka_description's panda_hand and panda_hand_tcp joints).
+inline UrdfArm panda_arm() {
+  UrdfArm a{std::string(FF_SOURCE_DIR) + "/robots/panda.urdf", "panda_link0", "panda_link8", {}};
+  a.tool.R = rpy_rotation(0.0, 0.0, -std::numbers::pi / 4.0);
+  a.tool.t = {0.0, 0.0, 0.1034};
+  return a;
+}
+
+/// The 6-joint UR5e-class arm, base_link -> tool0 (the flange), with a tool centre point 0.1 m
+/// along the flange's z axis.
+inline UrdfArm ur5e_arm() {
+  UrdfArm a{std::string(FF_SOURCE_DIR) + "/robots/ur5e.urdf", "base_link", "tool0", {}};
+  a.tool.t = {0.0, 0.0, 0.1};
+  return a;
+}
+
+/// Our model of the arm (SerialChain through read_urdf_chain).
+inline SerialChain urdf_chain(const UrdfArm& a) {
+  UrdfChainOptions opt;
+  opt.base = a.base;
+  opt.tip = a.tip;
+  opt.task = TaskKind::kPose;
+  opt.tool = a.tool;
+  opt.gravity = {0.0, 0.0, -9.81};
+  return SerialChain(read_urdf_chain(a.file, opt));
+}
+
+/// Random joint states of a chain: q uniform within the joint limits (+-pi where there are
+/// none), dq uniform in [-3, 3] rad/s.
+struct ArmStates {
+  std::vector<VectorQ> q, dq;
+};
+
+inline ArmStates arm_states(const SerialChain& arm, std::uint64_t seed = 0xbe7c0004) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> rate(-3.0, 3.0);
+  const int n = arm.dof();
+  ArmStates s;
+  s.q.assign(kRing, VectorQ(n));
+  s.dq.assign(kRing, VectorQ(n));
+  for (std::size_t k = 0; k < kRing; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const JointLimits& l = arm.description().joints[static_cast<std::size_t>(i)].limits;
+      const double lo = std::isfinite(l.lower) ? l.lower : -std::numbers::pi;
+      const double hi = std::isfinite(l.upper) ? l.upper : std::numbers::pi;
+      s.q[k][i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      s.dq[k][i] = rate(rng);
+    }
+  }
+  return s;
+}
+
+/// |a - b| / (1 + |b|) (Euclidean or Frobenius norm): how the peers' results are checked.
+template <class A, class B>
+double relative_error(const A& a, const B& b) {
+  return (a - b).norm() / (1.0 + b.norm());
 }
 
 }  // namespace fuzzyforce::bench

@@ -27,6 +27,16 @@ GOALS = [
      "BM_Dynamics_Ours", "closed form (Planar2Link::compute)",
      "BM_Dynamics_Mujoco", "MuJoCo mj_forward + mj_fullM + mj_jacSite (mj_forward computes "
      "more: factorised inertia, actuation, passive forces, constraints, qacc)", 10.0, False),
+    ("dyn7_kdl", "7-joint dynamics (Panda from URDF, pose task, tool frame): M, C dq, G, "
+     "J (6x7), dJ dq",
+     "BM_Dynamics7_Ours", "SerialChain::compute",
+     "BM_Dynamics7_Kdl", "KDL from the same URDF (kdl_parser): ChainDynParam (JntToMass, "
+     "JntToCoriolis, JntToGravity) + ChainJntToJacSolver + ChainJntToJacDotSolver", 5.0, False),
+    ("dyn7_mujoco", "7-joint dynamics (Panda from URDF, pose task, tool frame): M, C dq, G, "
+     "J (6x7), dJ dq",
+     "BM_Dynamics7_Ours", "SerialChain::compute",
+     "BM_Dynamics7_MujocoMinimal", "MuJoCo on the same URDF, minimal stages: mj_kinematics, "
+     "mj_comPos, mj_crb, mj_comVel, mj_rne, mj_fullM, mj_jacSite (no dJ dq)", 1.5, False),
     ("rs2_closed", "Rule Set 2 inference",
      "BM_RuleSet2_ClosedForm", "closed form (rule_set_2_closed_form)",
      "BM_RuleSet2_Fuzzylite", "fuzzylite Engine::process() on the same rule base (FLL export "
@@ -50,6 +60,10 @@ EXTRA = [
     ("dyn_mujoco_min", "ours vs MuJoCo's minimal stages (mj_kinematics, mj_comPos, mj_crb, "
      "mj_comVel, mj_rne) + mj_fullM + mj_jacSite", "BM_Dynamics_Ours",
      "BM_Dynamics_MujocoMinimal"),
+    ("dyn6_kdl", "6-joint UR5e from URDF (pose task, tool 0.1 m past tool0): ours vs KDL, the "
+     "same solvers as the 7-joint goal row", "BM_Dynamics6_Ours", "BM_Dynamics6_Kdl"),
+    ("dyn6_mujoco", "6-joint UR5e from URDF: ours vs MuJoCo's minimal stages as in the 7-joint "
+     "goal row", "BM_Dynamics6_Ours", "BM_Dynamics6_MujocoMinimal"),
 ]
 
 # parts of one Simulator::step in the callgrind profile: (key, label, pattern on the function)

@@ -7,6 +7,7 @@
 #include <array>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,6 +47,40 @@ void BM_Dynamics_Ours(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Dynamics_Ours);
+
+// M, C dq, G, the tool point, J (6 x n, pose task), J dq and Jdot dq of a URDF arm at one state,
+// through the RobotModel interface
+void dynamics_urdf_ours(benchmark::State& state, const UrdfArm& a) {
+  std::optional<SerialChain> chain;
+  try {
+    chain.emplace(urdf_chain(a));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const RobotModel& model = *chain;
+  RobotData d = make_data(model);
+  const ArmStates s = arm_states(*chain);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    model.compute(s.q[i], s.dq[i], d);
+    benchmark::DoNotOptimize(d.M.data());
+    benchmark::DoNotOptimize(d.c.data());
+    benchmark::DoNotOptimize(d.g.data());
+    benchmark::DoNotOptimize(d.x.data());
+    benchmark::DoNotOptimize(d.xdot.data());
+    benchmark::DoNotOptimize(d.J.data());
+    benchmark::DoNotOptimize(d.Jdot_dq.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & kMask;
+  }
+}
+
+void BM_Dynamics7_Ours(benchmark::State& state) { dynamics_urdf_ours(state, panda_arm()); }
+BENCHMARK(BM_Dynamics7_Ours);
+
+void BM_Dynamics6_Ours(benchmark::State& state) { dynamics_urdf_ours(state, ur5e_arm()); }
+BENCHMARK(BM_Dynamics6_Ours);
 
 void BM_RuleSet2_ClosedForm(benchmark::State& state) {
   const fuzzy::RuleSetParams params;

@@ -57,8 +57,8 @@ target_link_libraries(test_urdf_kdl_check PRIVATE fuzzyforce GTest::gtest_main
 target_compile_definitions(test_urdf_kdl_check PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_urdf_kdl_check DISCOVERY_TIMEOUT 60)
 
-# MuJoCo reads the URDF from a file written into the build tree (FF_BINARY_DIR); urdfdom (found
-# by the top-level CMakeLists.txt) gives the test each link's inertial as written
+# MuJoCo reads the URDF through a virtual file system (tests/support/urdf_mujoco.hpp); urdfdom
+# (found by the top-level CMakeLists.txt) gives the test each link's inertial as written
 add_executable(test_urdf_mujoco_check ${CMAKE_CURRENT_LIST_DIR}/urdf_mujoco_check.cpp)
 target_link_libraries(test_urdf_mujoco_check PRIVATE fuzzyforce GTest::gtest_main mujoco::mujoco
   urdfdom::urdfdom_model)

@@ -47,6 +47,7 @@
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "fuzzyforce/model/urdf.hpp"
 #include "support/random_urdf.hpp"
+#include "support/urdf_kdl.hpp"
 #include "support/worst.hpp"
 
 namespace fuzzyforce {
@@ -100,19 +101,6 @@ double relative(const A& ours, const B& ref) {
   return (ours - ref).norm() / (1.0 + ref.norm());
 }
 
-KDL::Frame to_kdl(const Transform& X) {
-  return KDL::Frame(KDL::Rotation(X.R(0, 0), X.R(0, 1), X.R(0, 2), X.R(1, 0), X.R(1, 1), X.R(1, 2),
-                                  X.R(2, 0), X.R(2, 1), X.R(2, 2)),
-                    KDL::Vector(X.t.x(), X.t.y(), X.t.z()));
-}
-
-KDL::RigidBodyInertia to_kdl(const BodyInertia& b) {
-  const Eigen::Matrix3d& I = b.I_com;
-  return KDL::RigidBodyInertia(
-      b.mass, KDL::Vector(b.com.x(), b.com.y(), b.com.z()),
-      KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
-}
-
 SerialChain our_chain(const Case& k, TaskKind task) {
   UrdfChainOptions opt;
   opt.base = k.base;
@@ -140,14 +128,10 @@ void random_state(const SerialChain& arm, std::mt19937_64& rng, VectorQ& q, Vect
 }
 
 Errors compare(const Case& k, std::uint64_t seed, int states) {
-  KDL::Tree tree;
-  EXPECT_TRUE(kdl_parser::treeFromString(k.kdl_xml, tree)) << k.name;
   KDL::Chain chain;
-  EXPECT_TRUE(tree.getChain(k.base, k.tip, chain)) << k.name << ": " << k.base << " -> " << k.tip;
-  if (k.tool) {
-    chain.addSegment(KDL::Segment("tool", KDL::Joint(KDL::Joint::Fixed), to_kdl(*k.tool),
-                                  k.payload ? to_kdl(*k.payload) : KDL::RigidBodyInertia::Zero()));
-  }
+  std::string error;
+  EXPECT_TRUE(testing::kdl_urdf_chain(k.kdl_xml, k.base, k.tip, k.tool, k.payload, chain, error))
+      << k.name << ": " << error;
   const SerialChain pose = our_chain(k, TaskKind::kPose);
   const SerialChain position = our_chain(k, TaskKind::kPosition);
   const SerialChain planar = our_chain(k, TaskKind::kPlanar);

@@ -1,6 +1,7 @@
 // Independent check of SerialChain as read_urdf_chain builds it from a URDF, against MuJoCo
-// loading the same text with its own URDF importer (mj_loadXML on a file): for the three shipped
-// arms (robots/) and 10 random chains (tests/support/random_urdf.hpp), at seeded random states:
+// loading the same text with its own URDF importer (mj_loadXML, tests/support/urdf_mujoco.hpp):
+// for the three shipped arms (robots/) and 10 random chains (tests/support/random_urdf.hpp), at
+// seeded random states:
 //   M (mj_fullM of qM after mj_forward), the bias qfrc_bias = C(q, dq) dq + G(q) (MuJoCo's
 //   gravity set to ours), the tip's Jacobian (mj_jac at the tool point on the tip body: rows
 //   [jacp; jacr], our `pose` task) and the tool point and rotation (xpos, xmat),
@@ -24,7 +25,6 @@
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
-#include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Core>
@@ -35,7 +35,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -49,6 +48,7 @@
 #include "fuzzyforce/model/urdf.hpp"
 #include "support/mujoco_arm.hpp"
 #include "support/random_urdf.hpp"
+#include "support/urdf_mujoco.hpp"
 #include "support/worst.hpp"
 
 namespace fuzzyforce {
@@ -77,39 +77,6 @@ std::string read_text(const std::string& file) {
 
 std::string robot_file(const std::string& name) {
   return std::string(FF_SOURCE_DIR) + "/robots/" + name + ".urdf";
-}
-
-/// The URDF with MuJoCo's compiler section as the first element of <robot>.
-std::string with_mujoco_section(const std::string& xml) {
-  const auto robot = xml.find("<robot");
-  if (robot == std::string::npos) return xml;
-  const auto end = xml.find('>', robot);
-  if (end == std::string::npos) return xml;
-  std::string out = xml;
-  out.insert(end + 1,
-             "\n  <mujoco><compiler discardvisual=\"true\" fusestatic=\"false\"/></mujoco>");
-  return out;
-}
-
-/// MuJoCo's model of a URDF text, through a file in the build tree (removed after loading).
-ModelPtr load_urdf(const std::string& xml, std::string& error) {
-  static int counter = 0;
-  const std::filesystem::path file =
-      std::filesystem::path(FF_BINARY_DIR) / ("urdf_mujoco_check_" + std::to_string(::getpid()) +
-                                              "_" + std::to_string(counter++) + ".urdf");
-  {
-    std::ofstream out(file);
-    out << with_mujoco_section(xml);
-    if (!out) {
-      error = "cannot write " + file.string();
-      return nullptr;
-    }
-  }
-  std::array<char, 1024> err{};
-  ModelPtr m(mj_loadXML(file.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
-  std::filesystem::remove(file);
-  if (!m) error = std::string("mj_loadXML: ") + err.data();
-  return m;
 }
 
 /// A link's inertial as the URDF gives it, in the link frame: mass, centre of mass and the
@@ -234,7 +201,7 @@ Errors compare(const Case& k, std::uint64_t seed, int states, Inertias inertias)
     return e;
   };
   std::string error;
-  const ModelPtr m = load_urdf(k.mj_xml, error);
+  const ModelPtr m = testing::load_urdf(k.mj_xml, false, error);
   if (!m) {
     ADD_FAILURE() << k.name << ": " << error;
     return broken();
@@ -442,7 +409,7 @@ TEST(UrdfMujocoCheck, ImportsTheInertias) {
   int bodies = 0;
   for (const std::string& xml : texts) {
     std::string error;
-    const ModelPtr m = load_urdf(xml, error);
+    const ModelPtr m = testing::load_urdf(xml, false, error);
     ASSERT_NE(m, nullptr) << error;
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     ASSERT_NE(model, nullptr);
@@ -500,6 +467,94 @@ TEST(UrdfMujocoCheck, DetectsAWrongMass) {
   EXPECT_GT(e.bias, 10 * kTol);
   EXPECT_LE(e.J, kTol);
   EXPECT_LE(e.x, kTol);
+}
+
+// the benchmarks' MuJoCo model (tests/support/urdf_mujoco.hpp): the URDF with static bodies
+// fused and a site at a tool, rebuilt through MJCF, computes what MuJoCo's import of the URDF
+// computes (M, qfrc_bias, and mj_jacSite equal to mj_jac at the tool point), and the site sits
+// at our tool point; a site put at another point is seen
+TEST(UrdfMujocoCheck, ToolSiteModelIsTheImportedUrdf) {
+  struct Arm {
+    std::string name, base, tip;
+  };
+  for (const Arm& a : {Arm{"ur5e", "base_link", "tool0"}, Arm{"panda", "panda_link0", "panda_link8"}}) {
+    const std::string xml = read_text(robot_file(a.name));
+    UrdfChainOptions opt;
+    opt.base = a.base;
+    opt.tip = a.tip;
+    opt.task = TaskKind::kPose;
+    opt.tool.R = rpy_rotation(0.3, -1.1, 2.0);
+    opt.tool.t = {0.02, -0.05, 0.12};
+    const SerialChain arm(parse_urdf_chain(xml, a.name, opt));
+    const int n = arm.dof();
+    const std::string last = arm.description().joints.back().name;
+    std::string error;
+    const ModelPtr imported = testing::load_urdf(xml, true, error);
+    ASSERT_NE(imported, nullptr) << error;
+    const ModelPtr sited =
+        testing::load_urdf_with_site(xml, last, arm.description().tool, "tool", error);
+    ASSERT_NE(sited, nullptr) << error;
+    Transform off = arm.description().tool;
+    off.t.x() += 1e-4;
+    const ModelPtr moved = testing::load_urdf_with_site(xml, last, off, "tool", error);
+    ASSERT_NE(moved, nullptr) << error;
+    ASSERT_EQ(imported->nv, n);
+    ASSERT_EQ(sited->nbody, imported->nbody);
+    const int site = mj_name2id(sited.get(), mjOBJ_SITE, "tool");
+    ASSERT_GE(site, 0);
+    const int body = imported->jnt_bodyid[mj_name2id(imported.get(), mjOBJ_JOINT, last.c_str())];
+    DataPtr di(mj_makeData(imported.get())), ds(mj_makeData(sited.get())),
+        dm(mj_makeData(moved.get()));
+    std::mt19937_64 rng(0x3a1f0003);
+    VectorQ q, dq;
+    RobotData rd = make_data(arm);
+    double worst_m = 0.0, worst_bias = 0.0, worst_jac = 0.0, worst_x = 0.0, moved_jac = 0.0;
+    const auto un = static_cast<std::size_t>(n);
+    std::vector<mjtNum> Mi(un * un), Ms(un * un), jpi(3 * un), jri(3 * un), jps(3 * un),
+        jrs(3 * un);
+    for (int s = 0; s < 50; ++s) {
+      random_state(arm, rng, q, dq);
+      for (mjData* d : {di.get(), ds.get(), dm.get()}) {
+        // the chain's joints are MuJoCo's, in order (the URDF's order, nothing else moves)
+        for (int i = 0; i < n; ++i) {
+          d->qpos[i] = q[i];
+          d->qvel[i] = dq[i];
+        }
+      }
+      mj_forward(imported.get(), di.get());
+      mj_forward(sited.get(), ds.get());
+      mj_forward(moved.get(), dm.get());
+      mj_fullM(imported.get(), Mi.data(), di->qM);
+      mj_fullM(sited.get(), Ms.data(), ds->qM);
+      const Eigen::Map<const RowMajor> R_b(di->xmat + 9 * body, 3, 3);
+      const Eigen::Vector3d point =
+          Eigen::Map<const Eigen::Vector3d>(di->xpos + 3 * body) + R_b * arm.description().tool.t;
+      mj_jac(imported.get(), di.get(), jpi.data(), jri.data(), point.data(), body);
+      mj_jacSite(sited.get(), ds.get(), jps.data(), jrs.data(), site);
+      for (std::size_t k = 0; k < un * un; ++k) worst_m = std::max(worst_m, std::abs(Mi[k] - Ms[k]));
+      for (int i = 0; i < n; ++i) {
+        worst_bias = std::max(worst_bias, std::abs(di->qfrc_bias[i] - ds->qfrc_bias[i]));
+      }
+      for (std::size_t k = 0; k < 3 * un; ++k) {
+        worst_jac = std::max({worst_jac, std::abs(jpi[k] - jps[k]), std::abs(jri[k] - jrs[k])});
+      }
+      arm.compute(q, dq, rd);
+      worst_x = std::max(worst_x, (Eigen::Map<const Eigen::Vector3d>(ds->site_xpos + 3 * site) -
+                                   Eigen::Vector3d(rd.x)).norm());
+      mj_jacSite(moved.get(), dm.get(), jps.data(), jrs.data(), site);
+      for (std::size_t k = 0; k < 3 * un; ++k) {
+        moved_jac = std::max(moved_jac, std::abs(jpi[k] - jps[k]));
+      }
+    }
+    std::printf("%s with a tool site: |dM| %.1e, |d bias| %.1e, |d jac| %.1e, site vs ours %.1e m,"
+                " a site moved 0.1 mm: |d jac| %.1e\n",
+                a.name.c_str(), worst_m, worst_bias, worst_jac, worst_x, moved_jac);
+    EXPECT_LE(worst_m, 1e-14) << a.name;
+    EXPECT_LE(worst_bias, 1e-12) << a.name;
+    EXPECT_LE(worst_jac, 1e-14) << a.name;
+    EXPECT_LE(worst_x, 1e-12) << a.name;
+    EXPECT_GT(moved_jac, 1e-5) << a.name;
+  }
 }
 
 }  // namespace
