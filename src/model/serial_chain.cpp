@@ -15,10 +15,12 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-// a spatial motion or force vector at the base origin: [angular; linear]
+// a spatial motion or force vector at the base origin: [angular; linear] (left uninitialised,
+// as Eigen's vectors are: the forward pass writes every entry it reads)
 struct Spatial {
-  Vec3 w = Vec3::Zero();  // angular velocity (motion) or moment about the origin (force)
-  Vec3 v = Vec3::Zero();  // linear velocity of the point at the origin (motion) or force
+  Vec3 w;  // angular velocity (motion) or moment about the origin (force)
+  Vec3 v;  // linear velocity of the point at the origin (motion) or force
+  static Spatial zero() { return {Vec3::Zero(), Vec3::Zero()}; }
   Spatial operator+(const Spatial& o) const { return {w + o.w, v + o.v}; }
   Spatial operator*(double s) const { return {w * s, v * s}; }
   Spatial& operator+=(const Spatial& o) {
@@ -28,21 +30,25 @@ struct Spatial {
   }
 };
 
+// the pairing of a motion and a force (power), m . f
+inline double dot(const Spatial& m, const Spatial& f) { return m.w.dot(f.w) + m.v.dot(f.v); }
+
 // motion cross product m1 x m2 (Featherstone eq. 2.31)
-Spatial cross_motion(const Spatial& a, const Spatial& b) {
+inline Spatial cross_motion(const Spatial& a, const Spatial& b) {
   return {a.w.cross(b.w), a.w.cross(b.v) + a.v.cross(b.w)};
 }
 
 // force cross product m x* f (eq. 2.32)
-Spatial cross_force(const Spatial& m, const Spatial& f) {
+inline Spatial cross_force(const Spatial& m, const Spatial& f) {
   return {m.w.cross(f.w) + m.v.cross(f.v), m.w.cross(f.v)};
 }
 
 // a spatial inertia at the base origin: mass, first moment h = m c, rotational inertia I_O
 struct Inertia {
-  double m = 0.0;
-  Vec3 h = Vec3::Zero();
-  Mat3 I = Mat3::Zero();
+  double m;
+  Vec3 h;
+  Mat3 I;
+  static Inertia zero() { return {0.0, Vec3::Zero(), Mat3::Zero()}; }
   // I [w; v] = [I_O w + h x v; m v - h x w]
   Spatial operator*(const Spatial& s) const { return {I * s.w + h.cross(s.v), m * s.v - h.cross(s.w)}; }
   Inertia& operator+=(const Inertia& o) {
@@ -61,48 +67,10 @@ Inertia at_origin(const BodyInertia& b, const Transform& X) {
   return {b.mass, b.mass * c, X.R * b.I_com * X.R.transpose() + b.mass * skew_square(c)};
 }
 
-// everything the forward pass finds for each body
-struct Pass {
-  int n = 0;
-  std::array<Transform, kMaxDof> X;  // body (joint) frame in the base
-  std::array<Spatial, kMaxDof> S;    // motion subspace in base coordinates
-  std::array<Spatial, kMaxDof> v;    // body velocity
-  std::array<Spatial, kMaxDof> a;    // velocity-product acceleration (qdd = 0, no gravity)
-  std::array<Inertia, kMaxDof> I;    // body inertia
-};
-
-Transform joint_motion(const ChainJoint& j, double q) {
-  if (j.prismatic) return {Mat3::Identity(), j.axis * q};
-  return {Eigen::AngleAxisd(q, j.axis).toRotationMatrix(), Vec3::Zero()};
-}
-
-// forward pass (Featherstone Table 5.1, first loop) in base coordinates
-void forward(const ChainDescription& d, const VectorQ& q, const VectorQ* dq, Pass& p) {
-  p.n = static_cast<int>(d.joints.size());
-  Transform X;  // the previous body's frame
-  Spatial v, a;
-  for (int i = 0; i < p.n; ++i) {
-    const ChainJoint& j = d.joints[static_cast<std::size_t>(i)];
-    const Transform Xj = X * j.X_tree;  // joint frame, at q_i = 0
-    X = Xj * joint_motion(j, q[i]);
-    const Vec3 s = Xj.R * j.axis;
-    // S_i = [s; p x s] for a revolute joint through p, [0; s] for a prismatic one
-    p.S[i] = j.prismatic ? Spatial{Vec3::Zero(), s} : Spatial{s, Xj.t.cross(s)};
-    p.X[i] = X;
-    p.I[i] = at_origin(j.body, X);
-    if (dq != nullptr) {
-      v += p.S[i] * (*dq)[i];
-      // d/dt S_i = v_i x S_i (the axis moves with the body)
-      a += cross_motion(v, p.S[i]) * (*dq)[i];
-      p.v[i] = v;
-      p.a[i] = a;
-    }
-  }
-}
-
-Vec3 tool_point(const ChainDescription& d, const Pass& p) {
-  const Transform& X = p.X[p.n - 1];
-  return X.R * d.tool.t + X.t;
+// a rotation whose third column is the unit vector a (exactly the identity for a = +z)
+Mat3 z_to(const Vec3& a) {
+  if (a == Vec3::UnitZ()) return Mat3::Identity();
+  return Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), a).toRotationMatrix();
 }
 
 void require(bool ok, const std::string& what) {
@@ -110,6 +78,16 @@ void require(bool ok, const std::string& what) {
 }
 
 }  // namespace
+
+// everything the forward pass finds for each body, in base coordinates
+struct SerialChain::Pass {
+  int n = 0;
+  Transform X;                     // the last link's turned frame in the base
+  std::array<Spatial, kMaxDof> S;  // motion subspace
+  std::array<Spatial, kMaxDof> v;  // body velocity
+  std::array<Spatial, kMaxDof> a;  // velocity-product acceleration (qdd = 0, no gravity)
+  std::array<Inertia, kMaxDof> I;  // body inertia
+};
 
 BodyInertia BodyInertia::transformed(const Transform& X) const {
   return {mass, X.R * com + X.t, X.R * I_com * X.R.transpose()};
@@ -143,42 +121,86 @@ SerialChain::SerialChain(ChainDescription d) : d_(std::move(d)) {
     require(es.eigenvalues().minCoeff() >= -1e-12 * (1.0 + b.I_com.norm()),
             "robot: joint " + j.name + ": expected a positive semidefinite inertia tensor");
   }
+  // turn joint frame i about its origin by Q_i (Q_i e_z = axis_i): the turned frame is the
+  // old one times Q_i, so the tree transform becomes Q_{i-1}^T X_tree Q_i and what is given in
+  // the body frame (its inertia, the tool) is turned by Q_i^T
+  Mat3 Q_prev = Mat3::Identity();
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& j = d_.joints[static_cast<std::size_t>(i)];
+    const Mat3 Q = z_to(j.axis);
+    Link& l = links_[static_cast<std::size_t>(i)];
+    l.X_tree = {Q_prev.transpose() * j.X_tree.R * Q, Q_prev.transpose() * j.X_tree.t};
+    l.prismatic = j.prismatic;
+    l.body = j.body.transformed({Q.transpose(), Vec3::Zero()});
+    Q_prev = Q;
+  }
+  tool_ = {Q_prev.transpose() * d_.tool.R, Q_prev.transpose() * d_.tool.t};
+}
+
+// forward pass (Featherstone Table 5.1, first loop) in base coordinates
+void SerialChain::forward(const VectorQ& q, const VectorQ* dq, Pass& p) const noexcept {
+  p.n = dof();
+  Transform X;  // the previous link's frame: the base
+  Spatial v = Spatial::zero(), a = Spatial::zero();
+  for (int i = 0; i < p.n; ++i) {
+    const Link& l = links_[static_cast<std::size_t>(i)];
+    const Transform Xj = X * l.X_tree;  // the joint frame at q_i = 0, z along the axis
+    const Vec3 z = Xj.R.col(2);
+    if (l.prismatic) {
+      // X = Xj Tz(q_i); S_i = [0; z]
+      X.R = Xj.R;
+      X.t = Xj.t + q[i] * z;
+      p.S[i] = {Vec3::Zero(), z};
+    } else {
+      // X = Xj Rz(q_i); S_i = [z; p x z] for the axis z through the joint origin p
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      X.R.col(0) = c * Xj.R.col(0) + s * Xj.R.col(1);
+      X.R.col(1) = c * Xj.R.col(1) - s * Xj.R.col(0);
+      X.R.col(2) = z;
+      X.t = Xj.t;
+      p.S[i] = {z, Xj.t.cross(z)};
+    }
+    p.I[i] = at_origin(l.body, X);
+    if (dq != nullptr) {
+      v += p.S[i] * (*dq)[i];
+      // d/dt S_i = v_i x S_i (the axis moves with the body)
+      a += cross_motion(v, p.S[i]) * (*dq)[i];
+      p.v[i] = v;
+      p.a[i] = a;
+    }
+  }
+  p.X = X;
 }
 
 void SerialChain::compute(const VectorQ& q, const VectorQ& dq, RobotData& data) const noexcept {
   Pass p;
-  forward(d_, q, &dq, p);
+  forward(q, &dq, p);
   const int n = p.n;
 
-  // RNEA backward pass (Table 5.1, second loop) with gravity as a separate load
+  // one backward pass from the tip: the RNEA forces (Table 5.1, second loop) with qdd = 0 and
+  // no gravity, f_i = I_i a_i + v_i x* I_i v_i summed over the subtree, give C dq; the
+  // composite inertia Ic_i of the subtree gives M (CRBA, Table 6.2: M_ij = S_j^T Ic_i S_i,
+  // j <= i) and the subtree's weight (force m g at its centre of mass, moment h x g about the
+  // origin), which the holding torque balances: G_i = -S_i^T [h x g; m g]
   data.c.resize(n);
   data.g.resize(n);
-  Spatial f, fg;
-  for (int i = n - 1; i >= 0; --i) {
-    f += p.I[i] * p.a[i] + cross_force(p.v[i], p.I[i] * p.v[i]);
-    // gravity on body i: force m g at its centre of mass, moment h x g about the origin
-    fg += Spatial{p.I[i].h.cross(d_.gravity), p.I[i].m * d_.gravity};
-    const Spatial& S = p.S[i];
-    data.c[i] = S.w.dot(f.w) + S.v.dot(f.v);
-    // the holding torque balances the subtree's weight: G_i = -S_i^T f_gravity
-    data.g[i] = -(S.w.dot(fg.w) + S.v.dot(fg.v));
-  }
-
-  // CRBA (Table 6.2) over composite inertias, summed from the tip
   data.M.resize(n, n);
-  Inertia Ic;
+  const Vec3& g = d_.gravity;
+  Spatial f = Spatial::zero();
+  Inertia Ic = Inertia::zero();
   for (int i = n - 1; i >= 0; --i) {
+    const Spatial& S = p.S[i];
+    f += p.I[i] * p.a[i] + cross_force(p.v[i], p.I[i] * p.v[i]);
     Ic += p.I[i];
-    const Spatial F = Ic * p.S[i];
-    for (int j = 0; j <= i; ++j) {
-      const double m = p.S[j].w.dot(F.w) + p.S[j].v.dot(F.v);
-      data.M(i, j) = data.M(j, i) = m;
-    }
+    data.c[i] = dot(S, f);
+    data.g[i] = -dot(S, {Ic.h.cross(g), Ic.m * g});
+    const Spatial F = Ic * S;
+    for (int j = 0; j <= i; ++j) data.M(i, j) = data.M(j, i) = dot(p.S[j], F);
   }
 
   // the tool point: Jacobian columns [S.v + S.w x p; S.w], dJ/dt dq from the tool body's
   // classical acceleration with qdd = 0: a_p = a_O + dw x p + w x v_p
-  const Vec3 pt = tool_point(d_, p);
+  const Vec3 pt = p.X.R * tool_.t + p.X.t;
   const int m = task_rows(d_.task);
   data.J.resize(m, n);
   for (int j = 0; j < n; ++j) {
@@ -207,7 +229,7 @@ void SerialChain::coriolis_matrix(const VectorQ& q, const VectorQ& dq, MatrixQ& 
   // dM/dt - 2C = sum_i (A_i - A_i^T) - J_i^T (v_i x* I_i + I_i v_i x) J_i with A_i = Jdot_i^T I_i J_i,
   // and v x* I + I v x is skew
   Pass p;
-  forward(d_, q, &dq, p);
+  forward(q, &dq, p);
   const int n = p.n;
   C.setZero(n, n);
   for (int k = 0; k < n; ++k) {
@@ -215,22 +237,22 @@ void SerialChain::coriolis_matrix(const VectorQ& q, const VectorQ& dq, MatrixQ& 
     for (int i = k; i < n; ++i) {
       // the force of body i per unit dq_k
       const Spatial f = p.I[i] * Sdot_k + cross_force(p.v[i], p.I[i] * p.S[k]);
-      for (int j = 0; j <= i; ++j) C(j, k) += p.S[j].w.dot(f.w) + p.S[j].v.dot(f.v);
+      for (int j = 0; j <= i; ++j) C(j, k) += dot(p.S[j], f);
     }
   }
 }
 
 void SerialChain::forward_kinematics(const VectorQ& q, VectorX& x) const noexcept {
   Pass p;
-  forward(d_, q, nullptr, p);
-  const Vec3 pt = tool_point(d_, p);
+  forward(q, nullptr, p);
+  const Vec3 pt = p.X.R * tool_.t + p.X.t;
   x = pt.head(d_.task == TaskKind::kPlanar ? 2 : 3);
 }
 
 Transform SerialChain::tool_pose(const VectorQ& q) const noexcept {
   Pass p;
-  forward(d_, q, nullptr, p);
-  return p.X[p.n - 1] * d_.tool;
+  forward(q, nullptr, p);
+  return p.X * tool_;
 }
 
 void SerialChain::tool_frame(const VectorQ& q, Eigen::Vector3d& pos, Eigen::Matrix3d& R) const noexcept {
@@ -288,18 +310,17 @@ bool SerialChain::inverse_kinematics(const VectorX& x, bool, VectorQ& q) const n
 
 double SerialChain::kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept {
   Pass p;
-  forward(d_, q, &dq, p);
+  forward(q, &dq, p);
   double T = 0.0;
   for (int i = 0; i < p.n; ++i) {
-    const Spatial h = p.I[i] * p.v[i];
-    T += 0.5 * (p.v[i].w.dot(h.w) + p.v[i].v.dot(h.v));
+    T += 0.5 * dot(p.v[i], p.I[i] * p.v[i]);
   }
   return T;
 }
 
 double SerialChain::potential_energy(const VectorQ& q) const noexcept {
   Pass p;
-  forward(d_, q, nullptr, p);
+  forward(q, nullptr, p);
   // V = -sum m_i g . c_i = -g . sum h_i
   double V = 0.0;
   for (int i = 0; i < p.n; ++i) V -= d_.gravity.dot(p.I[i].h);

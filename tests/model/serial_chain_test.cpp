@@ -208,6 +208,43 @@ TEST(SerialChain, JacobianAndItsRateFromFiniteDifferences) {
 }
 
 // the planar and position tasks are the row subsets of the pose task
+// a joint whose axis is reversed, driven by -q and -dq, is the same motion: every joint-space
+// quantity of that joint changes sign (M's row and column off the diagonal, C dq, G, J's
+// column), nothing else changes; axes along +-x, +-y, +-z (the constructor turns each joint
+// frame so that its axis is z: the identity, a half turn and quarter turns)
+TEST(SerialChain, AReversedAxisIsTheJointDrivenBackwards) {
+  Rng r(0x5e7a0007);
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ(),
+                                  Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                  Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
+  double worst = 0.0;
+  for (const Eigen::Vector3d& axis : axes) {
+    for (int k = 0; k < 7; ++k) {
+      ChainDescription d = random_chain(r, 7, TaskKind::kPose);
+      d.joints[static_cast<std::size_t>(k)].axis = axis;
+      ChainDescription flipped = d;
+      flipped.joints[static_cast<std::size_t>(k)].axis = -axis;
+      const SerialChain a(d), b(flipped);
+      VectorQ q = random_q(r, 7), dq = random_q(r, 7, 3.0);
+      const RobotData da = computed(a, q, dq);
+      q[k] = -q[k];
+      dq[k] = -dq[k];
+      const RobotData db = computed(b, q, dq);
+      VectorQ sign = VectorQ::Ones(7);
+      sign[k] = -1.0;
+      const MatrixQ M = sign.asDiagonal() * da.M * sign.asDiagonal();
+      worst = testing::worst_of(worst, rel(db.M, M));
+      worst = testing::worst_of(worst, rel(db.c, VectorQ(sign.asDiagonal() * da.c)));
+      worst = testing::worst_of(worst, rel(db.g, VectorQ(sign.asDiagonal() * da.g)));
+      worst = testing::worst_of(worst, rel(db.J, MatrixXQ(da.J * sign.asDiagonal())));
+      worst = testing::worst_of(worst, rel(db.Jdot_dq, da.Jdot_dq));
+      worst = testing::worst_of(worst, rel(db.x, da.x));
+      worst = testing::worst_of(worst, rel(db.xdot, da.xdot));
+    }
+  }
+  EXPECT_LT(worst, 1e-13);
+}
+
 TEST(SerialChain, TaskKindsAreRowSubsets) {
   Rng r(19);
   ChainDescription base = random_chain(r, 5, TaskKind::kPose);

@@ -477,7 +477,8 @@ TEST(UrdfMujocoCheck, ToolSiteModelIsTheImportedUrdf) {
   struct Arm {
     std::string name, base, tip;
   };
-  for (const Arm& a : {Arm{"ur5e", "base_link", "tool0"}, Arm{"panda", "panda_link0", "panda_link8"}}) {
+  for (const Arm& a :
+       {Arm{"ur5e", "base_link", "tool0"}, Arm{"panda", "panda_link0", "panda_link8"}}) {
     const std::string xml = read_text(robot_file(a.name));
     UrdfChainOptions opt;
     opt.base = a.base;
@@ -531,7 +532,9 @@ TEST(UrdfMujocoCheck, ToolSiteModelIsTheImportedUrdf) {
           Eigen::Map<const Eigen::Vector3d>(di->xpos + 3 * body) + R_b * arm.description().tool.t;
       mj_jac(imported.get(), di.get(), jpi.data(), jri.data(), point.data(), body);
       mj_jacSite(sited.get(), ds.get(), jps.data(), jrs.data(), site);
-      for (std::size_t k = 0; k < un * un; ++k) worst_m = std::max(worst_m, std::abs(Mi[k] - Ms[k]));
+      for (std::size_t k = 0; k < un * un; ++k) {
+        worst_m = std::max(worst_m, std::abs(Mi[k] - Ms[k]));
+      }
       for (int i = 0; i < n; ++i) {
         worst_bias = std::max(worst_bias, std::abs(di->qfrc_bias[i] - ds->qfrc_bias[i]));
       }
@@ -539,16 +542,17 @@ TEST(UrdfMujocoCheck, ToolSiteModelIsTheImportedUrdf) {
         worst_jac = std::max({worst_jac, std::abs(jpi[k] - jps[k]), std::abs(jri[k] - jrs[k])});
       }
       arm.compute(q, dq, rd);
-      worst_x = std::max(worst_x, (Eigen::Map<const Eigen::Vector3d>(ds->site_xpos + 3 * site) -
-                                   Eigen::Vector3d(rd.x)).norm());
+      const Eigen::Map<const Eigen::Vector3d> site_x(ds->site_xpos + 3 * site);
+      worst_x = std::max(worst_x, (site_x - Eigen::Vector3d(rd.x)).norm());
       mj_jacSite(moved.get(), dm.get(), jps.data(), jrs.data(), site);
       for (std::size_t k = 0; k < 3 * un; ++k) {
         moved_jac = std::max(moved_jac, std::abs(jpi[k] - jps[k]));
       }
     }
-    std::printf("%s with a tool site: |dM| %.1e, |d bias| %.1e, |d jac| %.1e, site vs ours %.1e m,"
-                " a site moved 0.1 mm: |d jac| %.1e\n",
-                a.name.c_str(), worst_m, worst_bias, worst_jac, worst_x, moved_jac);
+    std::printf(
+        "%s with a tool site: |dM| %.1e, |d bias| %.1e, |d jac| %.1e, site vs ours %.1e m,"
+        " a site moved 0.1 mm: |d jac| %.1e\n",
+        a.name.c_str(), worst_m, worst_bias, worst_jac, worst_x, moved_jac);
     EXPECT_LE(worst_m, 1e-14) << a.name;
     EXPECT_LE(worst_bias, 1e-12) << a.name;
     EXPECT_LE(worst_jac, 1e-14) << a.name;

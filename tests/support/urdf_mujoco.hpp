@@ -9,6 +9,7 @@
 // their parents, the fewest bodies MuJoCo can run the chain on (the benchmarks).
 
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -21,7 +22,6 @@
 #include <sstream>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "support/mujoco_arm.hpp"
@@ -90,7 +90,8 @@ inline MjModelPtr load_urdf_with_site(const std::string& xml, const std::string&
   const std::filesystem::path file = std::filesystem::temp_directory_path(ec) /
                                      ("ff_urdf_site_" + std::to_string(::getpid()) + ".xml");
   std::array<char, 1024> err{};
-  if (ec || mj_saveLastXML(file.c_str(), urdf.get(), err.data(), static_cast<int>(err.size())) != 1) {
+  if (ec ||
+      mj_saveLastXML(file.c_str(), urdf.get(), err.data(), static_cast<int>(err.size())) != 1) {
     error = std::string("mj_saveLastXML: ") + err.data();
     return nullptr;
   }
@@ -113,9 +114,9 @@ inline MjModelPtr load_urdf_with_site(const std::string& xml, const std::string&
   }
   const Eigen::Quaterniond qs(X.R);
   std::ostringstream s;
-  s << std::setprecision(17) << "<site name=\"" << site << "\" pos=\"" << X.t.x() << ' '
-    << X.t.y() << ' ' << X.t.z() << "\" quat=\"" << qs.w() << ' ' << qs.x() << ' ' << qs.y()
-    << ' ' << qs.z() << "\"/>";
+  s << std::setprecision(17) << "<site name=\"" << site << "\" pos=\"" << X.t.x() << ' ' << X.t.y()
+    << ' ' << X.t.z() << "\" quat=\"" << qs.w() << ' ' << qs.x() << ' ' << qs.y() << ' ' << qs.z()
+    << "\"/>";
   mjcf.insert(end + 1, s.str());
   MjModelPtr m = load_xml_text(mjcf, "chain.xml", error);
   if (!m) return nullptr;

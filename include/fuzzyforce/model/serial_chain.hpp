@@ -7,15 +7,20 @@
 /// (world) coordinates with spatial vectors [angular; linear] at the base origin:
 ///  - a forward pass for the body poses, joint motion subspaces S_i, velocities
 ///    v_i = v_{i-1} + S_i dq_i and velocity-product accelerations a_i = a_{i-1} + (v_i x S_i) dq_i;
-///  - RNEA backward (eq. 5.9-5.11 of the book) for C(q, dq) dq = sum_j S_j^T sum_{i>=j} f_i with
-///    f_i = I_i a_i + v_i x* I_i v_i, and the gravity torques G(q) from the subtree masses;
-///  - CRBA (Sect. 6.2) for M: M_ij = S_i^T Ic_j S_j over composite inertias Ic;
+///  - one backward pass from the tip for RNEA (eq. 5.9-5.11 of the book), C(q, dq) dq =
+///    sum_j S_j^T sum_{i>=j} f_i with f_i = I_i a_i + v_i x* I_i v_i, and CRBA (Sect. 6.2),
+///    M_ij = S_j^T Ic_i S_i over the composite inertias Ic_i, which also give the gravity torques
+///    G(q) from each subtree's mass and first moment;
 ///  - the tool point's Jacobian columns from S_j and dJ/dt dq from the tool body's acceleration.
 /// A spatial inertia is kept as (m, h = m c, I_O), mass, first moment and rotational inertia
-/// about the base origin, so that sums of bodies are sums of numbers. compute() allocates
-/// nothing and never throws; every buffer is on the stack (kMaxDof bodies).
+/// about the base origin, so that sums of bodies are sums of numbers. The constructor turns
+/// every joint frame about its origin so that the joint axis is its z axis: a joint's motion is
+/// then a rotation about z, two columns of the frame mixed by cos q and sin q, and its axis in
+/// base coordinates is the frame's third column. compute() allocates nothing and never throws;
+/// every buffer is on the stack (kMaxDof bodies).
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -106,7 +111,23 @@ class SerialChain final : public RobotModel {
   Transform tool_pose(const VectorQ& q) const noexcept;
 
  private:
+  /// A moving joint as the algorithms use it, built once by the constructor: the joint frame
+  /// turned about its origin so that the joint axis is its +z axis. The joint's motion is then a
+  /// rotation about z (two columns of the frame mixed by cos q and sin q, no axis-angle matrix)
+  /// or a translation along z, and the axis in base coordinates is the frame's third column.
+  struct Link {
+    Transform X_tree;  ///< the turned joint frame in the previous link's turned frame (or the base)
+    bool prismatic = false;
+    BodyInertia body;  ///< the body's inertia in the turned frame
+  };
+  /// What the forward pass finds at one state (defined in serial_chain.cpp).
+  struct Pass;
+  /// Forward pass over the links; velocities and accelerations only when dq is given.
+  void forward(const VectorQ& q, const VectorQ* dq, Pass& p) const noexcept;
+
   ChainDescription d_;
+  std::array<Link, kMaxDof> links_;  ///< the first dof() are the chain's
+  Transform tool_;                    ///< the tool in the last link's turned frame
 };
 
 }  // namespace fuzzyforce
