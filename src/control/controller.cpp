@@ -126,26 +126,18 @@ Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
   model_->compute(in.q, in.dq, data_);
   const Status st = compute_task_space(data_, ts_, w_min_, mu_max_);
   if (st != Status::kOk) return st;
-  Eigen::Vector3d p;
-  Eigen::Matrix3d R;
   if (payload_mass_ > 0.0) {
     // the nominal payload's weight m g at its centre c, and its moment about the tool point
-    model_->tool_frame(in.q, p, R);
     const Eigen::Vector3d w = payload_mass_ * gravity_;
     f_comp_ = in.force;
     f_comp_.head<3>() -= w;
-    if (f_comp_.size() == 6) f_comp_.tail<3>() -= (R * payload_com_).cross(w);
+    if (f_comp_.size() == 6) f_comp_.tail<3>() -= (data_.R * payload_com_).cross(w);
   }
-  if (position_rows_ == e_.size()) {
-    e_.noalias() = in.x_d - data_.x;
-    e_dot_.noalias() = in.v_d - data_.xdot;
-    return Status::kOk;
-  }
-  // a pose: position rows as above, the angular rows from the rotation vector of R_d R^T
-  e_.head<3>() = in.x_d.head<3>() - data_.x;
+  e_.head(position_rows_) = in.x_d.head(position_rows_) - data_.x;
   e_dot_.noalias() = in.v_d - data_.xdot;
-  if (!(payload_mass_ > 0.0)) model_->tool_frame(in.q, p, R);
-  const Eigen::AngleAxisd err(in.R_d * R.transpose());
+  if (position_rows_ == e_.size()) return Status::kOk;
+  // a pose: the angular rows from the rotation vector of R_d R^T
+  const Eigen::AngleAxisd err(in.R_d * data_.R.transpose());
   rot_err_ = err.angle();
   e_.tail<3>() = err.angle() * err.axis();
   if (!e_.allFinite()) return Status::kNonFinite;

@@ -82,6 +82,7 @@ void Planar2Link::compute(const VectorQ& q, const VectorQ& dq, RobotData& d) con
   d.x.resize(2);
   d.x[0] = l1 * c1 + l2 * c12;
   d.x[1] = l1 * s1 + l2 * s12;
+  d.R << c12, -s12, 0.0, s12, c12, 0.0, 0.0, 0.0, 1.0;
   d.J.resize(2, 2);
   d.J(0, 0) = -l1 * s1 - l2 * s12;
   d.J(0, 1) = -l2 * s12;

@@ -214,6 +214,7 @@ void SerialChain::compute(const VectorQ& q, const VectorQ& dq, RobotData& data) 
   const Vec3 a_p = at.v + at.w.cross(pt) + vt.w.cross(v_p);
   data.x.resize(m == 2 ? 2 : 3);
   data.x = pt.head(data.x.size());
+  data.R.noalias() = p.X.R * tool_.R;
   data.xdot.resize(m);
   data.Jdot_dq.resize(m);
   data.xdot.head(m == 2 ? 2 : 3) = v_p.head(m == 2 ? 2 : 3);

@@ -26,9 +26,7 @@ const VectorX& Simulator::measured_wrench(const SimSample& s) noexcept {
   // the force/torque sensor at the tool: the contact wrench and the weight of the payload it
   // carries, m g at the payload's centre (its moment about the tool point for a pose task)
   if (!has_payload_) return s.force;
-  Eigen::Vector3d p;
-  Eigen::Matrix3d R;
-  plant_->tool_frame(s.q, p, R);
+  const Eigen::Matrix3d& R = pd_.R;  // the plant at s's state (evaluate computed it)
   const Eigen::Vector3d w = payload_.mass * payload_.gravity;
   measured_ = s.force;
   measured_.head<3>() += w;
@@ -42,27 +40,17 @@ Status Simulator::control(SimSample& s) noexcept {
   cin_.dq = s.dq;
   cin_.force = measured_wrench(s);
   cin_.normal = s.normal;
-  if (pose_) {
-    // the reference is a position; a pose's angular rows of x_d, v_d, a_d stay zero
-    cin_.x_d.head(space_) = s.ref.x;
-    cin_.v_d.head(space_) = s.ref.v;
-    cin_.a_d.head(space_) = s.ref.a;
-  } else {
-    cin_.x_d = s.ref.x;
-    cin_.v_d = s.ref.v;
-    cin_.a_d = s.ref.a;
-  }
+  // the reference is a position: a pose's angular rows of x_d, v_d, a_d stay zero
+  cin_.x_d.head(space_) = s.ref.x;
+  cin_.v_d.head(space_) = s.ref.v;
+  cin_.a_d.head(space_) = s.ref.a;
   if (sensing_) {
     // what the sensors reported at the last step boundary (Sensors::sample)
     cin_.q += sensors_.q_noise();
     cin_.dq += sensors_.dq_noise();
     cin_.force = sensors_.force().head(cin_.force.size());
     if (sc_.controller.normal == NormalSource::kMeasuredForce) {
-      if (pose_) {
-        cin_.normal.head(space_) = sensors_.normal_estimate();
-      } else {
-        cin_.normal = sensors_.normal_estimate();
-      }
+      cin_.normal.head(space_) = sensors_.normal_estimate();
     }
   }
   if (pose_) cin_.R_d = desired_rotation(cin_.normal);
@@ -159,10 +147,8 @@ void Simulator::stick_friction(double fn, SimSample& out) noexcept {
 Status Simulator::constraint_force(bool control_now, SimSample& out) noexcept {
   // the algebraic loop: the torque depends on the force, the acceleration on both
   // d_ddot = -n^T x_ddot + x_dot^T H x_dot over the position rows
-  const double curvature_term =
-      pose_ ? out.xdot.head<3>().dot(sq_.hessian * out.xdot.head<3>())
-            : out.xdot.dot(sq_.hessian * out.xdot);
-  const ConstraintKinematics k{out.delta, -out.normal.dot(out.xdot), curvature_term};
+  const auto v = out.xdot.head(space_);
+  const ConstraintKinematics k{out.delta, -out.normal.dot(out.xdot), v.dot(sq_.hessian * v)};
   auto accel = [&](double lambda, double& n_xddot) noexcept {
     const Status st = respond(lambda, control_now, out);
     n_xddot = out.normal.dot(out.xddot);
@@ -192,11 +178,7 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
   out.x = pd_.x;
   out.xdot = pd_.xdot;
   surface_->query(pd_.x, sq_);
-  if (pose_) {
-    out.normal.head(space_) = sq_.normal;  // the angular rows stay zero
-  } else {
-    out.normal = sq_.normal;
-  }
+  out.normal.head(space_) = sq_.normal;  // a pose's angular rows stay zero
   out.tangents = sq_.tangents;
   out.delta = sq_.distance;
   trajectory_.evaluate(t, out.ref);

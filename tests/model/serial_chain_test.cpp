@@ -290,6 +290,41 @@ TEST(SerialChain, PassiveArmsKeepTheirEnergy) {
   }
 }
 
+// compute() gives the tool frame's rotation with the dynamics: RobotData::R is tool_frame's R at
+// the same q, on every shipped arm and task, and for the paper's closed-form arm
+TEST(SerialChain, ComputeGivesTheToolRotation) {
+  Rng r(37);
+  for (const Arm& a : kArms) {
+    for (TaskKind task : {TaskKind::kPosition, TaskKind::kPose}) {
+      const SerialChain chain = shipped(a, task);
+      const int n = chain.dof();
+      RobotData d = make_data(chain);
+      for (int k = 0; k < 10; ++k) {
+        VectorQ q(n), dq(n);
+        for (int i = 0; i < n; ++i) {
+          q[i] = uniform(r, -1.5, 1.5);
+          dq[i] = uniform(r, -1.0, 1.0);
+        }
+        chain.compute(q, dq, d);
+        Eigen::Vector3d p;
+        Eigen::Matrix3d R;
+        chain.tool_frame(q, p, R);
+        EXPECT_LT((d.R - R).norm(), 1e-14) << a.file;
+      }
+    }
+  }
+  const Planar2Link arm(Planar2LinkParams{});
+  RobotData d = make_data(arm);
+  VectorQ q(2), dq(2);
+  q << 0.4, -1.1;
+  dq << 0.3, 0.2;
+  arm.compute(q, dq, d);
+  Eigen::Vector3d p;
+  Eigen::Matrix3d R;
+  arm.tool_frame(q, p, R);
+  EXPECT_LT((d.R - R).norm(), 1e-14);
+}
+
 // inverse kinematics: FK(IK(x)) = x over random reachable points (FK of random joint values
 // inside the limits), from the rest posture; a point out of reach is refused
 TEST(SerialChain, InverseKinematicsRoundTrip) {

@@ -89,6 +89,7 @@ class PlanarNLink final : public RobotModel {
     }
     d.x.resize(3);
     d.x << k.p[n], k.theta[n - 1];
+    d.R = Eigen::AngleAxisd(k.theta[n - 1], Eigen::Vector3d::UnitZ()).toRotationMatrix();
     d.J.resize(3, n);
     for (int a = 0; a < n; ++a) d.J.col(a) << perp(k.p[n] - k.p[a]), 1.0;
     d.xdot.noalias() = d.J * dq;

@@ -1,8 +1,6 @@
-// Zero allocation in Trajectory::evaluate, proven by counting (the scheme of
-// tests/sim/alloc_test.cpp, reduced): while armed, the replaced operator new (plain and aligned;
-// libstdc++'s array and nothrow forms call these) and malloc, calloc, realloc, aligned_alloc,
-// posix_memalign and memalign (forwarded to glibc's own; left to the sanitizer under ASan)
-// count every call. Every type, planar and spatial, projected and not.
+// Zero allocation in Trajectory::evaluate, proven by counting (tests/support/allocation_counter.hpp:
+// every operator new and, outside ASan, every malloc-family call while armed). Every type, planar
+// and spatial, projected and not.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -15,131 +13,24 @@
 #include "trajectory/check.hpp"
 #include "trajectory/local_surfaces.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FF_TRAJ_ALLOC_COUNT_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FF_TRAJ_ALLOC_COUNT_MALLOC 0
-#endif
-#endif
-#ifndef FF_TRAJ_ALLOC_COUNT_MALLOC
-#define FF_TRAJ_ALLOC_COUNT_MALLOC 1
-#endif
-
-namespace {
-
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_calls{0};
-
-inline void count() noexcept {
-  if (g_armed.load(std::memory_order_relaxed)) g_calls.fetch_add(1, std::memory_order_relaxed);
-}
-
-}  // namespace
-
-#if FF_TRAJ_ALLOC_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void __libc_free(void* p);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-
-void* malloc(std::size_t size) noexcept {
-  count();
-  return __libc_malloc(size);
-}
-void free(void* p) noexcept { __libc_free(p); }
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  count();
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  count();
-  return __libc_memalign(alignment, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) noexcept {
-  count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  count();
-  if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return EINVAL;
-  void* p = __libc_memalign(alignment, size);
-  if (p == nullptr) return ENOMEM;
-  *out = p;
-  return 0;
-}
-}  // extern "C"
-#endif
-
-namespace {
-
-// the allocators behind operator new: glibc's directly, so a new is not also counted as a malloc
-void* raw_alloc(std::size_t size, std::size_t alignment) noexcept {
-  if (alignment < sizeof(void*)) alignment = sizeof(void*);
-#if FF_TRAJ_ALLOC_COUNT_MALLOC
-  return __libc_memalign(alignment, size == 0 ? 1 : size);
-#else
-  void* p = nullptr;
-  return posix_memalign(&p, alignment, size == 0 ? 1 : size) == 0 ? p : nullptr;
-#endif
-}
-
-void raw_free(void* p) noexcept {
-#if FF_TRAJ_ALLOC_COUNT_MALLOC
-  __libc_free(p);
-#else
-  std::free(p);
-#endif
-}
-
-void* counted_new(std::size_t size, std::size_t alignment) {
-  count();
-  for (;;) {
-    if (void* p = raw_alloc(size, alignment)) return p;
-    std::new_handler h = std::get_new_handler();
-    if (h == nullptr) throw std::bad_alloc();
-    h();
-  }
-}
-
-}  // namespace
-
-void* operator new(std::size_t size) { return counted_new(size, alignof(std::max_align_t)); }
-void* operator new(std::size_t size, std::align_val_t al) {
-  return counted_new(size, static_cast<std::size_t>(al));
-}
-void operator delete(void* p) noexcept { raw_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { raw_free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace fuzzyforce {
 namespace {
 
-// allocations between arm() and the returned count
+using testing::escape;
+
+// allocations between construction and stop() (new and, outside ASan, malloc alike)
 class Counter {
  public:
-  Counter() noexcept {
-    g_calls.store(0);
-    g_armed.store(true);
-  }
-  ~Counter() { g_armed.store(false); }
-  Counter(const Counter&) = delete;
-  Counter& operator=(const Counter&) = delete;
   long stop() noexcept {
-    g_armed.store(false);
-    return g_calls.load();
+    c_.stop();
+    return c_.total();
   }
-};
 
-template <class T>
-void escape(T* p) {
-  asm volatile("" : : "g"(p) : "memory");
-}
+ private:
+  testing::AllocationCounter c_;
+};
 
 // the counter sees what it must: new, new[], aligned new, a vector, malloc
 TEST(TrajectoryAllocations, CounterSeesAllocations) {
@@ -165,7 +56,7 @@ TEST(TrajectoryAllocations, CounterSeesAllocations) {
     escape(v.data());
     EXPECT_GE(c.stop(), 1);
   }
-#if FF_TRAJ_ALLOC_COUNT_MALLOC
+#if FF_ALLOC_TEST_COUNT_MALLOC
   {
     Counter c;
     void* p = std::malloc(32);

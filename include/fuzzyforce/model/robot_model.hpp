@@ -21,8 +21,10 @@ struct RobotData {
   MatrixQ M;        ///< inertia matrix M(q) (dof x dof), kg m^2
   VectorQ c;        ///< Coriolis and centrifugal torques C(q, dq) dq (dof), N m
   VectorQ g;        ///< gravity torques G(q) (dof), N m
-  VectorX x;        ///< tool position phi(q), m: 2 rows for a planar task, else 3 (a pose task's
-                    ///< orientation is RobotModel::tool_frame's R)
+  VectorX x;        ///< tool position phi(q), m: 2 rows for a planar task, else 3
+  /// tool rotation in the base frame (a planar arm turns about the base z axis), the R of
+  /// RobotModel::tool_frame at the same q
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   VectorX xdot;     ///< task velocity J dq (task_dim): m/s, and rad/s for a pose's angular rows
   MatrixXQ J;       ///< end-effector Jacobian (task_dim x dof)
   VectorX Jdot_dq;  ///< dJ/dt dq (task_dim), m/s^2
