@@ -157,13 +157,19 @@ Status TaskSpaceController::torque(const ControlInput& in, double d_m, double k_
   // w = r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d), f_d = f_dm n (eq. 7, 8)
   const VectorX& f = force(in);
   w_.noalias() = in.a_d + (d_m * e_dot_ + k_m * e_ + f - targets_.f_dm * in.normal) / m_m_;
+  return torque_from_task_acceleration(in, f, d_m, k_m, out);
+}
+
+Status TaskSpaceController::torque_from_task_acceleration(const ControlInput& in,
+                                                          const VectorX& f_sub, double d_m,
+                                                          double k_m, ControlOutput& out) noexcept {
   if (position_rows_ != w_.size()) {
     // orientation impedance on the angular rows of a pose
     w_.tail<3>() = in.a_d.tail<3>() + ko_ * e_.tail<3>() + do_ * e_dot_.tail<3>();
   }
-  // tau = J^T [M_r w + C_r r_dot + G_r - f]
+  // tau = J^T [M_r w + C_r r_dot + G_r - f_sub]
   VectorX task = ts_.Mr * w_;
-  task += ts_.Cr_rdot + ts_.Gr - f;
+  task += ts_.Cr_rdot + ts_.Gr - f_sub;
   out.tau.noalias() = data_.J.transpose() * task;
   if (ts_.operational) {
     // a redundant arm: tau_0 = C dq + G - k (q - q_rest) - d dq, projected by N^T
@@ -173,7 +179,7 @@ Status TaskSpaceController::torque(const ControlInput& in, double d_m, double k_
   }
   out.d_m = d_m;
   out.k_m = k_m;
-  out.f_m = in.normal.dot(f);
+  out.f_m = in.normal.dot(force(in));
   out.damped_inverse = ts_.damped;
   out.rot_err = rot_err_;
   if (!out.tau.allFinite()) {

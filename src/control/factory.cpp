@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fuzzyforce/control/classic.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
 
 namespace fuzzyforce {
@@ -39,6 +40,11 @@ fuzzy::RuleBase make_rule_base(const ControllerSpec& spec) {
       return fuzzy::RuleBase(rb.inputs, rb.outputs, rb.rules);
     }
     case ControllerType::kImpedance:
+    case ControllerType::kForcePi:
+    case ControllerType::kImpedanceForceTracking:
+    case ControllerType::kAdmittance:
+    case ControllerType::kHybrid:
+    case ControllerType::kParallel:
       break;
   }
   throw std::invalid_argument(
@@ -66,6 +72,25 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(
       return std::make_unique<FuzzyRuleBaseController>(
           std::move(nominal), targets, spec.inertia, make_rule_base(spec), spec.rule_base.signals,
           spec.rule_base.lambda);
+    case ControllerType::kForcePi:
+      return std::make_unique<ForcePiController>(std::move(nominal), targets, spec.classic.force_pi,
+                                                 spec.classic.force_pi_motion);
+    case ControllerType::kImpedanceForceTracking:
+      return std::make_unique<ImpedanceForceTrackingController>(
+          std::move(nominal), targets, spec.inertia, spec.damping, spec.stiffness,
+          spec.classic.adaptation_rate, spec.classic.adaptation_max_offset);
+    case ControllerType::kAdmittance:
+      return std::make_unique<AdmittanceController>(
+          std::move(nominal), targets, spec.classic.admittance_normal,
+          spec.classic.admittance_tangent, spec.classic.admittance_max_offset,
+          spec.classic.inner_bandwidth, spec.classic.inner_damping_ratio);
+    case ControllerType::kHybrid:
+      return std::make_unique<HybridController>(std::move(nominal), targets, spec.classic.hybrid,
+                                                spec.classic.hybrid_position);
+    case ControllerType::kParallel:
+      return std::make_unique<ParallelController>(std::move(nominal), targets,
+                                                  spec.classic.parallel,
+                                                  spec.classic.parallel_position);
   }
   throw std::invalid_argument("controller.type: expected one of impedance, fuzzy_unidirectional, "
                               "fuzzy_rule_set_1, fuzzy_rule_base");

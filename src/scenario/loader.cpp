@@ -16,6 +16,7 @@
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/scenario/detail/classic.hpp"
 #include "fuzzyforce/scenario/detail/rule_base.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 
@@ -687,17 +688,30 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
     }
     return keys;
   };
+  // a classic type's own keys and the common ones but inertia (impedance_force_tracking lists it)
+  const auto classic = [&](T t) {
+    std::vector<std::string_view> keys = with_common(detail::classic_controller_keys(t));
+    keys.erase(std::find(keys.begin() + 1, keys.end(), "inertia"));
+    return keys;
+  };
   static const std::vector<KeySet> kSets{
       {name(T::kImpedance), with_common({"damping", "stiffness"})},
       {name(T::kFuzzyUnidirectional), with_common({"fuzzy"})},
       {name(T::kFuzzyRuleSet1), with_common({"fuzzy"})},
-      {name(T::kFuzzyRuleBase), with_common({"rule_base"})}};
+      {name(T::kFuzzyRuleBase), with_common({"rule_base"})},
+      {name(T::kForcePi), classic(T::kForcePi)},
+      {name(T::kImpedanceForceTracking), classic(T::kImpedanceForceTracking)},
+      {name(T::kAdmittance), classic(T::kAdmittance)},
+      {name(T::kHybrid), classic(T::kHybrid)},
+      {name(T::kParallel), classic(T::kParallel)},
+  };
   r.require_map(f,
                 "a map with type (impedance, fuzzy_unidirectional, fuzzy_rule_set_1 or "
                 "fuzzy_rule_base) and its parameters");
   ControllerSpec spec;
   spec.type = static_cast<T>(read_variant(r, f, "type", kSets));
-  spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));
+  if (is_classic(spec.type)) detail::read_classic_controller(r, f, spec);
+  if (!is_classic(spec.type)) spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));
   if (spec.type == T::kImpedance) {
     spec.damping = r.number(r.child(f, "damping"), non_negative("N s/m"));
     spec.stiffness = r.number(r.child(f, "stiffness"), non_negative("N/m"));

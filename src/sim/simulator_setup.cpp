@@ -264,7 +264,9 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
   }
   // the gains the active controller can choose (a rule base: its declared output centres)
   const GainRange g = controller_->gain_range();
-  const double m_m = sc_.controller.inertia;
+  // the mass the gains act on: m_m (0), or the arm's own apparent mass (+inf)
+  const double m_gain = g.mass > 0.0 ? g.mass : sc_.controller.inertia;
+  const double m_m = std::isinf(m_gain) ? apparent_mass() : m_gain;
   const double rate = std::max(std::sqrt(g.k_max / m_m), g.d_max / m_m);
   if (dt_ * rate > kSafeRatio) {
     warnings_.push_back(fmt::format(
@@ -279,7 +281,9 @@ double Simulator::apparent_mass() const noexcept {
   // m_eff = 1 / (n^T J M^-1 J^T n); the lighter one sets the contact frequency
   RobotData d = pd_;
   plant_->compute(st_.now.q, st_.now.dq, d);
-  return std::min(fuzzyforce::apparent_mass(d, st_.now.normal), sc_.controller.inertia);
+  const double m_law = controller_->gain_range().normal_inertia;
+  return std::min(fuzzyforce::apparent_mass(d, st_.now.normal),
+                  m_law > 0.0 ? m_law : sc_.controller.inertia);
 }
 
 double Simulator::stiffness_ratio() const noexcept {

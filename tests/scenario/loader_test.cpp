@@ -644,8 +644,9 @@ const Mutation kMutations[] = {
     {"controller_missing", "controller", "*", "", "controller", "found nothing (missing key)",
      kRoot},
     {"controller_type_missing", "controller", "  type: impedance\n", "", "controller.type",
-     "expected one of impedance, fuzzy_unidirectional, fuzzy_rule_set_1, fuzzy_rule_base, found "
-     "nothing (missing key)",
+     "expected one of impedance, fuzzy_unidirectional, fuzzy_rule_set_1, fuzzy_rule_base, "
+     "force_pi, impedance_force_tracking, admittance, hybrid, parallel, "
+     "found nothing (missing key)",
      kSection},
     {"controller_type_bad", "controller", "type: impedance", "type: pid", "controller.type",
      "found 'pid'"},
@@ -680,7 +681,7 @@ const Mutation kMutations[] = {
      1},
     {"fuzzy_with_damping", "controller", kImpedanceBlock,
      "  type: fuzzy_unidirectional\n  inertia: 1.2\n  damping: 15.0\n", "controller.damping",
-     "('damping' applies to type impedance, not fuzzy_unidirectional)", 2},
+     "('damping' applies to type impedance, impedance_force_tracking, not fuzzy_unidirectional)", 2},
     {"fuzzy_list", "controller", kImpedanceBlock,
      "  type: fuzzy_unidirectional\n  inertia: 1.2\n  fuzzy: [5, 15]\n", "controller.fuzzy",
      "expected a map of fuzzy parameters", 2},

@@ -30,6 +30,7 @@
 
 #include "fuzzyforce/contact/contact_model.hpp"
 #include "fuzzyforce/control/controller.hpp"
+#include "fuzzyforce/control/factory.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
 #include "fuzzyforce/model/planar_2link.hpp"
 #include "fuzzyforce/model/urdf.hpp"
@@ -337,6 +338,7 @@ void expect_update_allocates_nothing(Controller& ctrl, const RobotModel& arm) {
   AllocationCounter counter;
   for (const ControlInput& in : inputs) {
     const Status st = ctrl.update(in, out);
+    ctrl.advance(1e-3);  // a controller's internal state moves too (a no-op for eq. 7's)
     ++by_status[static_cast<std::size_t>(st)];
     checksum += out.tau[0] + out.d_m;
   }
@@ -407,6 +409,24 @@ TEST(ZeroAllocation, FuzzyRuleSet1Update) {
   FuzzyRuleSet1Controller ctrl(model, ForceTargets{10.0, 12.0, 1.0}, 1.2, {});
   ctrl.activate();
   expect_update_allocates_nothing(ctrl, arm);
+}
+
+// the classic controllers (control/classic.hpp) with their defaults; update and advance
+TEST(ZeroAllocation, ClassicUpdateAndAdvance) {
+  const auto model = std::make_shared<const Planar2Link>(Planar2LinkParams{});
+  for (ControllerType t : {ControllerType::kForcePi, ControllerType::kImpedanceForceTracking,
+                           ControllerType::kAdmittance, ControllerType::kHybrid,
+                           ControllerType::kParallel}) {
+    ControllerSpec spec;
+    spec.type = t;
+    spec.inertia = 1.2;
+    spec.damping = 15.0;
+    spec.stiffness = 60.0;
+    spec.singular_threshold = 0.0;  // the singular inputs give kSingular, as for the others
+    auto ctrl = make_controller(spec, model, ForceTargets{10.0, 12.0, 1.0});
+    ctrl->activate();
+    expect_update_allocates_nothing(*ctrl, *model);
+  }
 }
 
 enum class Variant { kPaper, kStrongPulse, kSampledStrongPulse };
@@ -494,8 +514,14 @@ std::string case_name(const ::testing::TestParamInfo<StepCase>& info) {
   return std::string(info.param.controller) + "_" + fuzzyforce::to_string(info.param.contact);
 }
 
-constexpr std::array<const char*, 4> kControllers = {"impedance", "fuzzy_unidirectional",
-                                                     "fuzzy_rule_set_1", "fuzzy_rule_base"};
+constexpr auto kControllers = std::to_array<const char*>({"impedance", "fuzzy_unidirectional",
+                                                     "fuzzy_rule_set_1", "fuzzy_rule_base",
+                                                     "force_pi",
+                                                     "impedance_force_tracking",
+                                                     "admittance",
+                                                     "hybrid",
+                                                     "parallel",
+                                                     });
 constexpr std::array<ContactModelType, 4> kContacts = {
     ContactModelType::kKelvinVoigt, ContactModelType::kHuntCrossley,
     ContactModelType::kRigidBilateral, ContactModelType::kRigidUnilateral};

@@ -70,6 +70,13 @@ struct ControlOutput {
 struct GainRange {
   double d_max = 0.0;  ///< N s/m
   double k_max = 0.0;  ///< N/m
+  /// The mass d_max and k_max act on, kg: 0 for controller.inertia (eq. 7's m_m), +inf for the
+  /// arm's own apparent mass along the normal (a law that shapes no inertia there).
+  double mass = 0.0;
+  /// The inertia the law imposes along the normal, which the contact sees (the lighter of it
+  /// and the arm's apparent mass sets the contact frequency), kg: 0 for controller.inertia,
+  /// +inf for none (the arm's own).
+  double normal_inertia = 0.0;
 };
 
 /// Most internal state values a controller keeps (integrals, filters, an inner loop's
@@ -152,6 +159,15 @@ class TaskSpaceController : public Controller {
   Status prepare(const ControlInput& in) noexcept;
   /// eq. 7 with the given d_m, k_m, after prepare().
   Status torque(const ControlInput& in, double d_m, double k_m, ControlOutput& out) noexcept;
+  /// The torque of a task-space acceleration command, after prepare(): the caller fills the
+  /// position rows of w_ (m/s^2); a pose task's angular rows get the orientation impedance;
+  /// then tau = J^T [Lambda w + mu + p - f_sub] (+ the null-space torque of a redundant arm).
+  /// \param[in] f_sub the task-space force subtracted (task_dim), N: the measured contact
+  /// force for eq. 7 (which cancels it), a law's own force command otherwise (sign: -f_sub is
+  /// the force the arm applies to the task, so f_sub = f_cmd n pushes along -n).
+  /// d_m and k_m are what out reports. On a non-finite torque out.tau is zeroed (kNonFinite).
+  Status torque_from_task_acceleration(const ControlInput& in, const VectorX& f_sub, double d_m,
+                                       double k_m, ControlOutput& out) noexcept;
   /// Velocity error e_dot = v_d - J dq and position error e = r_d - r, after prepare().
   const VectorX& e() const noexcept { return e_; }
   const VectorX& e_dot() const noexcept { return e_dot_; }

@@ -49,6 +49,60 @@ struct RuleBaseSpec {
   std::vector<fuzzy::RuleSpec> rules;
 };
 
+/// The parameters of the classic controllers (control/classic.hpp, docs/controllers.md), all
+/// with defaults, so `controller: {type: force_pi}` alone is a valid controller (except
+/// impedance_force_tracking, which needs eq. 7's inertia, damping and stiffness as impedance
+/// does). n is the
+/// outward normal, f_n = n^T f the measured normal force, e_f = f_dm - f_n the force error.
+struct ClassicSpec {
+  /// A PI on the normal force error with active damping: f_cmd = f_dm + kp e_f + ki int e_f,
+  /// the integral term clamped to [-integral_limit, integral_limit] (anti-windup).
+  struct ForceGains {
+    double kp = 0.0;               ///< force_pi, hybrid: 1; parallel: m/N
+    double ki = 10.0;              ///< force_pi, hybrid: 1/s; parallel: m/(N s)
+    double damping = 100.0;        ///< force_pi: N s/m; hybrid: 1/s (through Lambda); parallel: -
+    double integral_limit = 50.0;  ///< force_pi, hybrid: N; parallel: m
+  };
+  /// A PD: stiffness and damping (force_pi: N/m, N s/m; hybrid, parallel: 1/s^2, 1/s).
+  struct Pd {
+    double stiffness = 0.0;
+    double damping = 0.0;
+  };
+  /// One direction of the admittance M xdd + D xd + K x = force: kg, N s/m, N/m.
+  struct Admittance {
+    double mass = 1.0;
+    double damping = 0.0;
+    double stiffness = 0.0;
+  };
+
+  /// controller.force_gains and controller.motion of force_pi (Volpe and Khosla 1993)
+  ForceGains force_pi{0.0, 10.0, 100.0, 50.0};
+  Pd force_pi_motion{1000.0, 60.0};
+
+  /// controller.adaptation of impedance_force_tracking: the reference offset delta along -n
+  /// moves at rate (f_dm - f_n), m/(N s), clamped to |delta| <= max_offset, m
+  double adaptation_rate = 0.03;
+  double adaptation_max_offset = 0.05;
+
+  /// controller.admittance of admittance: the normal and tangent directions, the largest
+  /// offset of the admittance's reference from r_d per direction (m, anti-windup)
+  Admittance admittance_normal{1.0, 300.0, 0.0};
+  Admittance admittance_tangent{1.0, 63.0, 1000.0};
+  double admittance_max_offset = 0.05;
+  /// controller.inner_loop of admittance: the -3 dB bandwidth of the position loop, Hz, and
+  /// its damping ratio
+  double inner_bandwidth = 20.0;
+  double inner_damping_ratio = 1.0;
+
+  /// controller.force_gains and controller.position of hybrid (Raibert and Craig 1981, Khatib)
+  ForceGains hybrid{0.0, 20.0, 100.0, 50.0};
+  Pd hybrid_position{400.0, 40.0};
+
+  /// controller.force_gains and controller.position of parallel (Chiaverini and Sciavicco 1993)
+  ForceGains parallel{1e-3, 1e-2, 0.0, 0.05};
+  Pd parallel_position{400.0, 40.0};
+};
+
 /// Where the controller takes the contact normal n from (paper Remark 2).
 enum class NormalSource {
   kGeometry,       ///< the known surface, at the end effector's closest point
@@ -62,11 +116,22 @@ enum class ControllerType {
   kFuzzyUnidirectional,  ///< Rule Set 2, closed form eq. 20
   kFuzzyRuleSet1,        ///< Rule Set 1 (d_m and k_m)
   kFuzzyRuleBase,        ///< a rule base declared in the scenario file
+  kForcePi,                ///< explicit force PI along n, motion PD on the tangents (classic)
+  kImpedanceForceTracking, ///< eq. 7 with an adaptive reference along n (classic)
+  kAdmittance,             ///< outer admittance, inner position loop of stated bandwidth (classic)
+  kHybrid,                 ///< Raibert-Craig selection in Khatib's unified form (classic)
+  kParallel,               ///< Chiaverini-Sciavicco parallel force/position (classic)
 };
 
 /// The one name table of ControllerType, in enum order (scenario names).
-inline constexpr std::array<std::string_view, 4> kControllerTypeNames{
-    "impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1", "fuzzy_rule_base"};
+inline constexpr auto kControllerTypeNames = std::to_array<std::string_view>({
+    "impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1", "fuzzy_rule_base",
+    "force_pi",
+    "impedance_force_tracking",
+    "admittance",
+    "hybrid",
+    "parallel",
+});
 
 /// Scenario name of a controller type.
 constexpr std::string_view to_string(ControllerType t) noexcept {
@@ -82,7 +147,18 @@ constexpr std::optional<ControllerType> controller_type_from_name(std::string_vi
 }
 
 /// True for the types whose d_m (and k_m) a fuzzy rule base chooses.
-constexpr bool has_rule_base(ControllerType t) noexcept { return t != ControllerType::kImpedance; }
+constexpr bool has_rule_base(ControllerType t) noexcept {
+  return t == ControllerType::kFuzzyUnidirectional || t == ControllerType::kFuzzyRuleSet1 ||
+         t == ControllerType::kFuzzyRuleBase;
+}
+
+/// True for the classic force controllers of control/classic.hpp (docs/controllers.md), whose
+/// parameters live in ControllerSpec::classic and all have defaults.
+constexpr bool is_classic(ControllerType t) noexcept {
+  return t == ControllerType::kForcePi || t == ControllerType::kImpedanceForceTracking ||
+         t == ControllerType::kAdmittance || t == ControllerType::kHybrid ||
+         t == ControllerType::kParallel;
+}
 
 /// controller: paper eq. 7 with fixed (impedance) or fuzzy-tuned (eq. 18-20) d_m, k_m.
 struct ControllerSpec {
@@ -112,6 +188,9 @@ struct ControllerSpec {
   /// controller.payload_compensation: remove the nominal payload's weight (robot.payload) from
   /// the measured wrench before the law uses it, as a real robot's force control does.
   bool payload_compensation = false;
+  /// force_pi, impedance_force_tracking, admittance, hybrid, parallel (impedance_force_tracking
+  /// also reads inertia, damping and stiffness: eq. 7's m_m, d_m, k_m)
+  ClassicSpec classic;
 };
 
 }  // namespace fuzzyforce
