@@ -269,3 +269,43 @@ TEST(AdmittanceInnerLoop, SineAtTheStatedBandwidthIsTracked3dBDown) {
 
 }  // namespace
 }  // namespace fuzzyforce
+
+namespace fuzzyforce {
+namespace {
+
+// the simulator's snapshot holds the controller's state: a run restored to a snapshot (taken
+// between two control instants of sampled control, so advance's saved signals matter) repeats
+// the original run bit for bit, after another run has moved the controller's state elsewhere
+TEST(ClassicSnapshot, RestoredRunRepeatsTheOriginalExactly) {
+  for (const char* c : {"controller={type: force_pi}", "controller.type=impedance_force_tracking",
+                        "controller={type: admittance}", "controller={type: hybrid}",
+                        "controller={type: parallel}"}) {
+    Simulator sim(load_scenario(
+        paper_path(), {parse_override(c), parse_override("simulation.duration=2.5"),
+                       parse_override("simulation.control_period=1.0e-3")}));
+    while (sim.time() < 1.9 - 0.5e-4) ASSERT_EQ(sim.step(), Status::kOk) << c;
+    ASSERT_EQ(sim.step(), Status::kOk);  // 0.1 ms past a control instant
+    const Simulator::Snapshot snap = sim.snapshot();
+    std::vector<double> first;
+    while (sim.step_index() < sim.total_steps()) {
+      ASSERT_EQ(sim.step(), Status::kOk) << c;
+      first.push_back(sim.sample().fn);
+    }
+    // a different run from the snapshot: a strong pulse moves the integrals elsewhere
+    sim.restore(snap);
+    ASSERT_TRUE(sim.set_disturbance_magnitude(0, 8.0));
+    while (sim.step_index() < sim.total_steps()) ASSERT_EQ(sim.step(), Status::kOk) << c;
+    sim.restore(snap);
+    ASSERT_TRUE(sim.set_disturbance_magnitude(0, 2.0));
+    std::size_t i = 0, differ = 0;
+    while (sim.step_index() < sim.total_steps()) {
+      ASSERT_EQ(sim.step(), Status::kOk) << c;
+      differ += sim.sample().fn != first[i++];
+    }
+    EXPECT_EQ(differ, 0u) << c;
+    EXPECT_EQ(i, first.size()) << c;
+  }
+}
+
+}  // namespace
+}  // namespace fuzzyforce
