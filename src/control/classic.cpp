@@ -327,10 +327,12 @@ Status HybridController::update(const ControlInput& in, ControlOutput& out) noex
   const int p = position_rows_;
   const auto n = in.normal.head(p);
   const double e_f = targets_.f_dm - normal_force(in);
-  // motion on I - S through Lambda, active damping on S through Lambda
-  u_.head(p) = in.a_d.head(p) + position_.stiffness * e_.head(p) +
-               position_.damping * e_dot_.head(p);
-  w_.head(p) = u_.head(p) - (n.dot(u_.head(p)) + g_.damping * normal_velocity(in)) * n;
+  // the position PD on I - S and the active damping on S, through Lambda; the reference
+  // acceleration on both (along n it is the path's centripetal acceleration on a curved
+  // surface, which the force loop would otherwise have to supply)
+  u_.head(p) = position_.stiffness * e_.head(p) + position_.damping * e_dot_.head(p);
+  w_.head(p) = in.a_d.head(p) + u_.head(p) -
+               (n.dot(u_.head(p)) + g_.damping * normal_velocity(in)) * n;
   // the force command on S, directly
   f_sub_.head(p) = (targets_.f_dm + g_.kp * e_f + phi_) * n;
   cancel_measured_moment(in);

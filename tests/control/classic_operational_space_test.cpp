@@ -126,7 +126,7 @@ TEST_P(ClassicOperationalSpace, PerfectModelGetsTheLawsTaskAcceleration) {
         break;
       }
       case ControllerType::kHybrid:
-        w.head(p) = T * (a_d + g.hybrid_position.stiffness * e + g.hybrid_position.damping * e_dot) -
+        w.head(p) = a_d + T * (g.hybrid_position.stiffness * e + g.hybrid_position.damping * e_dot) -
                     g.hybrid.damping * v_n * nn;
         f_sub.head(p) = (f_dm + g.hybrid.kp * e_f) * nn;
         break;

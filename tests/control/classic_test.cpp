@@ -173,7 +173,7 @@ TEST(Admittance, OffsetIsClampedPerDirectionAndItsOutwardRateRemoved) {
   EXPECT_LE(n.dot(c.offset_rate().head<2>()), 1e-12);
 }
 
-TEST(Hybrid, MotionOnTheTangentAndDampingThroughLambdaForceCommandDirectly) {
+TEST(Hybrid, PositionOnTheTangentDampingAndFeedforwardThroughLambdaForceCommandDirectly) {
   ControlFixture fx;
   const ClassicSpec::ForceGains g{0.3, 15.0, 90.0, 2.0};
   const ClassicSpec::Pd pos{350.0, 35.0};
@@ -185,8 +185,8 @@ TEST(Hybrid, MotionOnTheTangentAndDampingThroughLambdaForceCommandDirectly) {
     fx.randomise();
     ASSERT_EQ(c.update(fx.in, fx.out), Status::kOk);
     const Hand h(fx);
-    const Eigen::Vector2d a_m = h.a_d + pos.stiffness * h.e + pos.damping * h.e_dot;
-    const Eigen::Vector2d w = h.t * h.t.dot(a_m) - g.damping * h.v_n * h.n;
+    const Eigen::Vector2d pd = pos.stiffness * h.e + pos.damping * h.e_dot;
+    const Eigen::Vector2d w = h.a_d + h.t * h.t.dot(pd) - g.damping * h.v_n * h.n;
     const double e_f = fx.targets.f_dm - h.f_n;
     const Eigen::Vector2d f_sub = (fx.targets.f_dm + g.kp * e_f + phi) * h.n;
     expect_torque(fx.out, h.torque(w, f_sub));

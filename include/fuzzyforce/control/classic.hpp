@@ -145,8 +145,9 @@ class AdmittanceController final : public ClassicController {
 /// `hybrid`: hybrid position/force control, Raibert and Craig's selection S = n n^T (force
 /// along n, position on I - S), in Khatib's unified operational-space form so that the two
 /// subspaces decouple on a rigid surface (the motion command goes through Lambda, the force
-/// command directly):
-///   w = T (a_d + K_p e + K_d e_dot) - b v_n n,   f_sub = f_cmd n,
+/// command directly; the reference acceleration, whose normal part on a curved surface is the
+/// path's centripetal acceleration, through Lambda on both subspaces):
+///   w = a_d + T (K_p e + K_d e_dot) - b v_n n,   f_sub = f_cmd n,
 ///   f_cmd = f_dm + k_p e_f + phi,  phi = k_i int e_f dt clamped to |phi| <= integral_limit.
 /// The active damping b (1/s) acts through Lambda, so the force loop on a compliant surface is
 /// stable for k_i < b (1 + k_p) at every pose (docs/controllers.md).
