@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fuzzyforce/control/fuzzy.hpp"
+#include "fuzzyforce/control/unidirectional.hpp"
 
 namespace fuzzyforce {
 
@@ -39,6 +40,7 @@ fuzzy::RuleBase make_rule_base(const ControllerSpec& spec) {
       return fuzzy::RuleBase(rb.inputs, rb.outputs, rb.rules);
     }
     case ControllerType::kImpedance:
+    case ControllerType::kUnidirectional:
       break;
   }
   throw std::invalid_argument(
@@ -66,9 +68,12 @@ std::unique_ptr<TaskSpaceController> make_task_space_controller(
       return std::make_unique<FuzzyRuleBaseController>(
           std::move(nominal), targets, spec.inertia, make_rule_base(spec), spec.rule_base.signals,
           spec.rule_base.lambda);
+    case ControllerType::kUnidirectional:
+      return std::make_unique<UnidirectionalController>(std::move(nominal), targets,
+                                                        spec.unidirectional);
   }
   throw std::invalid_argument("controller.type: expected one of impedance, fuzzy_unidirectional, "
-                              "fuzzy_rule_set_1, fuzzy_rule_base");
+                              "fuzzy_rule_set_1, fuzzy_rule_base, unidirectional");
 }
 
 }  // namespace
@@ -77,8 +82,12 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             std::shared_ptr<const RobotModel> nominal,
                                             const ForceTargets& targets,
                                             const std::vector<double>& q_rest,
-                                            const std::optional<NominalPayload>& payload) {
+                                            const std::optional<NominalPayload>& payload,
+                                            const std::vector<double>& torque_limits) {
   auto c = make_task_space_controller(spec, std::move(nominal), targets);
+  if (auto* u = dynamic_cast<UnidirectionalController*>(c.get())) {
+    u->set_torque_limits(torque_limits);
+  }
   c->set_singularity_handling(spec.singular_threshold, spec.singular_damping);
   c->set_null_space(spec.null_space.stiffness, spec.null_space.damping, q_rest);
   c->set_orientation(spec.orientation.stiffness, spec.orientation.damping);

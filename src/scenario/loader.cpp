@@ -670,6 +670,28 @@ FuzzySpec read_fuzzy(const Reader& r, const Field& f, bool rule_set_1) {
   return spec;
 }
 
+// controller (type unidirectional): the keys of our law, all optional (control/spec.hpp)
+UnidirectionalSpec read_unidirectional(const Reader& r, const Field& f) {
+  UnidirectionalSpec spec;
+  const auto read = [&](std::string_view key, double& value, const Range& range) {
+    value = r.number_or(r.child(f, key), range, value);
+  };
+  read("force_gain", spec.force_gain, non_negative(""));
+  read("integral_rate", spec.integral_rate, non_negative("1/s"));
+  read("integral_limit", spec.integral_limit, non_negative("N"));
+  read("normal_damping", spec.normal_damping, non_negative("1/s"));
+  read("approach_damping", spec.approach_damping, non_negative("1/s"));
+  read("push_min", spec.push_min, detail::any_number("N"));
+  read("push_max", spec.push_max,
+       between(spec.push_min, true, kInf, true, "N",
+               fmt::format("> controller.push_min = {}", show(spec.push_min))));
+  read("floor_force", spec.floor_force, non_negative("N"));
+  read("floor_gain", spec.floor_gain, non_negative(""));
+  read("tangent_stiffness", spec.tangent_stiffness, non_negative("1/s^2"));
+  read("tangent_damping", spec.tangent_damping, non_negative("1/s"));
+  return spec;
+}
+
 ControllerSpec read_controller(const Reader& r, const Field& f) {
   // normal, normal_min_force, singular_threshold and singular_damping apply to every type
   // one key set per ControllerType, in enum order, named by the one name table
@@ -687,23 +709,37 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
     }
     return keys;
   };
+  const auto without_inertia = [](std::vector<std::string_view> keys) {
+    keys.erase(std::find(keys.begin(), keys.end(), std::string_view("inertia")));
+    return keys;
+  };
   static const std::vector<KeySet> kSets{
       {name(T::kImpedance), with_common({"damping", "stiffness"})},
       {name(T::kFuzzyUnidirectional), with_common({"fuzzy"})},
       {name(T::kFuzzyRuleSet1), with_common({"fuzzy"})},
-      {name(T::kFuzzyRuleBase), with_common({"rule_base"})}};
+      {name(T::kFuzzyRuleBase), with_common({"rule_base"})},
+      // ours: gains per unit apparent mass, so no inertia key
+      {name(T::kUnidirectional), without_inertia(with_common(
+          {"force_gain", "integral_rate", "integral_limit", "normal_damping", "approach_damping",
+           "push_min",
+           "push_max", "floor_force", "floor_gain", "tangent_stiffness", "tangent_damping"}))}};
   r.require_map(f,
-                "a map with type (impedance, fuzzy_unidirectional, fuzzy_rule_set_1 or "
-                "fuzzy_rule_base) and its parameters");
+                "a map with type (impedance, fuzzy_unidirectional, fuzzy_rule_set_1, "
+                "fuzzy_rule_base or unidirectional) and its parameters");
   ControllerSpec spec;
   spec.type = static_cast<T>(read_variant(r, f, "type", kSets));
-  spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));
+  if (spec.type == T::kUnidirectional) {
+    spec.inertia = 1.0;  // the law's gains are per unit mass (control/unidirectional.hpp)
+    spec.unidirectional = read_unidirectional(r, f);
+  } else {
+    spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));
+  }
   if (spec.type == T::kImpedance) {
     spec.damping = r.number(r.child(f, "damping"), non_negative("N s/m"));
     spec.stiffness = r.number(r.child(f, "stiffness"), non_negative("N/m"));
   } else if (spec.type == T::kFuzzyRuleBase) {
     spec.rule_base = detail::read_rule_base(r, r.child(f, "rule_base"));
-  } else {
+  } else if (spec.type != T::kUnidirectional) {
     const Field fuzzy = r.child(f, "fuzzy");
     if (fuzzy.node) spec.fuzzy = read_fuzzy(r, fuzzy, spec.type == T::kFuzzyRuleSet1);
   }

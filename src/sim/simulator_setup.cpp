@@ -89,7 +89,7 @@ Simulator::Simulator(const Scenario& sc)
                         [&] {
                           return make_controller(sc.controller, nominal_,
                                                  make_force_targets(sc.force), sc.initial.q_rest,
-                                                 payload_of(sc.robot));
+                                                 payload_of(sc.robot), sc.actuators.torque_limits);
                         })),
       trajectory_(built(sc.source,
                         [&] { return Trajectory(sc.trajectory, position_rows(plant_->task_dim())); })),

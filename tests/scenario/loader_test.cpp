@@ -644,8 +644,8 @@ const Mutation kMutations[] = {
     {"controller_missing", "controller", "*", "", "controller", "found nothing (missing key)",
      kRoot},
     {"controller_type_missing", "controller", "  type: impedance\n", "", "controller.type",
-     "expected one of impedance, fuzzy_unidirectional, fuzzy_rule_set_1, fuzzy_rule_base, found "
-     "nothing (missing key)",
+     "expected one of impedance, fuzzy_unidirectional, fuzzy_rule_set_1, fuzzy_rule_base, "
+     "unidirectional, found nothing (missing key)",
      kSection},
     {"controller_type_bad", "controller", "type: impedance", "type: pid", "controller.type",
      "found 'pid'"},

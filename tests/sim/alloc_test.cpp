@@ -31,6 +31,7 @@
 #include "fuzzyforce/contact/contact_model.hpp"
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
+#include "fuzzyforce/control/unidirectional.hpp"
 #include "fuzzyforce/model/planar_2link.hpp"
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/sim/build.hpp"
@@ -409,6 +410,35 @@ TEST(ZeroAllocation, FuzzyRuleSet1Update) {
   expect_update_allocates_nothing(ctrl, arm);
 }
 
+// update, advance (the integral and the period), save and load, and under torque limits (the
+// scaled normal effort)
+TEST(ZeroAllocation, UnidirectionalUpdateAdvanceSaveLoad) {
+  const auto model = std::make_shared<const Planar2Link>(Planar2LinkParams{});
+  const Planar2Link& arm = *model;
+  for (bool limited : {false, true}) {
+    UnidirectionalController ctrl(model, ForceTargets{10.0, 12.0, 1.0}, UnidirectionalSpec{});
+    if (limited) ctrl.set_torque_limits({5.0, 5.0});
+    ctrl.activate();
+    expect_update_allocates_nothing(ctrl, arm);
+    const std::vector<ControlInput> inputs = random_inputs(arm, 1000, 0x5eed);
+    ControlOutput out = make_control_output(arm);
+    ControllerState st;
+    double checksum = 0.0;
+    AllocationCounter counter;
+    for (const ControlInput& in : inputs) {
+      ctrl.advance(1e-3);
+      (void)ctrl.update(in, out);
+      ctrl.save(st);
+      ctrl.load(st);
+      checksum += out.tau[0] + ctrl.integral();
+    }
+    counter.stop();
+    EXPECT_EQ(counter.new_calls(), 0);
+    EXPECT_EQ(counter.malloc_calls(), 0);
+    EXPECT_TRUE(std::isfinite(checksum));
+  }
+}
+
 enum class Variant { kPaper, kStrongPulse, kSampledStrongPulse };
 
 const char* to_string(Variant v) {
@@ -494,8 +524,9 @@ std::string case_name(const ::testing::TestParamInfo<StepCase>& info) {
   return std::string(info.param.controller) + "_" + fuzzyforce::to_string(info.param.contact);
 }
 
-constexpr std::array<const char*, 4> kControllers = {"impedance", "fuzzy_unidirectional",
-                                                     "fuzzy_rule_set_1", "fuzzy_rule_base"};
+constexpr std::array<const char*, 5> kControllers = {"impedance", "fuzzy_unidirectional",
+                                                     "fuzzy_rule_set_1", "fuzzy_rule_base",
+                                                     "unidirectional"};
 constexpr std::array<ContactModelType, 4> kContacts = {
     ContactModelType::kKelvinVoigt, ContactModelType::kHuntCrossley,
     ContactModelType::kRigidBilateral, ContactModelType::kRigidUnilateral};

@@ -28,11 +28,14 @@ struct NominalPayload {
 
 /// Every controller type of the scenario schema; the controller shares ownership of `nominal`.
 /// `q_rest` (initial.q_rest; empty: zeros) is the null-space rest posture of a redundant arm;
-/// `payload` what controller.payload_compensation removes from the measured wrench.
+/// `payload` what controller.payload_compensation removes from the measured wrench;
+/// `torque_limits` (actuators.torque_limits; empty: none) the joints' limits, which a law that
+/// knows them (unidirectional) stays inside.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             std::shared_ptr<const RobotModel> nominal,
                                             const ForceTargets& targets,
                                             const std::vector<double>& q_rest = {},
-                                            const std::optional<NominalPayload>& payload = {});
+                                            const std::optional<NominalPayload>& payload = {},
+                                            const std::vector<double>& torque_limits = {});
 
 }  // namespace fuzzyforce

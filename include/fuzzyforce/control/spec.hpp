@@ -62,11 +62,13 @@ enum class ControllerType {
   kFuzzyUnidirectional,  ///< Rule Set 2, closed form eq. 20
   kFuzzyRuleSet1,        ///< Rule Set 1 (d_m and k_m)
   kFuzzyRuleBase,        ///< a rule base declared in the scenario file
+  kUnidirectional,       ///< ours: explicit normal force command (control/unidirectional.hpp)
 };
 
 /// The one name table of ControllerType, in enum order (scenario names).
-inline constexpr std::array<std::string_view, 4> kControllerTypeNames{
-    "impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1", "fuzzy_rule_base"};
+inline constexpr std::array<std::string_view, 5> kControllerTypeNames{
+    "impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1", "fuzzy_rule_base",
+    "unidirectional"};
 
 /// Scenario name of a controller type.
 constexpr std::string_view to_string(ControllerType t) noexcept {
@@ -82,7 +84,28 @@ constexpr std::optional<ControllerType> controller_type_from_name(std::string_vi
 }
 
 /// True for the types whose d_m (and k_m) a fuzzy rule base chooses.
-constexpr bool has_rule_base(ControllerType t) noexcept { return t != ControllerType::kImpedance; }
+constexpr bool has_rule_base(ControllerType t) noexcept {
+  return t == ControllerType::kFuzzyUnidirectional || t == ControllerType::kFuzzyRuleSet1 ||
+         t == ControllerType::kFuzzyRuleBase;
+}
+
+/// controller (type unidirectional): the parameters of our unidirectional force controller
+/// (control/unidirectional.hpp, docs/controllers.md). Every key is optional; these defaults are
+/// the configuration its claims are made for.
+struct UnidirectionalSpec {
+  double force_gain = 0.0;           ///< K_p, on f_dm - f_m, -; keep < 1 under latency
+  double integral_rate = 20.0;       ///< K_i, 1/s: dI/dt = K_i (f_dm - f_m)
+  double integral_limit = 100.0;     ///< I_max, N: |I| <= I_max
+  double normal_damping = 1200.0;    ///< beta_out, 1/s: damping of motion off the surface, per
+                                     ///< unit apparent mass (capped at 1.5 / control period)
+  double approach_damping = 100.0;   ///< beta_in, 1/s: damping of motion into the surface
+  double push_min = -100.0;          ///< u_min, N: the least push the command gives
+  double push_max = 100.0;           ///< u_max, N: the most push the command gives, > u_min
+  double floor_force = 5.0;          ///< f_floor, N: below it the push rises by K_floor per N
+  double floor_gain = 2.0;           ///< K_floor, -: the force floor's gain
+  double tangent_stiffness = 400.0;  ///< k_t, 1/s^2: the path's impedance per unit mass
+  double tangent_damping = 40.0;     ///< d_t, 1/s (with k_t: 20 rad/s, critically damped)
+};
 
 /// controller: paper eq. 7 with fixed (impedance) or fuzzy-tuned (eq. 18-20) d_m, k_m.
 struct ControllerSpec {
@@ -92,6 +115,7 @@ struct ControllerSpec {
   double stiffness = 0.0;  ///< k_m, N/m (impedance)
   FuzzySpec fuzzy;         ///< fuzzy_unidirectional, fuzzy_rule_set_1
   RuleBaseSpec rule_base;  ///< fuzzy_rule_base
+  UnidirectionalSpec unidirectional;  ///< unidirectional (ours)
   NormalSource normal = NormalSource::kGeometry;
   double normal_min_force = 0.5;  ///< N, below this the measured-force normal is not updated
   /// Below this manipulability |det J| (m^2 for a planar arm) J^-1 is replaced by the damped
