@@ -398,6 +398,47 @@ int main(int argc, char** argv) {
            fmt::format("{} / {}", num(u->rms_pulse), num(u->rms_free)),
            stable(*u) ? "yes" : (u->ok ? "no" : "failed: " + u->failure)});
     }
+    // the claims of this table in one paragraph, from the rows above
+    double worst = kInf, worst_ideal = kInf;
+    std::string worst_at, worst_ideal_at, rms_worse;
+    int fuzzy_opens = 0;
+    long our_separations = 0;
+    double mapp = 0.0;
+    bool all_stable = true;
+    for (const Variant& contact : contacts) {
+      const Result* f = find(table, "fuzzy", contact.key, cond.key, "default");
+      const Result* u = find(table, "unidirectional", contact.key, cond.key, "default");
+      const Result* fi = with_ideal ? find("ideal", "fuzzy", contact.key, "ideal", "default") : nullptr;
+      our_separations += u->separations;
+      mapp = std::max(mapp, u->max_mapp);
+      all_stable = all_stable && stable(*u);
+      if (u->rms_pulse > f->rms_pulse) rms_worse += (rms_worse.empty() ? "" : ", ") + contact.key;
+      if (f->opens_without || f->margin <= 0.0) {
+        ++fuzzy_opens;
+      } else if (u->margin / f->margin < worst) {
+        worst = u->margin / f->margin;
+        worst_at = contact.key;
+      }
+      if (fi && fi->margin > 0.0 && u->margin / fi->margin < worst_ideal) {
+        worst_ideal = u->margin / fi->margin;
+        worst_ideal_at = contact.key;
+      }
+    }
+    md += fmt::format(
+        "\nThe runs with no pulse (10 s) pass the arm through an apparent mass along the normal "
+        "of up to {} kg. Over these {} contact models: unidirectional separates {} times with no "
+        "pulse and is {}; the fuzzy controller opens with no pulse on {} of them; where it does "
+        "not, the smallest margin ratio is {} ({}); unidirectional's RMS force error under the "
+        "pulse is above the fuzzy one's on {}.",
+        num(mapp, 3), contacts.size(), our_separations,
+        all_stable ? "stable on all" : "NOT stable on all", fuzzy_opens, num(worst, 3), worst_at,
+        rms_worse.empty() ? "none" : rms_worse);
+    if (with_ideal) {
+      md += fmt::format(" Against the fuzzy controller's margins under ideal conditions the "
+                        "smallest ratio is {} ({}).",
+                        num(worst_ideal, 3), worst_ideal_at);
+    }
+    md += "\n";
   }
   if (wanted("spontaneous")) {
     md += "\n**No pulse, one imperfection at a time: separations / time out of contact (s)**\n\n";
@@ -420,6 +461,13 @@ int main(int argc, char** argv) {
       }
       row(cols);
     }
+    long ours = 0, theirs = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (cells[i].table != "spontaneous") continue;
+      (cells[i].controller == "fuzzy" ? theirs : ours) += results[i].separations;
+    }
+    md += fmt::format("\nSeparations over these {} runs of 10 s: fuzzy {}, unidirectional {}.\n",
+                      single_conditions().size() * contacts.size(), theirs, ours);
   }
   if (wanted("stiffness")) {
     md += "\n**Stiffness range, no pulse (Kelvin-Voigt, undamped): separations, max |f_n - f_dm| "
@@ -438,6 +486,17 @@ int main(int argc, char** argv) {
       }
       row(cols);
     }
+    int unstable = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (cells[i].table == "stiffness" && cells[i].controller == "unidirectional") {
+        unstable += !stable(results[i]);
+      }
+    }
+    md += fmt::format(
+        "\nStable: the run ends without a fault, with no separation, and the force's envelope over "
+        "the last 2 s is no wider than over the first 2 s after t = 0.5 s (or 0.5 N). "
+        "Unidirectional is not stable in {} of these {} runs.\n",
+        unstable, 2 * stiff.size());
   }
   if (wanted("sensitivity")) {
     md += "\n**What bounds the margin: the realistic conditions with one change: margin (N), "
@@ -467,7 +526,12 @@ int main(int argc, char** argv) {
         const Result* u = find("sensitivity", "unidirectional", contact.key, "realistic", s.label);
         if (s.both) {
           const Result* f = find("sensitivity", "fuzzy", contact.key, "realistic", s.label);
-          cols.push_back(fmt::format("{} / {}", cell_text(f), cell_text(u)));
+          std::string text = fmt::format("{} / {}", cell_text(f), cell_text(u));
+          // a torque-limit row: how much normal force the joints could add at the pulse
+          if (s.label.rfind("torque limits", 0) == 0) {
+            text += fmt::format(" (headroom {} N)", num(u->push_headroom, 3));
+          }
+          cols.push_back(text);
         } else {
           cols.push_back(cell_text(u));
         }

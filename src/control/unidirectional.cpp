@@ -30,7 +30,8 @@ UnidirectionalController::UnidirectionalController(std::shared_ptr<const RobotMo
                                                    const ForceTargets& targets,
                                                    const UnidirectionalSpec& params)
     : TaskSpaceController(std::move(nominal), targets, kUnitInertia), p_(params) {
-  tau_n_ = VectorQ::Zero(dof());
+  tau_u_ = VectorQ::Zero(dof());
+  tau_d_ = VectorQ::Zero(dof());
   const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   require(non_negative(p_.force_gain), "force_gain", "a finite number >= 0", p_.force_gain);
   require(non_negative(p_.integral_rate), "integral_rate", "a finite number >= 0 (1/s)",
@@ -103,6 +104,17 @@ void UnidirectionalController::set_torque_limits(const std::vector<double>& limi
   }
 }
 
+double UnidirectionalController::fit(const VectorQ& tau, const VectorQ& add) const noexcept {
+  // the largest s in [0, 1] with |tau_i + s add_i| <= limit_i for every joint (1 without limits;
+  // 0 when tau is already outside on a joint that add would push further out)
+  double s = 1.0;
+  for (int i = 0; i < limits_.size(); ++i) {
+    if (add[i] > 0.0) s = std::min(s, (limits_[i] - tau[i]) / add[i]);
+    if (add[i] < 0.0) s = std::min(s, (-limits_[i] - tau[i]) / add[i]);
+  }
+  return std::clamp(s, 0.0, 1.0);
+}
+
 GainRange UnidirectionalController::gain_range() const noexcept {
   return {p_.normal_damping * kUnitInertia, p_.tangent_stiffness * kUnitInertia};
 }
@@ -145,30 +157,29 @@ Status UnidirectionalController::update(const ControlInput& in, ControlOutput& o
     null_space_torque(data_, ts_, tau0_, tau_null_);
     out.tau += tau_null_;
   }
-  // the normal effort N = -beta (n^T r_dot) Lambda n - u n: the damping acts on the tool's own
-  // normal velocity (the penetration rate of a resting surface), not on n^T e_dot (a tangential
+  // the normal damping acts on the tool's own normal velocity (the penetration rate of a resting surface), not on n^T e_dot (a tangential
   // lag tilts v_d against n, and m_app would multiply it), and it is one-sided: motion off the
   // surface (n^T r_dot > 0) meets beta, motion into it beta_in
   const double n_rdot = n.dot(data_.xdot.head(rows));
   double beta = n_rdot > 0.0 ? p_.normal_damping : p_.approach_damping;
   if (period_ > 0.0) beta = std::min(beta, kMaxDampingPerPeriod / period_);
+  // the push's torque J^T (-u n) and the damping's J^T Lambda (-beta v_n n)
+  task.setZero();
+  task.head(rows) = -u * n;
+  tau_u_.noalias() = data_.J.transpose() * task;
   w_.setZero();
   w_.head(rows) = (-beta * n_rdot) * n;
   task.noalias() = ts_.Mr * w_;
-  task.head(rows) -= u * n;
-  tau_n_.noalias() = data_.J.transpose() * task;
-  // with known torque limits the normal effort is scaled (s in [0, 1]) so that no joint clips:
-  // the arm pushes as hard as it can along n and keeps following the path, where a per-joint
-  // clip would turn the task force off both
-  double scale = 1.0;
-  for (int i = 0; i < limits_.size(); ++i) {
-    const double rest = out.tau[i], add = tau_n_[i];
-    if (add > 0.0) scale = std::min(scale, (limits_[i] - rest) / add);
-    if (add < 0.0) scale = std::min(scale, (-limits_[i] - rest) / add);
-  }
-  scale = std::clamp(scale, 0.0, 1.0);
-  out.tau.noalias() += scale * tau_n_;
-  if (scale < 1.0) last_clamp_ = 2;  // the torque is at a limit: the integral holds
+  tau_d_.noalias() = data_.J.transpose() * task;
+  // with known torque limits the push and then the damping are scaled (s_u, s_d in [0, 1]) so
+  // that no joint clips: the arm pushes as hard as it can along n and keeps following the path,
+  // where a per-joint clip would turn the task force off both; the push comes first, so a large
+  // damping demand never takes the push away
+  const double s_u = fit(out.tau, tau_u_);
+  out.tau.noalias() += s_u * tau_u_;
+  const double s_d = fit(out.tau, tau_d_);
+  out.tau.noalias() += s_d * tau_d_;
+  if (s_u < 1.0 || s_d < 1.0) last_clamp_ = 2;  // a torque is at its limit: the integral holds
   // reported: the normal damping in N s/m (beta m_app), no normal stiffness
   out.d_m = p_.normal_damping * apparent_mass(data_, in.normal);
   out.k_m = 0.0;
@@ -179,7 +190,8 @@ Status UnidirectionalController::update(const ControlInput& in, ControlOutput& o
   out.rot_err = rot_err_;
   out.strengths[0] = u;
   out.strengths[1] = integral_;
-  out.strengths[2] = scale;
+  out.strengths[2] = s_u;
+  out.strengths[3] = s_d;
   if (!out.tau.allFinite()) {
     out.tau.setZero();
     return Status::kNonFinite;

@@ -30,7 +30,8 @@ using testing::ControlFixture;
 struct Hand {
   Eigen::Vector2d tau;       // the whole torque
   Eigen::Vector2d tau_rest;  // without the normal effort
-  Eigen::Vector2d tau_n;     // the normal effort's torque
+  Eigen::Vector2d tau_u;     // the push's torque
+  Eigen::Vector2d tau_d;     // the normal damping's torque
   double u;                  // the push
 };
 
@@ -59,8 +60,9 @@ Hand hand_law(const ControlFixture& fx, const UnidirectionalSpec& p, double I, d
   h.tau_rest = J.transpose() * (Lambda * a + mu + pg);
   const double v_n = n.dot(rdot);
   const double beta = std::min(v_n > 0.0 ? p.normal_damping : p.approach_damping, beta_cap);
-  h.tau_n = J.transpose() * (-beta * v_n * Lambda * n - h.u * n);
-  h.tau = h.tau_rest + h.tau_n;
+  h.tau_u = J.transpose() * (-h.u * n);
+  h.tau_d = J.transpose() * (-beta * v_n * Lambda * n);
+  h.tau = h.tau_rest + h.tau_u + h.tau_d;
   return h;
 }
 
@@ -129,7 +131,8 @@ TEST(UnidirectionalController, FactoryBuildsTheDefaults) {
   EXPECT_EQ(u.params().floor_gain, 2.0);
   EXPECT_EQ(c->gain_range().d_max, 1200.0);
   EXPECT_EQ(c->gain_range().k_max, 400.0);
-  EXPECT_EQ(c->strength_names(), (std::vector<std::string>{"push", "integral", "normal_scale"}));
+  EXPECT_EQ(c->strength_names(),
+            (std::vector<std::string>{"push", "integral", "push_scale", "damping_scale"}));
 }
 
 // update() is a function of (state, input); advance(dt) integrates dI/dt = K_i (f_dm - f_m)
@@ -225,47 +228,57 @@ TEST(UnidirectionalController, DampingIsCappedByTheControlPeriod) {
   EXPECT_EQ(checked, 150);
 }
 
-// with torque limits the normal effort is scaled by the largest s in [0, 1] that keeps every
-// joint inside its limit, and the rest of the torque is left as it is
-TEST(UnidirectionalController, TorqueLimitsScaleTheNormalEffort) {
+// the largest s in [0, 1] with |tau + s add| inside the limits on every joint
+double fit(const Eigen::Vector2d& tau, const Eigen::Vector2d& add, const std::vector<double>& lim) {
+  double s = 1.0;
+  for (int i = 0; i < 2; ++i) {
+    const double L = lim[static_cast<std::size_t>(i)];
+    if (add[i] > 0.0) s = std::min(s, (L - tau[i]) / add[i]);
+    if (add[i] < 0.0) s = std::min(s, (-L - tau[i]) / add[i]);
+  }
+  return std::clamp(s, 0.0, 1.0);
+}
+
+// with torque limits the push and then the damping are scaled by the largest s_u, then s_d, in
+// [0, 1] that keep every joint inside its limit, and the rest of the torque is left as it is
+TEST(UnidirectionalController, TorqueLimitsScaleThePushThenTheDamping) {
   ControlFixture fx;
   UnidirectionalSpec p;
   UnidirectionalController ctrl(fx.model, fx.targets, p);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  int scaled = 0;
-  for (int k = 0; k < 200; ++k) {
+  int push_scaled = 0, damping_scaled = 0;
+  for (int k = 0; k < 300; ++k) {
     fx.randomise();
     const Hand h = hand_law(fx, p, 0.0, kNoCap);
     // limits between the rest torque and the full torque of each joint (or well above)
     std::vector<double> lim(2);
     for (int i = 0; i < 2; ++i) {
-      const double lo = std::abs(h.tau_rest[i]) + 1e-3, hi = std::abs(h.tau[i]) + 1.0;
+      const double lo = std::abs(h.tau_rest[i]) + 1e-3;
+      const double hi = std::abs(h.tau_rest[i]) + std::abs(h.tau_u[i]) + std::abs(h.tau_d[i]);
       lim[static_cast<std::size_t>(i)] = lo + u(rng) * std::max(hi - lo, 1.0);
     }
     ctrl.set_torque_limits(lim);
     ctrl.activate();
     ASSERT_EQ(ctrl.update(fx.in, fx.out), Status::kOk);
-    double s = 1.0;
-    for (int i = 0; i < 2; ++i) {
-      const double L = lim[static_cast<std::size_t>(i)];
-      if (h.tau_n[i] > 0.0) s = std::min(s, (L - h.tau_rest[i]) / h.tau_n[i]);
-      if (h.tau_n[i] < 0.0) s = std::min(s, (-L - h.tau_rest[i]) / h.tau_n[i]);
-    }
-    s = std::clamp(s, 0.0, 1.0);
-    EXPECT_LT(rel(fx.out.tau, h.tau_rest + s * h.tau_n), 1e-10) << "state " << k;
-    EXPECT_NEAR(fx.out.strengths[2], s, 1e-12);
+    const double s_u = fit(h.tau_rest, h.tau_u, lim);
+    const double s_d = fit(h.tau_rest + s_u * h.tau_u, h.tau_d, lim);
+    EXPECT_LT(rel(fx.out.tau, h.tau_rest + s_u * h.tau_u + s_d * h.tau_d), 1e-10) << "state " << k;
+    EXPECT_NEAR(fx.out.strengths[2], s_u, 1e-12);
+    EXPECT_NEAR(fx.out.strengths[3], s_d, 1e-12);
     for (int i = 0; i < 2; ++i) {
       EXPECT_LE(std::abs(fx.out.tau[i]), lim[static_cast<std::size_t>(i)] * (1.0 + 1e-12));
     }
-    scaled += s < 1.0;
-    // a scaled effort holds the integral (the torque is at its limit)
-    if (s < 1.0) {
+    push_scaled += s_u < 1.0;
+    damping_scaled += s_u == 1.0 && s_d < 1.0;
+    // a scaled effort holds the integral (a torque is at its limit)
+    if (s_u < 1.0 || s_d < 1.0) {
       ctrl.advance(0.01);
       EXPECT_EQ(ctrl.integral(), 0.0);
     }
   }
-  EXPECT_GT(scaled, 50);
+  EXPECT_GT(push_scaled, 30);
+  EXPECT_GT(damping_scaled, 30);
   EXPECT_THROW(ctrl.set_torque_limits({10.0}), std::invalid_argument);
   EXPECT_THROW(ctrl.set_torque_limits({10.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(ctrl.set_torque_limits({10.0, std::nan("")}), std::invalid_argument);

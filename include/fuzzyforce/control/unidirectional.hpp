@@ -19,10 +19,12 @@
 ///               limit, and below f_min (contact nearly lost) it may climb back to 0, no higher
 ///   the path    a = a_d + P (k_t e + d_t e_dot) (a pose's angular rows: the orientation
 ///               impedance), tau_rest = J^T [Lambda a + mu + p] + N^T tau_0 (a redundant arm)
-///   the normal  N = -beta(v_n) v_n Lambda n - u n, beta = beta_out off the surface and beta_in
-///               into it, capped at 1.5 / T (T the control period, from advance)
-///   torque      tau = tau_rest + s J^T N, s in [0, 1] the largest that keeps every joint inside
-///               its torque limit (s = 1 without limits)
+///   the normal  the push -u n and the damping -beta(v_n) v_n Lambda n, beta = beta_out off the
+///               surface and beta_in into it, capped at 1.5 / T (T the control period, from
+///               advance)
+///   torque      tau = tau_rest + s_u J^T (-u n) + s_d J^T Lambda (-beta v_n n), s_u then s_d
+///               the largest in [0, 1] that keep every joint inside its torque limit (1 without
+///               limits)
 /// On a rigid surface (v_n = 0) the normal force is f_n = u - n^T f~ + m_app (kappa - n^T a),
 /// kappa the surface's normal acceleration: the arm pushes with u and nothing in the force loop
 /// is multiplied by m_app, so the loop stays stable when m_app is large. On a compliant surface
@@ -56,10 +58,10 @@ class UnidirectionalController final : public TaskSpaceController {
   void load(const ControllerState& s) noexcept override;
   Status update(const ControlInput& in, ControlOutput& out) noexcept override;
   const char* type_name() const noexcept override { return "unidirectional"; }
-  /// The push u and the integral I of each update (N) and the scale of the normal effort
-  /// (1: unscaled), as three CSV columns.
+  /// The push u and the integral I of each update (N) and the scales of the push and of the
+  /// normal damping under torque limits (1: unscaled), as four CSV columns.
   std::vector<std::string> strength_names() const override {
-    return {"push", "integral", "normal_scale"};
+    return {"push", "integral", "push_scale", "damping_scale"};
   }
   /// The joints' torque limits (N m, dof values, each > 0; empty: none), which the law keeps
   /// inside by scaling its normal effort. Configure-time; throws std::invalid_argument.
@@ -72,13 +74,17 @@ class UnidirectionalController final : public TaskSpaceController {
   double integral() const noexcept { return integral_; }
 
  private:
+  // the largest s in [0, 1] that keeps tau + s add inside the torque limits
+  double fit(const VectorQ& tau, const VectorQ& add) const noexcept;
+
   UnidirectionalSpec p_;
   double integral_ = 0.0;   // I, N
   double last_error_ = 0.0; // f_dm - f_m of the last update, N
   int last_clamp_ = 0;      // -1: u at u_min, +1: at u_max, 0: free (last update)
   bool last_below_min_ = false;  // f_m < f_min at the last update
   VectorQ limits_;          // torque limits, N m (empty: none)
-  VectorQ tau_n_;           // the normal effort's torque J^T N
+  VectorQ tau_u_;           // the push's torque J^T (-u n)
+  VectorQ tau_d_;           // the normal damping's torque
   double period_ = 0.0;     // the last advance's dt: the control period, s (0: not known yet)
 };
 
