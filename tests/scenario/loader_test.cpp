@@ -773,7 +773,7 @@ const Mutation kMutations[] = {
      kRoot},
     {"controller_type_missing", "controller", "  type: impedance\n", "", "controller.type",
      "expected one of impedance, fuzzy_unidirectional, fuzzy_rule_set_1, fuzzy_rule_base, "
-     "force_pi, impedance_force_tracking, admittance, hybrid, parallel, "
+     "force_pi, impedance_force_tracking, admittance, hybrid, parallel, unidirectional, "
      "found nothing (missing key)",
      kSection},
     {"controller_type_bad", "controller", "type: impedance", "type: pid", "controller.type",
