@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
             "unknown key, expected one of type, force_gain, integral_rate"},
         Bad{"inertia_why", "  inertia: 1.2", "controller.inertia",
             "('inertia' applies to type impedance, fuzzy_unidirectional, fuzzy_rule_set_1, "
-            "fuzzy_rule_base, not unidirectional)"},
+            "fuzzy_rule_base, impedance_force_tracking, not unidirectional)"},
         Bad{"fuzzy", "  fuzzy: {d_small: 5}", "controller.fuzzy",
             "('fuzzy' applies to type fuzzy_unidirectional, fuzzy_rule_set_1, not unidirectional)"},
         Bad{"misspelt", "  floor_gian: 2", "controller.floor_gian", "(did you mean 'floor_gain'?)"},
