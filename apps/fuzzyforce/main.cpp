@@ -88,7 +88,7 @@ std::string find_scenario_dir(const std::string& given) {
 }
 
 int cmd_reproduce(const std::string& study, const std::string& out, const std::string& scenarios,
-                  int jobs, bool no_figures, bool force) {
+                  int jobs, bool no_figures, bool force, bool no_real_arms) {
   if (study != "huang2003") {
     throw std::invalid_argument(
         fmt::format("reproduce: unknown study '{}', expected huang2003", study));
@@ -103,6 +103,7 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   opt.scenario_dir = find_scenario_dir(scenarios);
   opt.jobs = jobs;
   opt.figures = !no_figures;
+  opt.real_arms = !no_real_arms;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string table = reproduce_huang2003(opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -151,7 +152,7 @@ int main(int argc, char** argv) {
 
   std::string rep_study, rep_out = "out/huang2003", rep_scen;
   int rep_jobs = 0;
-  bool rep_nofig = false, rep_force = false;
+  bool rep_nofig = false, rep_force = false, rep_noarms = false;
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's study (huang2003)");
   rep->add_option("study", rep_study, "study name: huang2003")->required();
   rep->add_option("--out", rep_out, "output folder")->capture_default_str();
@@ -159,6 +160,7 @@ int main(int argc, char** argv) {
   rep->add_option("--jobs", rep_jobs, "worker threads (0: all cores)")->capture_default_str();
   rep->add_flag("--no-figures", rep_nofig, "skip gnuplot");
   rep->add_flag("--force", rep_force, "overwrite a report already in --out");
+  rep->add_flag("--no-real-arms", rep_noarms, "skip the section On real arms (the 3-D scenarios)");
 
   std::string rob_out = "out/robustness.md", rob_scen;
   int rob_jobs = 0;
@@ -192,7 +194,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);
-    if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
+    if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force,
+                                    rep_noarms);
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
     if (*dyn.app) return run_dynamics(dyn);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <filesystem>
 #include <iterator>
 #include <limits>
 
@@ -18,6 +19,7 @@
 namespace fuzzyforce {
 
 namespace st = huang2003;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -129,6 +131,17 @@ std::pair<std::string, std::string> surface_cells(const SurfaceSpec& s) {
   } else if (s.type == "ellipse") {
     here = fmt::format("ellipse, centre ({}), semi-axes {} m and {} m, angle {} rad",
                        joined(s.center), s.semi_axes[0], s.semi_axes[1], s.angle);
+  } else if (s.type == "sphere") {
+    here = fmt::format("sphere, centre ({}), radius {} m", joined(s.center), s.radius);
+  } else if (s.type == "cylinder") {
+    here = fmt::format("cylinder, axis through ({}) along ({}), radius {} m", joined(s.point),
+                       joined(s.axis), s.radius);
+  } else if (s.type == "heightfield") {
+    here = fmt::format("heightfield {}, node (0, 0) at ({}), spacing ({}) m",
+                       fs::path(s.file).filename().string(), joined(s.origin), joined(s.spacing));
+  } else if (s.type == "mesh") {
+    here = fmt::format("mesh {}, scale {}, offset ({}) m", fs::path(s.file).filename().string(),
+                       s.scale, joined(s.origin));
   } else {
     here = fmt::format("{} through ({}), outward normal ({})", s.type, joined(s.point),
                        joined(s.normal));
@@ -726,6 +739,8 @@ std::string report_markdown(const ReportData& rd) {
   md += metrics_table(rd, fv.key) + "\n";
   md += fmt::format("## Every environment ({} pulse)\n\n", main_dir.key) + all_variants_table(rd) +
         "\n";
+
+  md += rd.real_arms;
 
   if (!rd.figures.empty()) {
     md +=

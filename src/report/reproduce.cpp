@@ -16,6 +16,7 @@
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/report/figures.hpp"
 #include "fuzzyforce/report/markdown.hpp"
+#include "fuzzyforce/report/real_arms.hpp"
 #include "fuzzyforce/report/study.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
@@ -430,6 +431,15 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
   rd.n_Mrinv_n = a;
   rd.rigid_margin_closed_form = fz.force.desired / (fz.controller.inertia * rd.n_Mrinv_n);
   rd.max_gravity_torque_Nm = max_gravity_torque_on_reference(imp);
+
+  if (opt.real_arms) {
+    RealArmsOptions ra;
+    ra.out_dir = opt.out_dir;
+    ra.scenario_dir = opt.scenario_dir;
+    ra.jobs = opt.jobs;
+    ra.figures = opt.figures;
+    rd.real_arms = real_arms_markdown(real_arms_study(ra));
+  }
 
   std::vector<std::string> figures;
   if (opt.figures) figures = make_figures(rd);

@@ -45,6 +45,8 @@ struct ReportData {
   /// runs at the m_m predicted to open the contact at the printed pulse: (run name, m_m)
   std::vector<std::pair<std::string, double>> mm_checks;
   std::vector<CompliantCheck> compliant_checks;
+  /// the section "On real arms" (report/real_arms.hpp), Markdown; empty when not run
+  std::string real_arms;
 };
 
 /// The environment of the figures and of the side-by-side metrics: the shipped scenarios' own

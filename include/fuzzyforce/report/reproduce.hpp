@@ -20,6 +20,7 @@ struct ReproduceOptions {
   std::string scenario_dir;  ///< folder holding huang2003-impedance.yaml and huang2003-fuzzy.yaml
   int jobs = 0;              ///< worker threads (0: all cores)
   bool figures = true;       ///< run gnuplot
+  bool real_arms = true;     ///< the section "On real arms" (report/real_arms.hpp)
 };
 
 /// One environment of the study.
