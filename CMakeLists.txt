@@ -54,6 +54,7 @@ ff_layer(ff_sim       AREA sim
 ff_layer(ff_scenario  AREA scenario   DEPS ff_sim PRIVATE_DEPS yaml-cpp fmt::fmt)
 ff_layer(ff_report    AREA report     DEPS ff_scenario PRIVATE_DEPS fmt::fmt TBB::tbb)
 ff_layer(ff_sweep     AREA sweep      DEPS ff_scenario PRIVATE_DEPS fmt::fmt TBB::tbb)
+ff_layer(ff_arena     AREA arena      DEPS ff_sweep PRIVATE_DEPS fmt::fmt)
 
 add_library(fuzzyforce INTERFACE)
 add_library(fuzzyforce::fuzzyforce ALIAS fuzzyforce)

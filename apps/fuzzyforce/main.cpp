@@ -14,6 +14,7 @@
 
 #include "fuzzyforce/report/reproduce.hpp"
 #include "fuzzyforce/report/robustness.hpp"
+#include "cmd_arena.hpp"
 #include "cmd_dynamics.hpp"
 #include "cmd_sweep.hpp"
 #include "exit_codes.hpp"
@@ -177,6 +178,9 @@ int main(int argc, char** argv) {
   SweepCommands sweep_opts;
   add_sweep_commands(app, sweep_opts);
 
+  ArenaCommands arena_opts;
+  add_arena_commands(app, arena_opts);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -189,6 +193,8 @@ int main(int argc, char** argv) {
   bool handled = false;
   const int sweep_code = run_sweep_commands(sweep_opts, handled);
   if (handled) return sweep_code;
+  const int arena_code = run_arena_commands(arena_opts, handled);
+  if (handled) return arena_code;
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);

@@ -125,7 +125,7 @@ class FolderLock {
 };
 
 // the to-do list: this shard's runs not yet in results.csv; prepares the folder
-std::vector<std::size_t> prepare(const SweepSpec& spec, const SweepOptions& opt,
+std::vector<std::size_t> prepare(const SweepInfo& info, const SweepOptions& opt,
                                  SweepSummary& summary, std::optional<FolderLock>& lock) {
   const fs::path out(opt.out_dir);
   std::error_code ec;
@@ -139,10 +139,9 @@ std::vector<std::size_t> prepare(const SweepSpec& spec, const SweepOptions& opt,
         fmt::format("{}: cannot create folder ({})", opt.out_dir, ec.message()));
   }
   lock.emplace(opt.out_dir);
-  const SweepInfo info = sweep_info(spec, opt.shard, opt.shards);
   const std::string info_path = (out / "sweep.json").string();
   summary.results = (out / "results.csv").string();
-  const std::size_t n = spec.run_count();
+  const std::size_t n = info.runs;
   std::vector<char> done(n, 0);
   if (fs::exists(summary.results, ec) && opt.resume && !opt.force) {
     if (fs::exists(info_path, ec)) {
@@ -152,7 +151,7 @@ std::vector<std::size_t> prepare(const SweepSpec& spec, const SweepOptions& opt,
         throw std::invalid_argument(fmt::format(
             "{}: --resume: expected the sweep that wrote this folder ({}, shard {}/{}), found "
             "another sweep or shard ({}, shard {}/{}); use another --out or --force",
-            info_path, old.sweep, old.shard, old.shards, spec.source, opt.shard, opt.shards));
+            info_path, old.sweep, old.shard, old.shards, info.sweep, opt.shard, opt.shards));
       }
     }
     done = read_done_runs(summary.results, info.header, n);
@@ -188,9 +187,38 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   }
   const bool plotting = opt.plot && opt.shards == 1 && spec.plot.kind != PlotSpec::Kind::kNone;
   if (plotting) require_sweep_gnuplot();
+  RowJob job;
+  job.info = sweep_info(spec, opt.shard, opt.shards);
+  job.row = [&spec, &opt](std::size_t index, const std::atomic<bool>* stop) {
+    const std::string dir =
+        opt.keep_timeseries
+            ? (fs::path(opt.out_dir) / "runs" / fmt::format("{}", index)).string()
+            : std::string();
+    return sweep_row(spec, index, dir, stop);
+  };
+  SweepSummary summary = run_rows(job, opt);
+  if (plotting && !summary.interrupted) summary.images = plot_sweep(spec.plot, opt.out_dir);
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+SweepSummary run_rows(const RowJob& job, const SweepOptions& opt,
+                      std::vector<std::string>* lines) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (opt.shards == 0 || opt.shard >= opt.shards) {
+    throw std::invalid_argument(
+        fmt::format("--shard: expected K/N with 0 <= K < N, found {}/{}", opt.shard, opt.shards));
+  }
+  const bool in_memory = opt.out_dir.empty();
   SweepSummary summary;
   std::optional<FolderLock> lock;
-  const std::vector<std::size_t> todo = prepare(spec, opt, summary, lock);
+  std::vector<std::size_t> todo;
+  if (in_memory) {
+    for (std::size_t i = opt.shard; i < job.info.runs; i += opt.shards) todo.push_back(i);
+    summary.total = todo.size();
+  } else {
+    todo = prepare(job.info, opt, summary, lock);
+  }
 
   Collector collector;
   std::atomic<std::size_t> next{0}, finished{0};
@@ -205,7 +233,17 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   const auto stopping = [&] { return halt.load() || (opt.stop != nullptr && opt.stop->load()); };
 
   // the monitor: periodic append + fsync of released rows, and the progress
-  ResultsAppender appender(summary.results);
+  std::optional<ResultsAppender> appender;
+  if (!in_memory) appender.emplace(summary.results);
+  std::string kept;  // in memory: every row, in to-do order
+  const auto emit = [&](const std::string& rows) {
+    if (rows.empty()) return;
+    if (appender) {
+      appender->append(rows);
+    } else {
+      kept += rows;
+    }
+  };
   SweepProgress progress(opt.progress_stream, opt.progress, summary.total, summary.done_before);
   std::mutex monitor_mutex;
   std::condition_variable wake;
@@ -220,8 +258,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
           collector.ready_rows() >= kFlushRows) {
         last_flush = now;
         try {
-          const std::string rows = collector.take(false);
-          if (!rows.empty()) appender.append(rows);
+          emit(collector.take(false));
         } catch (...) {
           fail();
         }
@@ -235,11 +272,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
       const std::size_t p = next.fetch_add(1);
       if (p >= todo.size()) return;
       try {
-        const std::string dir =
-            opt.keep_timeseries
-                ? (fs::path(opt.out_dir) / "runs" / fmt::format("{}", todo[p])).string()
-                : std::string();
-        std::optional<SweepRow> row = sweep_row(spec, todo[p], dir, opt.stop);
+        std::optional<SweepRow> row = job.row(todo[p], opt.stop);
         if (!row) return;
         collector.add(p, std::move(*row));
         ++finished;
@@ -270,14 +303,21 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   monitor.join();
 
   // everything that finished, then the rows in run order
-  appender.append(collector.take(true));
-  sort_results(summary.results);
+  emit(collector.take(true));
+  if (!in_memory) sort_results(summary.results);
   progress.finish(finished.load());
   summary.done_now = finished.load();
   collector.summarize(summary);
   if (error) std::rethrow_exception(error);
   summary.interrupted = summary.done_before + summary.done_now < summary.total;
-  if (plotting && !summary.interrupted) summary.images = plot_sweep(spec.plot, opt.out_dir);
+  if (lines != nullptr) {
+    lines->clear();
+    std::size_t start = 0;
+    for (std::size_t end = kept.find('\n'); end != std::string::npos;
+         start = end + 1, end = kept.find('\n', start)) {
+      lines->push_back(kept.substr(start, end - start));
+    }
+  }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

@@ -8,10 +8,12 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fuzzyforce/sweep/results.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
 namespace fuzzyforce {
@@ -72,6 +74,23 @@ struct SweepRow {
 std::optional<SweepRow> sweep_row(const SweepSpec& spec, std::size_t index,
                                   const std::string& timeseries_dir = {},
                                   const std::atomic<bool>* stop = nullptr);
+
+/// Rows that are not runs of a sweep file but are computed and stored the same way (the arena's
+/// cells, the tuner's candidates): `info` names them (sweep.json: the source, a fingerprint of
+/// everything that decides the rows, their count and the results.csv header; plot kind none) and
+/// `row(index, stop)` computes row `index` (its line starts with the index, as results.csv's do),
+/// or returns nullopt when `stop` turned true first. Called from several threads at once.
+struct RowJob {
+  SweepInfo info;
+  std::function<std::optional<SweepRow>(std::size_t index, const std::atomic<bool>* stop)> row;
+};
+
+/// Runs a RowJob as run_sweep runs a sweep: the same oneTBB arena of `jobs` workers, results.csv
+/// and sweep.json in `out_dir` (append + fsync, --resume by the fingerprint, sorted at the end),
+/// the same progress. With an empty `out_dir` nothing is written and the rows (without '\n', in
+/// index order) go to `lines`. keep_timeseries and plot are ignored (the row function decides).
+SweepSummary run_rows(const RowJob& job, const SweepOptions& options,
+                      std::vector<std::string>* lines = nullptr);
 
 struct MergeOptions {
   std::string out_dir;
