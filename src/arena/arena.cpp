@@ -31,6 +31,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kStabilitySpan = 2.0;       // s: the early and late windows
 constexpr double kStabilityTolerance = 0.5;  // N
+constexpr double kStabilityGrowth = 2.0;     // late / early envelope that counts as growing
 constexpr double kOvershootWindow = 0.5;     // s after the first contact
 }  // namespace
 
@@ -199,7 +200,7 @@ void free_run(const Scenario& base, CellResult& r) {
   r.peak_over_fmax_N = std::max(0.0, mt.max_normal_force_N - sc.force.max);
   r.over_max_s = mt.over_max_s;
   r.stability = stability(t, fn, sc.force.desired, sc.metrics.from, kStabilitySpan,
-                          kStabilityTolerance, faulted);
+                          kStabilityTolerance, kStabilityGrowth, faulted);
 }
 
 void approach_run(const Scenario& base, CellResult& r, const std::string& trace_path) {
@@ -327,7 +328,10 @@ std::string run_arena(const ArenaOptions& opt) {
   std::vector<std::string> header{"index"};
   for (const auto& c : cell_columns()) header.push_back(c);
   std::string header_line;
-  for (std::size_t i = 0; i < header.size(); ++i) header_line += (i ? "," : "") + header[i];
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (i > 0) header_line += ',';
+    header_line += header[i];
+  }
 
   RowJob job;
   job.info.sweep = opt.quick ? "fuzzyforce arena --quick" : "fuzzyforce arena";

@@ -540,7 +540,8 @@ void plots(const std::string& dir, const Table& t) {
           const auto* r = t.find(arm, cond, contact, c);
           double m = r == nullptr ? std::nan("") : t.num(*r, "margin_N");
           if (r != nullptr && (t.at(*r, "opens_without_pulse") == "1" || m <= 0.0)) m = 0.1;
-          dat += " " + (std::isfinite(m) ? format_number(m) : std::string("NaN"));
+          dat += ' ';
+          dat += std::isfinite(m) ? format_number(m) : std::string("NaN");
         }
         dat += "\n";
       }
@@ -590,10 +591,16 @@ std::string write_arena_outputs(const std::string& dir, const std::vector<std::s
                                 double wall_s) {
   const Table t{header, rows};
   std::string csv;
-  for (std::size_t i = 0; i < header.size(); ++i) csv += (i ? "," : "") + header[i];
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (i > 0) csv += ',';
+    csv += header[i];
+  }
   csv += "\n";
   for (const auto& r : rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) csv += (i ? "," : "") + sweep_detail::csv_field(r[i]);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i > 0) csv += ',';
+      csv += sweep_detail::csv_field(r[i]);
+    }
     csv += "\n";
   }
   const fs::path out(dir);

@@ -21,7 +21,7 @@ Overshoot first_contact_overshoot(const std::vector<double>& t, const std::vecto
 }
 
 Stability stability(const std::vector<double>& t, const std::vector<double>& fn, double f_dm,
-                    double from, double span, double tolerance, bool faulted) {
+                    double from, double span, double tolerance, double growth, bool faulted) {
   Stability s;
   const std::size_t n = std::min(t.size(), fn.size());
   if (n == 0) return s;
@@ -31,7 +31,7 @@ Stability stability(const std::vector<double>& t, const std::vector<double>& fn,
     if (t[i] >= from && t[i] <= from + span) s.early_N = std::max(s.early_N, dev);
     if (t[i] >= t_end - span) s.late_N = std::max(s.late_N, dev);
   }
-  s.stable = !faulted && s.late_N <= std::max(s.early_N, tolerance);
+  s.stable = !faulted && s.late_N <= growth * std::max(s.early_N, tolerance);
   return s;
 }
 

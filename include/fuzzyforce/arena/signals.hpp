@@ -26,15 +26,17 @@ Overshoot first_contact_overshoot(const std::vector<double>& t, const std::vecto
 
 /// Stability over a run [from, t_end] (t_end: the last sample): the envelope
 /// A(a, b) = max |f_n - f_dm| over samples with a <= t <= b; the run is stable when it did not
-/// fault and A(t_end - span, t_end) <= max(A(from, from + span), tolerance): a growing
-/// oscillation makes the late envelope wider than the early one, a decaying or steady one does
-/// not (a tolerance in N keeps a run that settles to nearly nothing from being judged on noise).
+/// fault and A(t_end - span, t_end) <= growth * max(A(from, from + span), tolerance): a growing
+/// oscillation makes the late envelope many times wider than the early one, a decaying or
+/// steady one does not. The factor `growth` (> 1) leaves room for a force error that follows
+/// the pose along the path (the arm's apparent mass changes along the paper's circle), and the
+/// tolerance in N keeps a run that settles to nearly nothing from being judged on noise.
 struct Stability {
   double early_N = 0.0;  ///< A(from, from + span)
   double late_N = 0.0;   ///< A(t_end - span, t_end)
   bool stable = false;
 };
 Stability stability(const std::vector<double>& t, const std::vector<double>& fn, double f_dm,
-                    double from, double span, double tolerance, bool faulted);
+                    double from, double span, double tolerance, double growth, bool faulted);
 
 }  // namespace fuzzyforce::arena

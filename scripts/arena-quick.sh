@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# CI check of the arena: builds nothing; runs `build/fuzzyforce arena --quick` into a temporary
+# folder and checks that arena.csv, arena.json, arena.md and the figures exist and parse
+# (every row complete, every cell ok, the JSON valid and with one entry per row).
+#   scripts/arena-quick.sh [BINARY]     (default build/fuzzyforce)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin="${1:-build/fuzzyforce}"
+[ -x "$bin" ] || { echo "error: $bin not found; build it first" >&2; exit 1; }
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+start=$(date +%s)
+"$bin" arena --quick --out "$out/arena" --jobs 2 > "$out/stdout.txt"
+for f in arena.csv arena.json arena.md margin_paper_ideal.png margin_paper_realistic.png \
+         approach_paper_realistic_rigid_unilateral.png; do
+  [ -s "$out/arena/$f" ] || { echo "error: arena --quick: $f missing or empty" >&2; exit 1; }
+done
+python3 - "$out/arena" <<'PY'
+import csv, json, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(f"{d}/arena.csv")))
+assert len(rows) > 0, "arena.csv: no rows"
+for r in rows:
+    assert None not in r.values() and None not in r, f"arena.csv: row {r.get('index')} incomplete"
+    assert r["status"] == "ok", f"arena.csv: cell {r['index']} failed: {r['failure']}"
+    float(r["margin_N"]); float(r["rms_force_error_N"])
+j = json.load(open(f"{d}/arena.json"))
+assert len(j["cells"]) == len(rows), "arena.json: cells differ from arena.csv"
+assert j["ratios"] and j["ranking"], "arena.json: no ratios or ranking"
+md = open(f"{d}/arena.md").read()
+assert "## Ranking" in md and "| --- |" in md, "arena.md: no tables"
+print(f"arena --quick: {len(rows)} cells ok")
+PY
+echo "arena --quick: $(( $(date +%s) - start )) s"
