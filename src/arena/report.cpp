@@ -130,11 +130,12 @@ struct Ranking {
   std::vector<std::string> ctrls;  // sorted best first
   std::map<std::string, double> mean;
   std::map<std::string, std::map<std::string, double>> per_metric;  // ctrl -> metric -> mean
+  std::set<std::string> discriminating;  // metrics on which not every entry ties
 };
 
 // over the tuned entries (the reference entries are not ranked)
 Ranking rank(const Table& t, const std::string& arm, const std::string& cond) {
-  Ranking rk{arm, cond, {}, {}, {}};
+  Ranking rk{arm, cond, {}, {}, {}, {}};
   std::vector<std::string> ctrls;
   for (const auto& c : t.values("controller", arm)) {
     if (c.find('@') == std::string::npos) ctrls.push_back(c);
@@ -152,6 +153,9 @@ Ranking rank(const Table& t, const std::string& arm, const std::string& cond) {
       std::vector<double> v;
       for (const auto* r : rows) v.push_back(rank_value(t, *r, m));
       const std::vector<double> rr = ranks(v, m.higher_better);
+      if (std::any_of(rr.begin(), rr.end(), [](double x) { return x != 1.0; })) {
+        rk.discriminating.insert(m.key);
+      }
       for (std::size_t i = 0; i < ctrls.size(); ++i) {
         sum[ctrls[i]] += rr[i];
         msum[ctrls[i]][m.key] += rr[i];
@@ -375,7 +379,7 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
   md += "## What each controller is good and bad at\n\n";
   md += "From the ranking tables above: a metric is a strength where the controller's mean rank "
         "on it is among the best third of the entries, a weakness where it is among the worst "
-        "third; the counts are over the cells of the paper's arm (and the Panda's where run).\n\n";
+        "third (metrics on which every entry ties are neither); the counts are over the cells of the paper's arm (and the Panda's where run).\n\n";
   for (const auto& c : t.values("controller")) {
     if (c.find('@') != std::string::npos) continue;
     std::vector<std::string> good, bad;
@@ -383,6 +387,7 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
       if (rk.mean.count(c) == 0) continue;
       const double n = static_cast<double>(rk.ctrls.size());
       for (const RankMetric& m : rank_metrics()) {
+        if (rk.discriminating.count(m.key) == 0) continue;  // every entry ties: no strength
         const double v = rk.per_metric.at(c).at(m.key);
         const std::string where = fmt::format("{} ({} {}, mean rank {})", m.label, rk.arm,
                                               rk.condition, num(v, 2));
