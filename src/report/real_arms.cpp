@@ -92,20 +92,27 @@ std::vector<std::string> make_arm_figures(const RealArmsData& d) {
     if (arm.task == "planar") continue;  // the paper's arm: its figures are the report's own
     const ContactVariant& v = figure_variant_of(d, arm);
     const std::string name = fmt::format("arms_{}", arm.name);
-    std::string runs[2], files[2];
+    // files: as gnuplot reads them from out_dir; paths: to read their headers from here
+    std::string files[2], paths[2];
     for (int c = 0; c < 2; ++c) {
-      runs[c] = run_folder(arm.name, c == 0 ? "impedance" : "fuzzy", v.key);
-      files[c] = (fs::path(d.out_dir) / "runs" / runs[c] / "timeseries.csv").string();
+      files[c] = "runs/" + run_folder(arm.name, c == 0 ? "impedance" : "fuzzy", v.key) +
+                 "/timeseries.csv";
+      paths[c] = (fs::path(d.out_dir) / files[c]).string();
     }
-    const std::string& f0 = files[0];
-    const int t = csv_column(f0, "t"), fn = csv_column(f0, "fn"), ex = csv_column(f0, "ex"),
-              ey = csv_column(f0, "ey"), ez = csv_column(f0, "ez"), nx = csv_column(f0, "nx"),
-              ny = csv_column(f0, "ny"), nz = csv_column(f0, "nz"),
-              rot = csv_column(f0, "rot_err");
-    // |e - (e.n) n| = sqrt(|e|^2 - (e.n)^2), in mm
-    const std::string et = fmt::format(
-        "(1e3*sqrt(max(0,${0}**2+${1}**2+${2}**2-(${0}*${3}+${1}*${4}+${2}*${5})**2)))", ex, ey, ez,
-        nx, ny, nz);
+    // each file's own columns (the controllers record different signals)
+    struct Cols {
+      std::string t, fn, et, rot;
+    } col[2];
+    for (int c = 0; c < 2; ++c) {
+      const auto n = [&](const char* name) { return csv_column(paths[c], name); };
+      // |e - (e.n) n| = sqrt(|e|^2 - (e.n)^2), in mm
+      const std::string e2 =
+          fmt::format("(${0}**2+${1}**2+${2}**2-(${0}*${3}+${1}*${4}+${2}*${5})**2)", n("ex"),
+                      n("ey"), n("ez"), n("nx"), n("ny"), n("nz"));
+      col[c] = {std::to_string(n("t")), std::to_string(n("fn")),
+                fmt::format("(1e3*sqrt({0} > 0 ? {0} : 0))", e2),
+                arm.task == "pose" ? fmt::format("(${}*180/pi)", n("rot_err")) : std::string()};
+    }
     const double T = arm.fuzzy.simulation.duration;
     const std::string title =
         fmt::format("{} ({} joints, {} task, {}), {}", arm.name, arm.dof, arm.task, arm.surface,
@@ -116,13 +123,13 @@ std::vector<std::string> make_arm_figures(const RealArmsData& d) {
         "t 'fuzzy', {} w l dt 2 lc 'gray' t 'f_{{dm}}', 0 w l lc 'black' t '0'\n"
         "set ylabel 'tangential error (mm)'\nplot '{}' u {}:{} w l lw 1.5 t 'impedance', '{}' u "
         "{}:{} w l lw 1.5 t 'fuzzy'\n",
-        title, T, files[0], t, fn, files[1], t, fn, arm.fuzzy.force.desired, files[0], t, et,
-        files[1], t, et);
+        title, T, files[0], col[0].t, col[0].fn, files[1], col[1].t, col[1].fn,
+        arm.fuzzy.force.desired, files[0], col[0].t, col[0].et, files[1], col[1].t, col[1].et);
     if (arm.task == "pose") {
       body += fmt::format(
-          "set xlabel 't (s)'\nset ylabel 'orientation error (deg)'\nplot '{}' u {}:(${}*180/pi) "
-          "w l lw 1.5 t 'impedance', '{}' u {}:(${}*180/pi) w l lw 1.5 t 'fuzzy'\n",
-          files[0], t, rot, files[1], t, rot);
+          "set xlabel 't (s)'\nset ylabel 'orientation error (deg)'\nplot '{}' u {}:{} "
+          "w l lw 1.5 t 'impedance', '{}' u {}:{} w l lw 1.5 t 'fuzzy'\n",
+          files[0], col[0].t, col[0].rot, files[1], col[1].t, col[1].rot);
     } else {
       body += "set xlabel 't (s)'\nset ylabel 'orientation error'\nset label 1 'a position task: "
               "the orientation is free' at graph 0.3,0.5\nplot NaN notitle\nunset label 1\n";
