@@ -52,8 +52,35 @@ ff_layer(ff_io        AREA io         DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_sim       AREA sim
          DEPS ff_control ff_contact ff_geometry ff_trajectory ff_io PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_scenario  AREA scenario   DEPS ff_sim PRIVATE_DEPS yaml-cpp fmt::fmt)
-ff_layer(ff_report    AREA report     DEPS ff_scenario PRIVATE_DEPS fmt::fmt TBB::tbb)
-ff_layer(ff_sweep     AREA sweep      DEPS ff_scenario PRIVATE_DEPS fmt::fmt TBB::tbb)
+ff_layer(ff_view      AREA view       DEPS ff_scenario
+         PRIVATE_DEPS fmt::fmt urdfdom::urdfdom_model console_bridge::console_bridge)
+ff_layer(ff_report    AREA report     DEPS ff_scenario ff_view PRIVATE_DEPS fmt::fmt TBB::tbb)
+ff_layer(ff_sweep     AREA sweep      DEPS ff_scenario ff_view PRIVATE_DEPS fmt::fmt TBB::tbb)
+
+# The JavaScript of the HTML pages (docs/viewer.md): viewer/bundle.sh runs `npm ci` on the pinned
+# viewer/package-lock.json and esbuild into one script at build time; ff_view inlines it into every
+# page it writes (it looks for $FUZZYFORCE_VIEWER_BUNDLE, this build's bundle, the installed one).
+option(FUZZYFORCE_BUILD_VIEWER "Bundle the HTML viewer's JavaScript (needs node and npm)" ON)
+find_program(FF_NODE node)
+find_program(FF_NPM npm)
+set(FF_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/viewer/fuzzyforce-viewer.js)
+set(FF_VIEWER_INSTALLED ${CMAKE_INSTALL_FULL_DATADIR}/fuzzyforce/fuzzyforce-viewer.js)
+target_compile_definitions(ff_view PRIVATE FUZZYFORCE_VIEWER_BUNDLE="${FF_VIEWER_BUNDLE}"
+  FUZZYFORCE_VIEWER_INSTALLED="${FF_VIEWER_INSTALLED}")
+if(FUZZYFORCE_BUILD_VIEWER AND FF_NODE AND FF_NPM)
+  file(GLOB FF_VIEWER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/src/*.js)
+  add_custom_command(OUTPUT ${FF_VIEWER_BUNDLE}
+    COMMAND ${PROJECT_SOURCE_DIR}/viewer/bundle.sh ${CMAKE_BINARY_DIR}/viewer/npm ${FF_VIEWER_BUNDLE}
+    DEPENDS ${FF_VIEWER_SOURCES} ${PROJECT_SOURCE_DIR}/viewer/build.mjs
+      ${PROJECT_SOURCE_DIR}/viewer/package.json ${PROJECT_SOURCE_DIR}/viewer/package-lock.json
+      ${PROJECT_SOURCE_DIR}/viewer/bundle.sh
+    COMMENT "viewer: npm ci + esbuild" VERBATIM)
+  add_custom_target(ff_viewer_bundle ALL DEPENDS ${FF_VIEWER_BUNDLE})
+  install(FILES ${FF_VIEWER_BUNDLE} DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyforce)
+else()
+  message(STATUS "viewer: node/npm not found or FUZZYFORCE_BUILD_VIEWER=OFF: no bundle, "
+                 "`fuzzyforce view` will say so")
+endif()
 
 add_library(fuzzyforce INTERFACE)
 add_library(fuzzyforce::fuzzyforce ALIAS fuzzyforce)
@@ -67,6 +94,9 @@ file(GLOB FUZZYFORCE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/fu
 add_executable(fuzzyforce_app ${FUZZYFORCE_APP_SOURCES})
 set_target_properties(fuzzyforce_app PROPERTIES OUTPUT_NAME fuzzyforce)
 target_link_libraries(fuzzyforce_app PRIVATE fuzzyforce CLI11::CLI11 fmt::fmt)
+if(TARGET ff_viewer_bundle)
+  add_dependencies(fuzzyforce_app ff_viewer_bundle)
+endif()
 target_compile_options(fuzzyforce_app PRIVATE -Wall -Wextra)
 target_compile_definitions(fuzzyforce_app PRIVATE
   FUZZYFORCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -22,6 +22,7 @@
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/run.hpp"
+#include "fuzzyforce/view/run_view.hpp"
 
 namespace fs = std::filesystem;
 using namespace fuzzyforce;
@@ -65,6 +66,8 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   if (!out.empty()) {
     prepare_out_dir(out, force);
     opt.out_dir = out;
+    // what `fuzzyforce view` reads besides the results: the scenario as written and the --set
+    view::write_run_provenance(out, path, sets);
   }
   const Metrics m = run_scenario(sc, opt);
   for (const auto& w : m.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -108,6 +111,14 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("{}\n", table);
   fmt::print("report: {}/report.md ({:.1f} s)\n", out, wall);
+  return 0;
+}
+
+int cmd_view(const std::string& dir, const std::string& out) {
+  const std::string written = view::view_run_folder(dir, out);
+  std::error_code ec;
+  const auto bytes = fs::file_size(written, ec);
+  fmt::print("wrote {} ({:.1f} MB)\n", written, ec ? 0.0 : static_cast<double>(bytes) / 1e6);
   return 0;
 }
 
@@ -167,6 +178,13 @@ int main(int argc, char** argv) {
   rob->add_option("--scenarios", rob_scen, "folder with the shipped scenario files");
   rob->add_option("--jobs", rob_jobs, "worker threads (0: all cores)")->capture_default_str();
 
+  std::string view_dir, view_out;
+  auto* view = app.add_subcommand(
+      "view", "write one self-contained HTML page (animation, plots, metrics) of a run folder");
+  view->add_option("run_dir", view_dir, "a folder written by `fuzzyforce run SCENARIO --out DIR`")
+      ->required();
+  view->add_option("--out", view_out, "the HTML file to write (default: RUN_DIR/view.html)");
+
   std::string fll_path;
   auto* fll = app.add_subcommand("fll", "print the scenario's rule base in fuzzylite's FLL format");
   fll->add_option("scenario", fll_path, "scenario YAML file with a fuzzy controller")->required();
@@ -195,6 +213,7 @@ int main(int argc, char** argv) {
     if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
+    if (*view) return cmd_view(view_dir, view_out);
     if (*dyn.app) return run_dynamics(dyn);
   } catch (...) {
     return report_current_exception();

@@ -1,0 +1,43 @@
+#pragma once
+/// \file json.hpp
+/// The JSON the HTML pages carry (view/html.hpp): a small writer that appends to a string, and a
+/// small reader (for metrics.json, run.json and the tests that parse a page's data back).
+/// Strings are escaped so that the text can sit inside an HTML <script> element: '<', '>' and
+/// '&' are written as \u003c, \u003e, \u0026, so no "</script>" can end the element early.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fuzzyforce::view {
+
+/// `s` as a JSON string literal (quotes included), safe inside an HTML <script> element.
+std::string json_string(std::string_view s);
+
+/// A number for display: 7 significant digits (null for NaN and infinities, which JSON lacks).
+std::string json_number(double v);
+
+/// A list of numbers, [a,b,...], each as json_number.
+std::string json_numbers(const std::vector<double>& values);
+
+/// A parsed JSON value.
+struct JsonValue {
+  enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
+  Kind kind = Kind::kNull;
+  bool boolean = false;
+  double number = 0.0;
+  std::string string;
+  std::vector<JsonValue> array;
+  std::vector<std::pair<std::string, JsonValue>> object;  ///< in file order
+
+  /// The member `key` of an object, or nullptr.
+  const JsonValue* find(std::string_view key) const;
+};
+
+/// Parses one JSON value (RFC 8259; \u escapes of the Basic Multilingual Plane and surrogate
+/// pairs). Throws std::invalid_argument "SOURCE: offset N: expected ..., found ..." on bad text.
+JsonValue parse_json(std::string_view text, std::string_view source);
+
+}  // namespace fuzzyforce::view
