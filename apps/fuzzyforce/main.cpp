@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,7 @@
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/view/run_view.hpp"
+#include "fuzzyforce/sweep/progress.hpp"
 
 namespace fs = std::filesystem;
 using namespace fuzzyforce;
@@ -80,6 +83,36 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   return 0;
 }
 
+// the progress of reproduce and robustness: sweep's bar on stderr, one per phase, when stdout and
+// stderr are terminals; nothing in a pipe or a file
+StudyProgress terminal_progress(const std::string& command) {
+  if (::isatty(STDOUT_FILENO) == 0 || ::isatty(STDERR_FILENO) == 0) return {};
+  struct State {
+    std::string phase;
+    std::unique_ptr<SweepProgress> bar;
+    std::size_t done = 0;
+    ~State() {
+      if (bar) bar->finish(done);
+    }
+  };
+  auto state = std::make_shared<State>();
+  return [state, command](const std::string& phase, std::size_t done, std::size_t total) {
+    if (phase != state->phase || !state->bar) {
+      if (state->bar) state->bar->finish(state->done);
+      state->phase = phase;
+      fmt::print(stderr, "{}: {}\n", command, phase);
+      state->bar = std::make_unique<SweepProgress>(stderr, ProgressStyle::kBar, total, 0);
+    }
+    state->done = done;
+    if (done == total) {
+      state->bar->finish(done);
+      state->bar.reset();
+    } else {
+      state->bar->update(done);
+    }
+  };
+}
+
 // the shipped scenarios: --scenarios, else $FUZZYFORCE_SCENARIOS, else ./scenarios, else the
 // source tree this binary was built from
 std::string find_scenario_dir(const std::string& given) {
@@ -91,7 +124,7 @@ std::string find_scenario_dir(const std::string& given) {
 }
 
 int cmd_reproduce(const std::string& study, const std::string& out, const std::string& scenarios,
-                  int jobs, bool no_figures, bool force) {
+                  int jobs, bool no_figures, bool no_html, bool force) {
   if (study != "huang2003") {
     throw std::invalid_argument(
         fmt::format("reproduce: unknown study '{}', expected huang2003", study));
@@ -106,11 +139,14 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   opt.scenario_dir = find_scenario_dir(scenarios);
   opt.jobs = jobs;
   opt.figures = !no_figures;
+  opt.html = !no_html;
+  opt.progress = terminal_progress("reproduce");
   const auto t0 = std::chrono::steady_clock::now();
   const std::string table = reproduce_huang2003(opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("{}\n", table);
-  fmt::print("report: {}/report.md ({:.1f} s)\n", out, wall);
+  fmt::print("report: {}/report.md{} ({:.1f} s)\n", out,
+             opt.html ? fmt::format(" and {}/report.html", out) : "", wall);
   return 0;
 }
 
@@ -140,6 +176,7 @@ int cmd_robustness(const std::string& out, const std::string& scenarios, int job
   opt.out_file = out;
   opt.scenario_dir = find_scenario_dir(scenarios);
   opt.jobs = jobs;
+  opt.progress = terminal_progress("robustness");
   fmt::print("{}", robustness_study(opt));
   fmt::print("report: {}\n", out);
   return 0;
@@ -162,13 +199,14 @@ int main(int argc, char** argv) {
 
   std::string rep_study, rep_out = "out/huang2003", rep_scen;
   int rep_jobs = 0;
-  bool rep_nofig = false, rep_force = false;
+  bool rep_nofig = false, rep_nohtml = false, rep_force = false;
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's study (huang2003)");
   rep->add_option("study", rep_study, "study name: huang2003")->required();
   rep->add_option("--out", rep_out, "output folder")->capture_default_str();
   rep->add_option("--scenarios", rep_scen, "folder with the shipped scenario files");
   rep->add_option("--jobs", rep_jobs, "worker threads (0: all cores)")->capture_default_str();
   rep->add_flag("--no-figures", rep_nofig, "skip gnuplot");
+  rep->add_flag("--no-html", rep_nohtml, "skip report.html and the runs' viewer pages");
   rep->add_flag("--force", rep_force, "overwrite a report already in --out");
 
   std::string rob_out = "out/robustness.md", rob_scen;
@@ -210,7 +248,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);
-    if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force);
+    if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_nohtml, rep_force);
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
     if (*view) return cmd_view(view_dir, view_out);

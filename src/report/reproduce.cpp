@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -15,6 +16,8 @@
 #include "fuzzyforce/core/parallel.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/report/figures.hpp"
+#include "fuzzyforce/report/report_html.hpp"
+#include "fuzzyforce/view/run_view.hpp"
 #include "fuzzyforce/report/markdown.hpp"
 #include "fuzzyforce/report/study.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
@@ -252,6 +255,22 @@ std::string check_out_dir(const std::string& dir) {
 
 }  // namespace
 
+void tracked_parallel_for(std::size_t n, int jobs, const StudyProgress& progress,
+                          const std::string& phase, const std::function<void(std::size_t)>& fn) {
+  if (!progress) {
+    parallel_for(n, jobs, fn);
+    return;
+  }
+  std::mutex m;
+  std::size_t done = 0;
+  progress(phase, 0, n);
+  parallel_for(n, jobs, [&](std::size_t i) {
+    fn(i);
+    const std::lock_guard<std::mutex> lock(m);
+    progress(phase, ++done, n);
+  });
+}
+
 std::string reproduce_huang2003(const ReproduceOptions& opt) {
   namespace st = huang2003;
   if (opt.figures) require_gnuplot();
@@ -263,8 +282,8 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
   const auto set_direction = [](Scenario& sc, DisturbanceDirection d) {
     for (auto& dist : sc.disturbances) dist.direction = d;
   };
-  const auto run_all = [&](std::vector<Job>& js) {
-    parallel_for(js.size(), opt.jobs, [&](std::size_t i) {
+  const auto run_all = [&](std::vector<Job>& js, const char* phase) {
+    tracked_parallel_for(js.size(), opt.jobs, opt.progress, phase, [&](std::size_t i) {
       const std::string dir = (fs::path(opt.out_dir) / "runs" / js[i].name).string();
       fs::create_directories(dir);
       RunOptions ro;
@@ -301,7 +320,7 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
       jobs.push_back(std::move(j));
     }
   }
-  run_all(jobs);
+  run_all(jobs, "runs");
   std::map<std::string, const Job*> by_name;
   for (const auto& j : jobs) by_name[j.name] = &j;
 
@@ -329,8 +348,8 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
       }
     }
   }
-  parallel_for(mjobs.size(), opt.jobs,
-               [&](std::size_t i) { mjobs[i].r = contact_margin(mjobs[i].sc); });
+  tracked_parallel_for(mjobs.size(), opt.jobs, opt.progress, "margins",
+                       [&](std::size_t i) { mjobs[i].r = contact_margin(mjobs[i].sc); });
 
   // check the 1/m_m extrapolation with real runs: at kInertiaCheckFactor x the m_m predicted to
   // bring the impedance margin down to the printed pulse, does the pulse open the contact, and
@@ -358,7 +377,7 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
       }
     }
   }
-  run_all(checks);
+  run_all(checks, "m_m checks");
 
   // a check on a Kelvin-Voigt contact that kept contact under the fixed impedance: the 1/m_m
   // scaling is the rigid closed form, and the compliant contact's own mode filters the short
@@ -394,8 +413,9 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
     compliant.push_back(std::move(c));
     compliant_scenarios.push_back(j.sc);
   }
-  run_all(long_runs);
-  parallel_for(compliant.size(), opt.jobs, [&](std::size_t i) {
+  run_all(long_runs, "long pulses");
+  tracked_parallel_for(compliant.size(), opt.jobs, opt.progress, "compliant margins",
+                       [&](std::size_t i) {
     compliant[i].margin = contact_margin(compliant_scenarios[i]);
   });
 
@@ -435,7 +455,36 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
   if (opt.figures) figures = make_figures(rd);
   rd.figures = figures;
   write_file_atomic((fs::path(opt.out_dir) / "report.md").string(), report_markdown(rd));
-  return claims_text(rd);
+  const std::string summary = claims_text(rd);
+  if (opt.html) {
+    // the viewer page of every run of the main direction, then report.html linking them
+    std::vector<ReportRun> runs;
+    std::vector<const Job*> paged;
+    for (const auto& j : jobs) {
+      for (const auto& v : variants) {
+        for (const auto& d : st::kDirections) {
+          for (const char* ctrl : {"impedance", "fuzzy"}) {
+            if (j.name != st::run_name(ctrl, v.key, d.key)) continue;
+            const bool page = std::string(d.key) == main_dir.key;
+            runs.push_back({j.name, ctrl, contact_title(v), d.label, page});
+            if (page) paged.push_back(&j);
+          }
+        }
+      }
+    }
+    tracked_parallel_for(paged.size(), opt.jobs, opt.progress, "viewer pages", [&](std::size_t i) {
+      const Job& j = *paged[i];
+      const fs::path dir = fs::path(opt.out_dir) / "runs" / j.name;
+      view::write_run_view(
+          j.sc,
+          fmt::format("# built by fuzzyforce reproduce huang2003 from {}\n# with contact: {}, "
+                      "disturbance direction as in the run's name ({})\n",
+                      j.sc.source, to_string(j.sc.contact.model), j.name),
+          dir.string(), (dir / "view.html").string(), j.name);
+    });
+    write_report_html(rd, summary, runs);
+  }
+  return summary;
 }
 
 }  // namespace fuzzyforce

@@ -65,7 +65,7 @@ std::string robustness_study(const RobustnessOptions& opt) {
   const Scenario base_fz = load_scenario(opt.scenario_dir + "/huang2003-fuzzy.yaml");
   const auto imps = imperfections();
   std::vector<Cell> cells(imps.size() * 2);
-  parallel_for(cells.size(), opt.jobs, [&](std::size_t i) {
+  tracked_parallel_for(cells.size(), opt.jobs, opt.progress, "runs", [&](std::size_t i) {
     Scenario sc = (i % 2 == 0) ? base_imp : base_fz;
     imps[i / 2].apply(sc);
     cells[i].run = run_scenario(sc);

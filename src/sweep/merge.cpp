@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "fuzzyforce/io/recorder.hpp"
+#include "fuzzyforce/sweep/html.hpp"
 #include "fuzzyforce/sweep/cluster.hpp"
 #include "fuzzyforce/sweep/plot.hpp"
 #include "fuzzyforce/sweep/results.hpp"
@@ -133,6 +134,10 @@ MergeSummary merge_sweep(const MergeOptions& opt) {
   merged.shards = 1;
   write_file_atomic((out / "sweep.json").string(), sweep_info_json(merged));
   if (plotting) summary.images = plot_sweep(first.plot, opt.out_dir);
+  if (write_sweep_html(first.plot, opt.out_dir,
+                       std::filesystem::path(opt.out_dir).filename().string())) {
+    summary.images.push_back("sweep.html");
+  }
   return summary;
 }
 

@@ -26,6 +26,7 @@
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/sweep/plot.hpp"
 #include "fuzzyforce/sweep/progress.hpp"
+#include "fuzzyforce/sweep/html.hpp"
 #include "fuzzyforce/sweep/results.hpp"
 
 namespace fuzzyforce {
@@ -278,6 +279,11 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   if (error) std::rethrow_exception(error);
   summary.interrupted = summary.done_before + summary.done_now < summary.total;
   if (plotting && !summary.interrupted) summary.images = plot_sweep(spec.plot, opt.out_dir);
+  // the page of the results (sortable table, interactive figure) when the viewer is built
+  if (!summary.interrupted &&
+      write_sweep_html(spec.plot, opt.out_dir, std::filesystem::path(opt.out_dir).filename().string())) {
+    summary.images.push_back("sweep.html");
+  }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

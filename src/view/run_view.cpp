@@ -25,6 +25,7 @@
 #include "fuzzyforce/view/decimate.hpp"
 #include "fuzzyforce/view/html.hpp"
 #include "fuzzyforce/view/json.hpp"
+#include "fuzzyforce/view/plot.hpp"
 
 namespace fuzzyforce::view {
 
@@ -434,36 +435,6 @@ std::string metrics_rows(const std::string& text) {
   return out + "]";
 }
 
-// one plot: its own decimated rows of t and of its series, and constant lines
-struct PlotSeries {
-  std::string label;
-  std::vector<double> values;
-  std::string scale;  // empty: the plot's y scale
-};
-
-std::string plot_json(const std::string& id, const std::string& title, const std::string& unit,
-                      const std::vector<double>& t, const std::vector<PlotSeries>& series,
-                      const std::vector<std::pair<std::string, double>>& lines) {
-  std::vector<const std::vector<double>*> ptrs;
-  for (const auto& s : series) ptrs.push_back(&s.values);
-  const auto rows = extreme_rows(ptrs, t.size(), kPlotPoints);
-  std::string out = fmt::format("{{\"id\":{},\"title\":{},\"unit\":{},\"t\":{},\"series\":[",
-                                json_string(id), json_string(title), json_string(unit),
-                                json_numbers(pick(t, rows)));
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    if (i > 0) out += ',';
-    out += fmt::format("{{\"label\":{},\"scale\":{},\"values\":{}}}", json_string(series[i].label),
-                       json_string(series[i].scale), json_numbers(pick(series[i].values, rows)));
-  }
-  out += "],\"lines\":[";
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (i > 0) out += ',';
-    out += fmt::format("{{\"label\":{},\"value\":{}}}", json_string(lines[i].first),
-                       json_number(lines[i].second));
-  }
-  return out + "]}";
-}
-
 }  // namespace
 
 std::string run_view_json(const Scenario& sc, const RunTable& ts, const std::string& metrics_json,
@@ -571,22 +542,22 @@ std::string run_view_json(const Scenario& sc, const RunTable& ts, const std::str
     torques.push_back({fmt::format("tau{}", i + 1), *tau[static_cast<std::size_t>(i)], ""});
   }
   std::string plots = "[";
-  plots += plot_json("force", "Normal force", "N", t, {{"f_n", fn, ""}},
+  plots += plot_json("force", "Normal force", "N", t, {{"f_n", fn, ""}}, kPlotPoints,
                      {{"f_dm", sc.force.desired}, {"f_max", sc.force.max}, {"f_min", sc.force.min},
                       {"0", 0.0}});
   plots += ",";
   plots += plot_json("error", "Position error", "m", t,
-                     {{"|r_d - r|", err, ""}, {"tangential", tan_err, ""}}, {});
+                     {{"|r_d - r|", err, ""}, {"tangential", tan_err, ""}}, kPlotPoints, {});
   plots += ",";
-  plots += plot_json("torque", "Joint torques", "N m", t, torques, {});
+  plots += plot_json("torque", "Joint torques", "N m", t, torques, kPlotPoints, {});
   plots += ",";
   plots += plot_json("impedance", "Target damping and stiffness", "", t,
                      {{"d_m (N s/m)", need(ts, "dm", where), "dm"},
                       {"k_m (N/m)", need(ts, "km", where), "km"}},
-                     {});
+                     kPlotPoints, {});
   plots += ",";
   plots += plot_json("contact", "Contact state", "", t, {{"contact", need(ts, "contact", where), ""}},
-                     {});
+                     kPlotPoints, {});
   plots += "]";
 
   std::string disturbances = "[";

@@ -59,7 +59,7 @@ export class PlotGroup {
     spec.series.forEach((s, i) => {
       data.push(s.values);
       series.push({ label: s.label, stroke: palette[i % palette.length], width: 1.5,
-        scale: s.scale || 'y', points: { show: false } });
+        scale: s.scale || 'y', spanGaps: true, points: { show: spec.t.length < 200 } });
     });
     (spec.lines || []).forEach((l, i) => {
       data.push(spec.t.map(() => l.value));

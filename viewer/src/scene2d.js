@@ -26,7 +26,7 @@ export function makeScene2d(parent, data, width, height) {
   const s = Math.min(width / (x1 - x0), height / (y1 - y0));
   const ox = (width - s * (x1 - x0)) / 2, oy = (height - s * (y1 - y0)) / 2;
   const P = (x, y) => [ox + (x - x0) * s, height - oy - (y - y0) * s];
-  const fscale = 0.15 * Math.max(x1 - x0, y1 - y0) / Math.max(1e-9, data.force.max);
+  const fscale = 0.08 * Math.max(x1 - x0, y1 - y0) / Math.max(1e-9, data.force.max);
 
   function draw(k) {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -40,7 +40,7 @@ export function makeScene2d(parent, data, width, height) {
       ctx.closePath();
       if (data.surface.solid === 'inside') { ctx.fillStyle = '#e8e2d4'; ctx.fill(); }
     }
-    ctx.strokeStyle = '#8a7a55'; ctx.lineWidth = 2; ctx.stroke();
+    ctx.strokeStyle = '#8a7a55'; ctx.lineWidth = 1; ctx.stroke();
     // reference
     ctx.setLineDash([5, 4]);
     ctx.beginPath();
@@ -48,7 +48,7 @@ export function makeScene2d(parent, data, width, height) {
     ctx.strokeStyle = '#555'; ctx.lineWidth = 1; ctx.stroke();
     ctx.setLineDash([]);
     // tool path up to frame k, coloured by the normal force
-    ctx.lineWidth = 3;
+    ctx.lineWidth = 4;
     for (let j = 1; j <= k; ++j) {
       const [u0, v0] = P(a.tool[2 * j - 2], a.tool[2 * j - 1]), [u1, v1] = P(a.tool[2 * j], a.tool[2 * j + 1]);
       const c = forceColour(a.fn[j], data.force);

@@ -5,6 +5,8 @@
 /// slopes and the target inertia, the figures and report.md with the claims table. Every number
 /// in the report is computed here from runs made here.
 
+#include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -15,11 +17,23 @@
 
 namespace fuzzyforce {
 
+/// Progress of a study: called with the phase's name ("runs", "margins", ...), the jobs done and
+/// the phase's total, once with done = 0 when the phase starts and after every finished job
+/// (from the worker threads, one call at a time). Empty: nothing is reported.
+using StudyProgress =
+    std::function<void(const std::string& phase, std::size_t done, std::size_t total)>;
+
+/// parallel_for over n jobs that reports each finished one to `progress` (may be empty).
+void tracked_parallel_for(std::size_t n, int jobs, const StudyProgress& progress,
+                          const std::string& phase, const std::function<void(std::size_t)>& fn);
+
 struct ReproduceOptions {
   std::string out_dir;       ///< where runs/, figures and report.md go
   std::string scenario_dir;  ///< folder holding huang2003-impedance.yaml and huang2003-fuzzy.yaml
   int jobs = 0;              ///< worker threads (0: all cores)
   bool figures = true;       ///< run gnuplot
+  bool html = true;          ///< report.html and the viewer pages of the main runs (view/)
+  StudyProgress progress;    ///< empty: quiet
 };
 
 /// One environment of the study.

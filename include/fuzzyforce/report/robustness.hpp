@@ -7,12 +7,15 @@
 
 #include <string>
 
+#include "fuzzyforce/report/reproduce.hpp"
+
 namespace fuzzyforce {
 
 struct RobustnessOptions {
   std::string out_file;      ///< the markdown file to write
   std::string scenario_dir;  ///< folder with huang2003-impedance.yaml and huang2003-fuzzy.yaml
   int jobs = 0;
+  StudyProgress progress;    ///< empty: quiet
 };
 
 /// Runs the study and writes the report; returns a short plain-text table for the terminal.

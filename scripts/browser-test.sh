@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The HTML pages in a real browser (docs/viewer.md): headless Chromium (Debian's, installed here
+# when missing) driven by puppeteer-core (viewer/package-lock.json) opens the viewer page of the
+# paper's fuzzy run, of a 3-D run (Panda on a tilted plane, shortened), of a 100 s run at
+# dt = 1e-4 (load time), and the report.html of a short reproduce; viewer/browser-test.mjs
+# checks them. Screenshots go to out/browser/; UPDATE_SCREENSHOT=1 also refreshes
+# docs/viewer-screenshot.png (the README's).
+#   scripts/browser-test.sh            (BUILD_DIR=build by default, built with the viewer bundle)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR="${BUILD_DIR:-build}"
+bin="$BUILD_DIR/fuzzyforce"
+modules="$BUILD_DIR/viewer/npm/node_modules"
+out=out/browser
+start=$(date +%s)
+
+if ! command -v chromium > /dev/null; then
+  SUDO=""; [ "$(id -u)" != 0 ] && SUDO="sudo"
+  echo "installing chromium"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
+fi
+start=$(date +%s)  # the install is not part of the measured time
+[ -x "$bin" ] || { echo "error: $bin missing: build first (scripts/build.sh)"; exit 1; }
+[ -d "$modules/puppeteer-core" ] || { echo "error: $modules/puppeteer-core missing: build the viewer bundle (ninja -C $BUILD_DIR ff_viewer_bundle)"; exit 1; }
+
+rm -rf "$out"
+mkdir -p "$out/scenarios"
+# the paper's fuzzy run as shipped
+"$bin" run scenarios/huang2003-fuzzy.yaml --out "$out/paper" > /dev/null
+"$bin" view "$out/paper" --out "$out/paper.html"
+# a 3-D run, shortened past the pulse at t = 2 s
+"$bin" run scenarios/panda-plane-circle.yaml --set simulation.duration=2.5 --out "$out/panda" > /dev/null
+"$bin" view "$out/panda" --out "$out/panda.html"
+# a long run: 100 s at dt = 1e-4, a sample every step (1e6 rows); only its load time is reported
+"$bin" run scenarios/huang2003-fuzzy.yaml --set simulation.duration=100 --set output.sample_period=1.0e-4 \
+  --out "$out/long" > /dev/null
+"$bin" view "$out/long" --out "$out/long.html"
+rm -f "$out/long/timeseries.csv"
+# a short reproduce (2.5 s runs: the pulse at 2 s and the margins, fewer seconds each)
+for f in impedance fuzzy; do
+  sed 's/^  duration: 10.0/  duration: 2.5/' scenarios/huang2003-$f.yaml > "$out/scenarios/huang2003-$f.yaml"
+done
+"$bin" reproduce huang2003 --scenarios "$out/scenarios" --out "$out/reproduce" --no-figures > /dev/null
+report_view=$(ls "$out"/reproduce/runs/*/view.html | head -1)
+
+shot=""
+[ "${UPDATE_SCREENSHOT:-0}" = 1 ] && shot=docs/viewer-screenshot.png
+cat > "$out/paper.json" <<JSON
+{"name": "paper", "file": "$out/paper.html", "kind": "run", "dof": 2,
+ "screenshot": "${shot:-$out/paper-viewport.png}", "screenshot_frame": 0.2045}
+JSON
+cat > "$out/panda.json" <<JSON
+{"name": "panda", "file": "$out/panda.html", "kind": "run", "dof": 7}
+JSON
+cat > "$out/long.json" <<JSON
+{"name": "long", "file": "$out/long.html", "kind": "run", "dof": 2}
+JSON
+cat > "$out/report.json" <<JSON
+{"name": "report", "file": "$out/reproduce/report.html", "kind": "report", "expect_plots": 3}
+JSON
+cat > "$out/report-run.json" <<JSON
+{"name": "report-run", "file": "$report_view", "kind": "run", "dof": 2}
+JSON
+node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda.json "$out"/long.json \
+  "$out"/report.json "$out"/report-run.json
+echo "browser-test: $(( $(date +%s) - start )) s; screenshots in $out/"

@@ -1,0 +1,134 @@
+// Opens fuzzyforce's HTML pages in headless Chromium (puppeteer-core, pinned in
+// package-lock.json) and checks them: no console error, the plot and canvas elements, a drawn
+// (not blank) animation canvas that changes when the time slider moves, the number of plotted
+// series; a screenshot of each page.
+//   node browser-test.mjs NODE_MODULES OUT_DIR PAGE.json...
+// each PAGE.json: {"name", "file", "kind": "run"|"report"|"sweep", "dof"?, "expect_plots"?,
+//                  "screenshot"? (a second, viewport-only PNG), "screenshot_frame"?}
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+
+const [modules, outDir, ...specs] = process.argv.slice(2);
+const puppeteer = createRequire(path.join(path.resolve(modules), 'index.js'))('puppeteer-core');
+const chromium = process.env.CHROMIUM || '/usr/bin/chromium';
+fs.mkdirSync(outDir, { recursive: true });
+
+let failures = 0;
+const check = (ok, what) => {
+  console.log(`  ${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures += 1;
+};
+
+// pixels of the animation canvas: how many differ from its corner pixel, and a checksum
+const canvasStats = () => {
+  const c = document.getElementById('ff-anim');
+  const off = document.createElement('canvas');
+  off.width = c.width;
+  off.height = c.height;
+  const g = off.getContext('2d');
+  g.drawImage(c, 0, 0);
+  const d = g.getImageData(0, 0, off.width, off.height).data;
+  let differ = 0, sum = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    if (d[i] !== d[0] || d[i + 1] !== d[1] || d[i + 2] !== d[2]) differ += 1;
+    sum = (sum * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) % 1000000007;
+  }
+  return { differ, total: d.length / 4, sum };
+};
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: true,
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-dev-shm-usage', '--no-first-run', '--offline'],
+});
+try {
+  for (const specFile of specs) {
+    const spec = JSON.parse(fs.readFileSync(specFile, 'utf8'));
+    console.log(`${spec.name}: ${spec.file} (${(fs.statSync(spec.file).size / 1e6).toFixed(2)} MB)`);
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1400, height: 900 });
+    const errors = [];
+    const requests = [];
+    page.on('console', m => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', e => errors.push(String(e)));
+    page.on('request', r => { if (!r.url().startsWith('file:') && !r.url().startsWith('data:')) requests.push(r.url()); });
+    const t0 = Date.now();
+    await page.goto(pathToFileURL(path.resolve(spec.file)).href, { waitUntil: 'load' });
+    await page.waitForFunction('window.ffPage !== undefined', { timeout: 30000 });
+    const loadMs = Date.now() - t0;
+    console.log(`  load: ${loadMs} ms (navigation to a drawn page)`);
+    const info = await page.evaluate(() => {
+      const data = JSON.parse(document.getElementById('ff-data').textContent);
+      const plots = [...document.querySelectorAll('.ff-plot')].map(d => ({ id: d.id, declared: Number(d.dataset.series), canvas: !!d.querySelector('canvas') }));
+      const expected = (data.plots || data.figures || []).map(p => p.series.length + (p.lines || []).length);
+      return { page: window.ffPage, plots, expected, kind: data.kind,
+        runs: (data.runs || []).length, environments: data.environments || null };
+    });
+    check(info.kind === spec.kind, `page kind ${info.kind}`);
+    check(info.plots.length > 0 && info.plots.every(p => p.canvas), `${info.plots.length} plots, each with its canvas`);
+    const drawn = info.page.plots.map(p => p.series);
+    check(JSON.stringify(drawn) === JSON.stringify(info.expected),
+      `plotted series per plot ${JSON.stringify(drawn)} = the page data's ${JSON.stringify(info.expected)}`);
+    if (spec.kind === 'run') {
+      const want = [5, 2, spec.dof, 2, 1];  // f_n + f_dm, f_max, f_min, 0; |e|, e_t; torques; d_m, k_m; contact
+      check(JSON.stringify(drawn) === JSON.stringify(want), `series ${JSON.stringify(drawn)} = ${JSON.stringify(want)} (force, error, torques, d_m/k_m, contact)`);
+      const ids = info.plots.map(p => p.id).join(',');
+      check(ids === 'plot-force,plot-error,plot-torque,plot-impedance,plot-contact', `plot ids ${ids}`);
+      const hasAnim = await page.$('#ff-anim');
+      check(!!hasAnim, 'animation canvas #ff-anim');
+      check(!!(await page.$('#ff-time')) && !!(await page.$('#ff-play')), 'time slider and play button');
+      const s0 = await page.evaluate(canvasStats);
+      check(s0.differ > 0.01 * s0.total, `canvas drawn: ${s0.differ} of ${s0.total} pixels differ from the background`);
+      await page.evaluate(() => {
+        const s = document.getElementById('ff-time');
+        s.value = String(Math.round(0.4 * Number(s.max)));
+        s.dispatchEvent(new Event('input'));
+      });
+      const s1 = await page.evaluate(canvasStats);
+      check(s1.sum !== s0.sum, `moving the time slider redraws the arm (checksum ${s0.sum} -> ${s1.sum})`);
+      // play for a moment: the slider advances
+      const before = await page.$eval('#ff-time', e => Number(e.value));
+      await page.click('#ff-play');
+      await new Promise(r => setTimeout(r, 600));
+      await page.click('#ff-play');
+      const after = await page.$eval('#ff-time', e => Number(e.value));
+      check(after > before, `play advances the time slider (${before} -> ${after})`);
+      check(!!(await page.$('#ff-metrics')) && !!(await page.$('#ff-scenario')), 'metrics table and scenario text');
+    } else if (spec.kind === 'report') {
+      check(info.runs > 0 && (await page.$$('#ff-runs a')).length > 0, `runs table with ${info.runs} runs and links to viewer pages`);
+      if (info.environments) {
+        const envs = info.environments.length;
+        const force = info.page.plots.filter(p => p.id.startsWith('force_all'));
+        check(force.length === 2 && force.every(p => p.series === envs + 4),
+          `the every-environment force plots hold ${envs} environments + 4 lines: ${JSON.stringify(force.map(p => p.series))}`);
+      }
+      check(!!(await page.$('#ff-zoom-pulse')), 'zoom-into-the-pulse button');
+      await page.click('#ff-zoom-pulse');
+    } else if (spec.kind === 'sweep') {
+      check(info.page.rows > 0 && !!(await page.$('#ff-results th')), `results table with ${info.page.rows} rows`);
+      await page.click('#ff-results th');
+    }
+    if (spec.expect_plots !== undefined) check(info.plots.length === spec.expect_plots, `${spec.expect_plots} plots`);
+    check(requests.length === 0, `no network request${requests.length ? ': ' + requests.join(' ') : ''}`);
+    check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
+    await page.screenshot({ path: path.join(outDir, `${spec.name}.png`), fullPage: true });
+    if (spec.screenshot) {
+      if (spec.screenshot_frame !== undefined) {
+        await page.evaluate(f => window.ffPage.setFrame(Math.round(f * (window.ffPage.frames - 1))), spec.screenshot_frame);
+      }
+      await page.setViewport({ width: 1280, height: 720 });
+      await page.screenshot({ path: spec.screenshot });
+    }
+    await page.close();
+  }
+} finally {
+  await browser.close();
+}
+if (failures) {
+  console.log(`browser test: ${failures} check(s) failed`);
+  process.exit(1);
+}
+console.log('browser test: all checks passed');
