@@ -20,3 +20,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# the HTML viewer's JavaScript is bundled at build time with node + npm (viewer/): install Debian's
+# only when neither is there (a NodeSource nodejs bundles its own npm, and Debian's npm package
+# conflicts with it)
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  node_missing=()
+  command -v node > /dev/null || node_missing+=(nodejs)
+  command -v npm > /dev/null || node_missing+=(npm)
+  echo "installing: ${node_missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${node_missing[@]}"
+fi
+# the browser test (scripts/browser-test.sh) installs chromium itself when it is missing
