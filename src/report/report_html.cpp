@@ -30,7 +30,8 @@ void write_report_html(const ReportData& rd, const std::string& summary,
   std::string figures = "[";
   std::string environments = "[";
   for (const auto& v : rd.variants) {
-    environments += (environments.size() > 1 ? "," : "") + view::json_string(contact_title(v));
+    if (environments.size() > 1) environments += ',';  // not `"," + string&&`: GCC 12 -Wrestrict
+    environments += view::json_string(contact_title(v));
   }
   environments += "]";
   const auto lines = [](const Scenario& sc) {

@@ -113,20 +113,31 @@ bool write_sweep_html(const PlotSpec& plot, const std::string& out_dir, const st
     }
     std::string fig = view::plot_json("sweep", plot.label.empty() ? plot.metric : plot.label, "",
                                       xs, series, 20000, {});
-    // the x axis is the swept column, not t
-    fig.insert(fig.size() - 1, ",\"x_label\":" + view::json_string(plot.x) + ",\"sync\":\"sweep\"");
+    // the x axis is the swept column, not t; logarithmic as in the static figure (x > 0 only)
+    const bool log_x = plot.log_x && !xs.empty() && xs.front() > 0.0;
+    fig.insert(fig.size() - 1, fmt::format(",\"x_label\":{},\"sync\":\"sweep\",\"log_x\":{}",
+                                           view::json_string(plot.x), log_x));
     figures += fig;
   }
   figures += "]";
   std::string json = "{\"kind\":\"sweep\",\"title\":" + view::json_string(title) + ",";
   json += "\"subtitle\":" + view::json_string(fmt::format("{} runs from {}", rows.size(), results.string())) + ",";
-  json += "\"figures\":" + figures + ",\"header\":[";
-  for (std::size_t i = 0; i < header.size(); ++i) json += (i ? "," : "") + view::json_string(header[i]);
-  json += "],\"rows\":[";
+  json += "\"figures\":" + figures + ",\"header\":";
+  // a comma, then the string, appended one at a time (`"," + std::string&&` trips GCC 12's
+  // -Wrestrict, a false positive)
+  const auto strings = [&json](const std::vector<std::string>& list) {
+    json += '[';
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (i > 0) json += ',';
+      json += view::json_string(list[i]);
+    }
+    json += ']';
+  };
+  strings(header);
+  json += ",\"rows\":[";
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    json += r ? ",[" : "[";
-    for (std::size_t i = 0; i < rows[r].size(); ++i) json += (i ? "," : "") + view::json_string(rows[r][i]);
-    json += "]";
+    if (r > 0) json += ',';
+    strings(rows[r]);
   }
   json += "]}";
   view::write_html_page((fs::path(out_dir) / "sweep.html").string(), view::PageKind::kSweep, title,

@@ -430,7 +430,12 @@ std::string metrics_rows(const std::string& text) {
     else if (v.kind == JsonValue::Kind::kArray) value = fmt::format("{} entries", v.array.size());
     else continue;
     if (out.size() > 1) out += ',';
-    out += "[" + json_string(k) + "," + json_string(value) + "]";
+    // appended piece by piece: `"[" + std::string&&` trips GCC 12's -Wrestrict (a false positive)
+    out += '[';
+    out += json_string(k);
+    out += ',';
+    out += json_string(value);
+    out += ']';
   }
   return out + "]";
 }
@@ -608,8 +613,12 @@ void write_run_provenance(const std::string& run_dir, const std::string& scenari
   write_file_atomic((dir / "scenario.yaml").string(), read_text_file(scenario_path));
   std::error_code ec;
   const fs::path abs = fs::absolute(scenario_path, ec);
-  std::string json = "{\"scenario\":" + json_string(ec ? scenario_path : abs.string()) + ",\"set\":[";
-  for (std::size_t i = 0; i < sets.size(); ++i) json += (i > 0 ? "," : "") + json_string(sets[i]);
+  std::string json = fmt::format("{{\"scenario\":{},\"set\":[",
+                                 json_string(ec ? scenario_path : abs.string()));
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    if (i > 0) json += ',';
+    json += json_string(sets[i]);
+  }
   write_file_atomic((dir / "run.json").string(), json + "]}\n");
 }
 
