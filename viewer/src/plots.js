@@ -25,8 +25,11 @@ h1 { font-size: 1.4em; margin: .6em 0 .1em; } h2 { font-size: 1.15em; margin: 1.
 .ff-plot { margin: .3em 0 .8em; position: relative; }
 .ff-plot .ff-cursor { position: absolute; top: 0; bottom: 0; width: 0; border-left: 2px solid #e4007c; pointer-events: none; }
 .ff-grid { display: grid; grid-template-columns: minmax(360px, 1fr) minmax(360px, 1.2fr); gap: 1.2em; }
+.ff-grid > * { min-width: 0; }
+#ff-anim { display: block; width: 100%; height: auto; }
 @media (max-width: 900px) { .ff-grid { grid-template-columns: 1fr; } }
 table.ff-table { border-collapse: collapse; font-size: 13px; }
+.ff-scroll { overflow-x: auto; max-width: 100%; }
 table.ff-table td, table.ff-table th { border: 1px solid #ddd; padding: 2px 8px; text-align: left; }
 table.ff-table th { background: #f3f3f3; cursor: pointer; user-select: none; }
 pre.ff-pre { background: #f7f7f7; border: 1px solid #ddd; padding: .6em; overflow: auto; max-height: 30em; font-size: 12px; }
@@ -35,7 +38,8 @@ button { font: inherit; padding: 2px 10px; }
 `);
 }
 
-/// A group of plots sharing the t axis. onPick(t): a click on a plot at time t.
+/// A group of plots sharing the t axis. onPick(t): a click on a plot at time t. Each plot is as
+/// wide as its container (a ResizeObserver follows the window), never wider.
 export class PlotGroup {
   constructor(onPick) {
     this.plots = [];
@@ -51,10 +55,11 @@ export class PlotGroup {
     div.id = 'plot-' + spec.id;
     div.dataset.series = String(spec.series.length + (spec.lines || []).length);
     parent.appendChild(div);
-    const width = Math.max(320, (opts.width || parent.clientWidth || 800) - 10);
+    const fit = () => Math.max(240, (div.clientWidth || opts.width || 800) - 10);
+    const width = fit();
     const data = [spec.t];
     const series = [{ label: opts.xLabel || 't (s)' }];
-    const scales = { x: { time: false } };
+    const scales = { x: { time: false, distr: opts.logX ? 3 : 1 } };
     const axes = [{ label: opts.xLabel || 't (s)' }];
     spec.series.forEach((s, i) => {
       data.push(s.values);
@@ -105,6 +110,12 @@ export class PlotGroup {
       if (Number.isFinite(t)) group.onPick(t);
     });
     const entry = { u, line, spec, div };
+    if (typeof ResizeObserver !== 'undefined') {
+      new ResizeObserver(() => {
+        const w = fit();
+        if (w !== u.width) { u.setSize({ width: w, height: u.height }); group.placeCursors(); }
+      }).observe(div);
+    }
     this.plots.push(entry);
     this.placeCursors();
     return entry;

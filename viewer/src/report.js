@@ -15,7 +15,7 @@ function figures(root, data, opts) {
   }
   const width = root.clientWidth || 900;
   for (const f of data.figures) {
-    group.add(root, f, { width, height: 260, xLabel: f.x_label, syncKey: f.sync || 'ff' });
+    group.add(root, f, { width, height: 260, xLabel: f.x_label, syncKey: f.sync || 'ff', logX: !!f.log_x });
   }
   return group;
 }
@@ -57,7 +57,8 @@ export function sweep(data) {
     group = figures(root, data);
   }
   root.appendChild(el('h2', { text: `Results (${data.rows.length} runs; click a header to sort)` }));
-  root.appendChild(sortableTable(data.header, data.rows, { id: 'ff-results' }));
+  // one column per axis and metric: wider than the window, so it scrolls in its own box
+  root.appendChild(el('div', { class: 'ff-scroll' }, sortableTable(data.header, data.rows, { id: 'ff-results' })));
   window.ffPage = { kind: 'sweep', rows: data.rows.length,
     plots: group.plots.map(p => ({ id: p.spec.id, series: p.u.series.length - 1 })) };
 }

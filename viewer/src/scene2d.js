@@ -9,8 +9,8 @@ export function makeScene2d(parent, data, width, height) {
   canvas.id = 'ff-anim';
   canvas.width = width * dpr;
   canvas.height = height * dpr;
-  canvas.style.width = width + 'px';
-  canvas.style.height = height + 'px';
+  // drawn at width x height CSS pixels, shown scaled down when its column is narrower
+  canvas.style.maxWidth = width + 'px';
   canvas.style.border = '1px solid #ccc';
   parent.appendChild(canvas);
   const ctx = canvas.getContext('2d');

@@ -9,7 +9,8 @@ export function makeScene3d(parent, data, width, height) {
   const a = data.anim, nf = a.frame_names.length;
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
-  renderer.setSize(width, height);
+  renderer.setSize(width, height, false);  // the CSS size: #ff-anim, scaled down to its column
+  renderer.domElement.style.maxWidth = width + 'px';
   renderer.setClearColor(0xffffff, 1);
   renderer.domElement.id = 'ff-anim';
   renderer.domElement.style.border = '1px solid #ccc';
