@@ -39,3 +39,14 @@ ff_layer_probe(trajectory_cannot_see_sim AREAS trajectory geometry core
   HEADER fuzzyforce/sim/simulator.hpp EXPECT fails)
 ff_layer_probe(geometry_cannot_see_trajectory AREAS geometry core
   HEADER fuzzyforce/trajectory/trajectory.hpp EXPECT fails)
+# view (the HTML pages) sits on scenario: it sees the scenario and everything below, not the
+# studies that use it (report, sweep); scenario does not see view
+set(FF_VIEW_AREAS view scenario ${FF_SIM_AREAS})
+ff_layer_probe(view_sees_its_layers AREAS ${FF_VIEW_AREAS}
+  HEADER fuzzyforce/view/run_view.hpp EXPECT compiles)
+ff_layer_probe(view_cannot_see_report AREAS ${FF_VIEW_AREAS}
+  HEADER fuzzyforce/report/reproduce.hpp EXPECT fails)
+ff_layer_probe(view_cannot_see_sweep AREAS ${FF_VIEW_AREAS}
+  HEADER fuzzyforce/sweep/spec.hpp EXPECT fails)
+ff_layer_probe(scenario_cannot_see_view AREAS scenario ${FF_SIM_AREAS}
+  HEADER fuzzyforce/view/run_view.hpp EXPECT fails)

@@ -1,7 +1,8 @@
 // The HTML viewer's C++ side: display decimation (exact on small inputs, every bucket's extremes
 // kept, checked by brute force), the JSON writer and reader, the self-contained page, the link
-// frames against the library's models, and `fuzzyforce view`'s errors.
+// frames against the library's models, `fuzzyforce view`'s errors, and sweep.html's data.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <regex>
 #include <set>
@@ -20,6 +22,7 @@
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/run.hpp"
+#include "fuzzyforce/sweep/html.hpp"
 #include "fuzzyforce/view/decimate.hpp"
 #include "fuzzyforce/view/html.hpp"
 #include "fuzzyforce/view/json.hpp"
@@ -283,4 +286,92 @@ TEST(ViewCli, BadRunFoldersGiveOneLineAndWriteNothing) {
   EXPECT_NE(r.err.find("bundle"), std::string::npos);
   EXPECT_FALSE(fs::exists(html));
   fs::remove_all(work);
+}
+
+namespace {
+
+// the JSON of a page's ff-data element
+JsonValue page_data(const fs::path& html) {
+  const std::string page = slurp(html);
+  const std::string open = "<script id=\"ff-data\" type=\"application/json\">";
+  const std::size_t a = page.find(open);
+  EXPECT_NE(a, std::string::npos);
+  const std::size_t b = page.find("</script>", a);
+  return parse_json(page.substr(a + open.size(), b - a - open.size()), html.string());
+}
+
+}  // namespace
+
+TEST(SweepPage, TableAndFigureCarryTheResults) {
+  const FakeBundle bundle;
+  const fs::path dir = temp_dir("sweep");
+  // two controllers, each missing one stiffness; a quoted field with a comma and a quote
+  std::ofstream(dir / "results.csv")
+      << "run,controller.type,contact.stiffness,margin,note\n"
+         "0,impedance,1000,12,\"a, \"\"b\"\"\"\n"
+         "1,impedance,10000,8,x\n"
+         "2,fuzzy,1000,14,\n"
+         "3,fuzzy,100000,9.5,\n";
+  PlotSpec plot;
+  plot.kind = PlotSpec::Kind::kLine;
+  plot.metric = "margin";
+  plot.label = "margin (N)";
+  plot.x = "contact.stiffness";
+  plot.log_x = true;
+  plot.series = {"controller.type"};
+  ASSERT_TRUE(write_sweep_html(plot, dir.string(), "s"));
+  const JsonValue v = page_data(dir / "sweep.html");
+  EXPECT_EQ(v.find("kind")->string, "sweep");
+  // the table: every field as in the file
+  const std::vector<std::vector<std::string>> want = {
+      {"run", "controller.type", "contact.stiffness", "margin", "note"},
+      {"0", "impedance", "1000", "12", "a, \"b\""},
+      {"1", "impedance", "10000", "8", "x"},
+      {"2", "fuzzy", "1000", "14", ""},
+      {"3", "fuzzy", "100000", "9.5", ""}};
+  std::vector<std::vector<std::string>> got(1);
+  for (const auto& h : v.find("header")->array) got[0].push_back(h.string);
+  for (const auto& r : v.find("rows")->array) {
+    got.emplace_back();
+    for (const auto& c : r.array) got.back().push_back(c.string);
+  }
+  EXPECT_EQ(got, want);
+  // the figure: the union of the x values, one series per controller, null where a run is missing
+  const auto& figs = v.find("figures")->array;
+  ASSERT_EQ(figs.size(), 1u);
+  const JsonValue& f = figs[0];
+  EXPECT_EQ(f.find("x_label")->string, "contact.stiffness");
+  ASSERT_NE(f.find("log_x"), nullptr);
+  EXPECT_TRUE(f.find("log_x")->boolean);
+  std::vector<double> t;
+  for (const auto& x : f.find("t")->array) t.push_back(x.number);
+  EXPECT_EQ(t, (std::vector<double>{1000, 10000, 100000}));
+  std::map<std::string, std::vector<std::string>> series;  // values as text: "null" when missing
+  for (const auto& s : f.find("series")->array) {
+    for (const auto& x : s.find("values")->array) {
+      series[s.find("label")->string].push_back(x.kind == JsonValue::Kind::kNull ? "null" : fmt::format("{}", x.number));
+    }
+  }
+  EXPECT_EQ(series, (std::map<std::string, std::vector<std::string>>{
+                        {"controller.type = fuzzy", {"14", "null", "9.5"}},
+                        {"controller.type = impedance", {"12", "8", "null"}}}));
+  // a logarithmic x axis needs x > 0: with an x of 0 the page's axis is linear
+  std::ofstream(dir / "results.csv") << "run,controller.type,contact.stiffness,margin,note\n"
+                                        "0,impedance,0,12,\n1,impedance,10,8,\n";
+  ASSERT_TRUE(write_sweep_html(plot, dir.string(), "s"));
+  EXPECT_FALSE(page_data(dir / "sweep.html").find("figures")->array[0].find("log_x")->boolean);
+  fs::remove_all(dir);
+}
+
+TEST(SweepPage, NothingWithoutABundle) {
+  const fs::path dir = temp_dir("sweep_nobundle");
+  std::ofstream(dir / "results.csv") << "run,m\n0,1\n";
+  ::setenv("FUZZYFORCE_VIEWER_BUNDLE", (dir / "missing.js").c_str(), 1);
+  PlotSpec plot;
+  const bool wrote = write_sweep_html(plot, dir.string(), "s");
+  ::unsetenv("FUZZYFORCE_VIEWER_BUNDLE");
+  // a $FUZZYFORCE_VIEWER_BUNDLE that names no file is "no bundle": skipped, nothing written
+  EXPECT_FALSE(wrote);
+  EXPECT_FALSE(fs::exists(dir / "sweep.html"));
+  fs::remove_all(dir);
 }
