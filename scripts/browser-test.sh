@@ -2,12 +2,23 @@
 # The HTML pages in a real browser (docs/viewer.md): headless Chromium (Debian's, installed here
 # when missing) driven by puppeteer-core (viewer/package-lock.json) opens the viewer page of the
 # paper's fuzzy run, of a 3-D run (Panda on a tilted plane, shortened), of a 100 s run at
-# dt = 1e-4 (load time), and the report.html of a short reproduce; viewer/browser-test.mjs
-# checks them. Screenshots go to out/browser/; UPDATE_SCREENSHOT=1 also refreshes
-# docs/viewer-screenshot.png (the README's).
-#   scripts/browser-test.sh            (BUILD_DIR=build by default, built with the viewer bundle)
+# dt = 1e-4 (load time), the report.html of a short reproduce, and the sweep.html of a small
+# margin sweep (written by `sweep`, and by `merge` from two shards); viewer/browser-test.mjs
+# checks them. Screenshots go to out/browser/; --update-screenshot (or UPDATE_SCREENSHOT=1 in the
+# environment: exported, `export UPDATE_SCREENSHOT=1` or `UPDATE_SCREENSHOT=1 scripts/...`, not a
+# plain shell variable) also refreshes docs/viewer-screenshot.png, the README's. The line
+# "screenshot ..." says whether its bytes changed: the page draws the same pixels every time, so
+# an unchanged page rewrites the file byte for byte and git shows no change.
+#   scripts/browser-test.sh [--update-screenshot]   (BUILD_DIR=build by default, with the bundle)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+update_screenshot="${UPDATE_SCREENSHOT:-0}"
+for arg in "$@"; do
+  case "$arg" in
+    --update-screenshot) update_screenshot=1 ;;
+    *) echo "usage: scripts/browser-test.sh [--update-screenshot]"; exit 2 ;;
+  esac
+done
 BUILD_DIR="${BUILD_DIR:-build}"
 bin="$BUILD_DIR/fuzzyforce"
 modules="$BUILD_DIR/viewer/npm/node_modules"
@@ -23,6 +34,10 @@ fi
 start=$(date +%s)  # the install is not part of the measured time
 [ -x "$bin" ] || { echo "error: $bin missing: build first (scripts/build.sh)"; exit 1; }
 [ -d "$modules/puppeteer-core" ] || { echo "error: $modules/puppeteer-core missing: build the viewer bundle (ninja -C $BUILD_DIR ff_viewer_bundle)"; exit 1; }
+# the pages inline the built bundle: a bundle older than viewer/src would test old code
+bundle="$BUILD_DIR/viewer/fuzzyforce-viewer.js"
+stale=$(find viewer/src viewer/package-lock.json -newer "$bundle" -type f 2> /dev/null | head -1)
+[ -f "$bundle" ] && [ -z "$stale" ] || { echo "error: $bundle missing or older than ${stale:-viewer/src}: rebuild it (ninja -C $BUILD_DIR ff_viewer_bundle)"; exit 1; }
 
 rm -rf "$out"
 mkdir -p "$out/scenarios"
@@ -43,9 +58,30 @@ for f in impedance fuzzy; do
 done
 "$bin" reproduce huang2003 --scenarios "$out/scenarios" --out "$out/reproduce" --no-figures > /dev/null
 report_view=$(ls "$out"/reproduce/runs/*/view.html | head -1)
+# a small margin sweep: 2 controllers x 3 stiffnesses, the pulse magnitude that opens the contact
+# bisected to 4 N (6 rows, 36 runs of 2.3 s); sweep.html once from `sweep`, once from `merge`
+cat > "$out/sweep-margin.yaml" <<YAML
+base: $PWD/scenarios/huang2003-fuzzy.yaml
+set: {simulation.duration: 2.3}
+axes:
+  - key: controller.type
+    values: [impedance, fuzzy_unidirectional]
+    with: {impedance: {base: $PWD/scenarios/huang2003-impedance.yaml}}
+  - {key: contact.stiffness, log_range: [1.0e3, 1.0e5, 3]}
+  - key: disturbances[0].magnitude
+    bisect: {low: 0.0, high: 64.0, tolerance: 4.0, until: "separations > 0"}
+YAML
+"$bin" sweep "$out/sweep-margin.yaml" --out "$out/sweep" --no-plot > /dev/null
+for k in 0 1; do
+  "$bin" sweep "$out/sweep-margin.yaml" --out "$out/sweep-shard$k" --shard $k/2 --no-plot > /dev/null
+done
+"$bin" merge "$out/sweep-merged" "$out/sweep-shard0" "$out/sweep-shard1" --no-plot > /dev/null
 
 shot=""
-[ "${UPDATE_SCREENSHOT:-0}" = 1 ] && shot=docs/viewer-screenshot.png
+if [ "$update_screenshot" = 1 ]; then
+  shot=docs/viewer-screenshot.png
+  echo "refreshing $shot"
+fi
 cat > "$out/paper.json" <<JSON
 {"name": "paper", "file": "$out/paper.html", "kind": "run", "dof": 2,
  "screenshot": "${shot:-$out/paper-viewport.png}", "screenshot_frame": 0.2045}
@@ -62,6 +98,12 @@ JSON
 cat > "$out/report-run.json" <<JSON
 {"name": "report-run", "file": "$report_view", "kind": "run", "dof": 2}
 JSON
+for s in sweep sweep-merged; do
+  cat > "$out/$s.json" <<JSON
+{"name": "$s", "file": "$out/$s/sweep.html", "kind": "sweep", "expect_plots": 1, "expect_series": [2],
+ "sort_column": "contact.stiffness"}
+JSON
+done
 node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda.json "$out"/long.json \
-  "$out"/report.json "$out"/report-run.json
+  "$out"/report.json "$out"/report-run.json "$out"/sweep.json "$out"/sweep-merged.json
 echo "browser-test: $(( $(date +%s) - start )) s; screenshots in $out/"

@@ -4,7 +4,10 @@
 // series; a screenshot of each page.
 //   node browser-test.mjs NODE_MODULES OUT_DIR PAGE.json...
 // each PAGE.json: {"name", "file", "kind": "run"|"report"|"sweep", "dof"?, "expect_plots"?,
+//                  "expect_series"? (per plot), "sort_column"? (sweep: a header to sort by),
 //                  "screenshot"? (a second, viewport-only PNG), "screenshot_frame"?}
+// Pages open in a 1280 x 900 window; every plot and the animation must fit the window's width
+// there and after the window shrinks to 1000 px.
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -38,6 +41,21 @@ const canvasStats = () => {
   return { differ, total: d.length / 4, sum };
 };
 
+// the plots and the animation canvas inside the window: none reaches past the right edge
+const layoutStats = () => {
+  const w = document.documentElement.clientWidth;
+  const boxes = [...document.querySelectorAll('.uplot, #ff-anim')].map(e => e.getBoundingClientRect());
+  return { window: w, scroll: document.documentElement.scrollWidth, n: boxes.length,
+    right: Math.max(...boxes.map(b => b.right)), left: Math.min(...boxes.map(b => b.left)) };
+};
+const fitsWindow = async (page, what) => {
+  // the plots follow the window in a ResizeObserver callback: let two frames pass
+  await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const l = await page.evaluate(layoutStats);
+  check(l.n > 0 && l.left >= 0 && l.right <= l.window + 0.5 && l.scroll <= l.window,
+    `${what}: ${l.n} plots/canvas within the ${l.window} px window (rightmost edge ${l.right.toFixed(1)} px, page ${l.scroll} px wide)`);
+};
+
 const browser = await puppeteer.launch({
   executablePath: chromium,
   headless: true,
@@ -49,7 +67,7 @@ try {
     const spec = JSON.parse(fs.readFileSync(specFile, 'utf8'));
     console.log(`${spec.name}: ${spec.file} (${(fs.statSync(spec.file).size / 1e6).toFixed(2)} MB)`);
     const page = await browser.newPage();
-    await page.setViewport({ width: 1400, height: 900 });
+    await page.setViewport({ width: 1280, height: 900 });
     const errors = [];
     const requests = [];
     page.on('console', m => { if (m.type() === 'error') errors.push(m.text()); });
@@ -109,18 +127,45 @@ try {
       await page.click('#ff-zoom-pulse');
     } else if (spec.kind === 'sweep') {
       check(info.page.rows > 0 && !!(await page.$('#ff-results th')), `results table with ${info.page.rows} rows`);
-      await page.click('#ff-results th');
+      const table = () => page.evaluate(() => {
+        const t = document.getElementById('ff-results');
+        return { header: [...t.querySelectorAll('th')].map(h => h.textContent.replace(/ [▲▼]$/, '')),
+          rows: [...t.querySelectorAll('tbody tr')].map(r => [...r.children].map(c => c.textContent)) };
+      });
+      const t0 = await table();
+      check(t0.rows.length === info.page.rows, `the table shows ${t0.rows.length} of ${info.page.rows} rows`);
+      const col = t0.header.indexOf(spec.sort_column || t0.header[0]);
+      check(col >= 0, `column ${spec.sort_column} in the table`);
+      const ths = await page.$$('#ff-results th');
+      const sorted = (rows, sign) => rows.every((r, i) => i === 0 || sign * (Number(r[col]) - Number(rows[i - 1][col])) >= 0);
+      await ths[col].click();
+      const t1 = await table();
+      check(sorted(t1.rows, 1) && JSON.stringify(t1.rows.map(r => r[0])) !== JSON.stringify(t0.rows.map(r => r[0])),
+        `a click on "${t0.header[col]}" sorts the rows ascending (runs ${t0.rows.map(r => r[0])} -> ${t1.rows.map(r => r[0])})`);
+      await ths[col].click();
+      const t2 = await table();
+      check(sorted(t2.rows, -1), `a second click sorts them descending (runs ${t2.rows.map(r => r[0])})`);
+    }
+    if (spec.expect_series !== undefined) {
+      check(JSON.stringify(drawn) === JSON.stringify(spec.expect_series), `series per plot ${JSON.stringify(drawn)} = ${JSON.stringify(spec.expect_series)}`);
     }
     if (spec.expect_plots !== undefined) check(info.plots.length === spec.expect_plots, `${spec.expect_plots} plots`);
     check(requests.length === 0, `no network request${requests.length ? ': ' + requests.join(' ') : ''}`);
-    check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
+    await fitsWindow(page, 'at 1280 px');
     await page.screenshot({ path: path.join(outDir, `${spec.name}.png`), fullPage: true });
+    await page.setViewport({ width: 1000, height: 900 });
+    await fitsWindow(page, 'at 1000 px');
+    check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
     if (spec.screenshot) {
       if (spec.screenshot_frame !== undefined) {
         await page.evaluate(f => window.ffPage.setFrame(Math.round(f * (window.ffPage.frames - 1))), spec.screenshot_frame);
       }
       await page.setViewport({ width: 1280, height: 720 });
+      await fitsWindow(page, 'the screenshot at 1280 x 720');
+      const old = fs.existsSync(spec.screenshot) ? fs.readFileSync(spec.screenshot) : null;
       await page.screenshot({ path: spec.screenshot });
+      const now = fs.readFileSync(spec.screenshot);
+      console.log(`  screenshot ${spec.screenshot}: ${now.length} bytes, ${old === null ? 'new' : old.equals(now) ? 'the same bytes as before' : 'changed'}`);
     }
     await page.close();
   }
