@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,8 @@
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/run.hpp"
+#include "fuzzyforce/view/run_view.hpp"
+#include "fuzzyforce/sweep/progress.hpp"
 
 namespace fs = std::filesystem;
 using namespace fuzzyforce;
@@ -66,6 +70,8 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   if (!out.empty()) {
     prepare_out_dir(out, force);
     opt.out_dir = out;
+    // what `fuzzyforce view` reads besides the results: the scenario as written and the --set
+    view::write_run_provenance(out, path, sets);
   }
   const Metrics m = run_scenario(sc, opt);
   for (const auto& w : m.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -76,6 +82,36 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
     return kExitFailed;
   }
   return 0;
+}
+
+// the progress of reproduce and robustness: sweep's bar on stderr, one per phase, when stdout and
+// stderr are terminals; nothing in a pipe or a file
+StudyProgress terminal_progress(const std::string& command) {
+  if (::isatty(STDOUT_FILENO) == 0 || ::isatty(STDERR_FILENO) == 0) return {};
+  struct State {
+    std::string phase;
+    std::unique_ptr<SweepProgress> bar;
+    std::size_t done = 0;
+    ~State() {
+      if (bar) bar->finish(done);
+    }
+  };
+  auto state = std::make_shared<State>();
+  return [state, command](const std::string& phase, std::size_t done, std::size_t total) {
+    if (phase != state->phase || !state->bar) {
+      if (state->bar) state->bar->finish(state->done);
+      state->phase = phase;
+      fmt::print(stderr, "{}: {}\n", command, phase);
+      state->bar = std::make_unique<SweepProgress>(stderr, ProgressStyle::kBar, total, 0);
+    }
+    state->done = done;
+    if (done == total) {
+      state->bar->finish(done);
+      state->bar.reset();
+    } else {
+      state->bar->update(done);
+    }
+  };
 }
 
 // the shipped scenarios: --scenarios, else $FUZZYFORCE_SCENARIOS, else ./scenarios, else the
@@ -89,7 +125,7 @@ std::string find_scenario_dir(const std::string& given) {
 }
 
 int cmd_reproduce(const std::string& study, const std::string& out, const std::string& scenarios,
-                  int jobs, bool no_figures, bool force, bool no_real_arms) {
+                  int jobs, bool no_figures, bool no_html, bool force, bool no_real_arms) {
   if (study != "huang2003") {
     throw std::invalid_argument(
         fmt::format("reproduce: unknown study '{}', expected huang2003", study));
@@ -105,11 +141,22 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   opt.jobs = jobs;
   opt.figures = !no_figures;
   opt.real_arms = !no_real_arms;
+  opt.html = !no_html;
+  opt.progress = terminal_progress("reproduce");
   const auto t0 = std::chrono::steady_clock::now();
   const std::string table = reproduce_huang2003(opt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("{}\n", table);
-  fmt::print("report: {}/report.md ({:.1f} s)\n", out, wall);
+  fmt::print("report: {}/report.md{} ({:.1f} s)\n", out,
+             opt.html ? fmt::format(" and {}/report.html", out) : "", wall);
+  return 0;
+}
+
+int cmd_view(const std::string& dir, const std::string& out) {
+  const std::string written = view::view_run_folder(dir, out);
+  std::error_code ec;
+  const auto bytes = fs::file_size(written, ec);
+  fmt::print("wrote {} ({:.1f} MB)\n", written, ec ? 0.0 : static_cast<double>(bytes) / 1e6);
   return 0;
 }
 
@@ -131,6 +178,7 @@ int cmd_robustness(const std::string& out, const std::string& scenarios, int job
   opt.out_file = out;
   opt.scenario_dir = find_scenario_dir(scenarios);
   opt.jobs = jobs;
+  opt.progress = terminal_progress("robustness");
   fmt::print("{}", robustness_study(opt));
   fmt::print("report: {}\n", out);
   return 0;
@@ -153,13 +201,14 @@ int main(int argc, char** argv) {
 
   std::string rep_study, rep_out = "out/huang2003", rep_scen;
   int rep_jobs = 0;
-  bool rep_nofig = false, rep_force = false, rep_noarms = false;
+  bool rep_nofig = false, rep_nohtml = false, rep_force = false, rep_noarms = false;
   auto* rep = app.add_subcommand("reproduce", "reproduce a paper's study (huang2003)");
   rep->add_option("study", rep_study, "study name: huang2003")->required();
   rep->add_option("--out", rep_out, "output folder")->capture_default_str();
   rep->add_option("--scenarios", rep_scen, "folder with the shipped scenario files");
   rep->add_option("--jobs", rep_jobs, "worker threads (0: all cores)")->capture_default_str();
   rep->add_flag("--no-figures", rep_nofig, "skip gnuplot");
+  rep->add_flag("--no-html", rep_nohtml, "skip report.html and the runs' viewer pages");
   rep->add_flag("--force", rep_force, "overwrite a report already in --out");
   rep->add_flag("--no-real-arms", rep_noarms, "skip the section On real arms (the 3-D scenarios)");
 
@@ -169,6 +218,13 @@ int main(int argc, char** argv) {
   rob->add_option("--out", rob_out, "markdown file to write")->capture_default_str();
   rob->add_option("--scenarios", rob_scen, "folder with the shipped scenario files");
   rob->add_option("--jobs", rob_jobs, "worker threads (0: all cores)")->capture_default_str();
+
+  std::string view_dir, view_out;
+  auto* view = app.add_subcommand(
+      "view", "write one self-contained HTML page (animation, plots, metrics) of a run folder");
+  view->add_option("run_dir", view_dir, "a folder written by `fuzzyforce run SCENARIO --out DIR`")
+      ->required();
+  view->add_option("--out", view_out, "the HTML file to write (default: RUN_DIR/view.html)");
 
   std::string fll_path;
   auto* fll = app.add_subcommand("fll", "print the scenario's rule base in fuzzylite's FLL format");
@@ -200,10 +256,13 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);
-    if (*rep) return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_force,
-                                    rep_noarms);
+    if (*rep) {
+      return cmd_reproduce(rep_study, rep_out, rep_scen, rep_jobs, rep_nofig, rep_nohtml, rep_force,
+                           rep_noarms);
+    }
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
+    if (*view) return cmd_view(view_dir, view_out);
     if (*dyn.app) return run_dynamics(dyn);
   } catch (...) {
     return report_current_exception();

@@ -229,7 +229,8 @@ RealArmsData real_arms_study(const RealArmsOptions& opt) {
   std::vector<double> inv_m(d.arms.size(), 0.0);
   // one task list: the full runs, the margins, the apparent mass at each arm's pulse
   const std::size_t n_jobs = jobs.size();
-  parallel_for(2 * n_jobs + d.arms.size(), opt.jobs, [&](std::size_t i) {
+  tracked_parallel_for(2 * n_jobs + d.arms.size(), opt.jobs, opt.progress, "real arms",
+                       [&](std::size_t i) {
     if (i < n_jobs) {
       const std::string dir = (fs::path(opt.out_dir) / "runs" / jobs[i].cell.run).string();
       fs::create_directories(dir);

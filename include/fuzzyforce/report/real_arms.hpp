@@ -24,6 +24,7 @@ struct RealArmsOptions {
   std::string scenario_dir;  ///< folder holding the shipped scenarios
   int jobs = 0;              ///< worker threads (0: all cores)
   bool figures = true;       ///< run gnuplot
+  StudyProgress progress;    ///< empty: quiet
   /// scenario file stems, in report order; each must have one outward pulse and a fuzzy
   /// controller (the impedance variant takes d_m and k_m from huang2003-impedance.yaml)
   std::vector<std::string> scenarios = {"huang2003-urdf", "panda-plane-circle",
