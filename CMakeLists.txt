@@ -33,6 +33,34 @@ find_package(TBB REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
 
+# Python bindings (python/, docs/python.md): on by default when Python 3 with its headers and
+# pybind11 are found. Debian's /usr/bin/python3 is preferred: numpy, pytest and matplotlib come
+# from apt for it (an interpreter earlier on PATH, such as pyenv's, lacks them); pass
+# -DPython3_EXECUTABLE=... for another. Off under the sanitizers (an extension module of an
+# ASan build needs the runtime preloaded into python3) and in the fuzz build (clang, libFuzzer).
+set(FF_PYTHON_DEFAULT OFF)
+if(NOT FUZZYFORCE_SANITIZE AND NOT FUZZYFORCE_BUILD_FUZZ)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(FF_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(FUZZYFORCE_PYTHON "Build the Python module fuzzyforce (pybind11)" ${FF_PYTHON_DEFAULT})
+if(FUZZYFORCE_PYTHON AND (FUZZYFORCE_SANITIZE OR FUZZYFORCE_BUILD_FUZZ))
+  message(STATUS "fuzzyforce: FUZZYFORCE_PYTHON is off under the sanitizers and the fuzz build")
+  set(FUZZYFORCE_PYTHON OFF)
+endif()
+if(FUZZYFORCE_PYTHON)
+  find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()
+
 include(GNUInstallDirs)
 
 # The library is a stack of layers (docs/architecture.md), each a target that links only the
@@ -97,6 +125,9 @@ install(FILES ${PROJECT_BINARY_DIR}/fuzzyforceConfig.cmake
   ${PROJECT_BINARY_DIR}/fuzzyforceConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)
 
+if(FUZZYFORCE_PYTHON)
+  add_subdirectory(python)
+endif()
 if(FUZZYFORCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

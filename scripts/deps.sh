@@ -10,6 +10,7 @@ PACKAGES=(
   libfuzzylite-dev libmujoco-dev libqhull-dev liborocos-kdl-dev libtbb-dev libboost-dev
   liburdfdom-dev libkdl-parser-dev
   gnuplot-nox clang libclang-rt-14-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

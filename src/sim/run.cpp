@@ -12,8 +12,13 @@
 namespace fuzzyforce {
 
 Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
+  return run_scenario(sc, opt, nullptr);
+}
+
+Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
+                     std::unique_ptr<Controller> controller) {
   const auto t_start = std::chrono::steady_clock::now();
-  Simulator sim(sc);
+  Simulator sim(sc, std::move(controller));
   double t_dist = std::numeric_limits<double>::infinity();
   for (const auto& d : sc.disturbances) t_dist = std::min(t_dist, d.start);
   MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, t_dist);
@@ -25,6 +30,22 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
                                                sim.plant().task_dim(),
                                                sim.controller().strength_names(), 4096);
     rec->push(sim.sample());
+  }
+  // the in-memory rows: the recorder's, sized for every sample of the whole run
+  const bool spatial = sim.plant().task_dim() != 2;
+  const std::size_t n_strengths = sim.controller().strength_names().size();
+  const auto keep = [&] {
+    const std::size_t at = opt.table->values.size();
+    opt.table->values.resize(at + opt.table->columns.size());
+    timeseries_row(sim.sample(), n_strengths, spatial, opt.table->values.data() + at);
+  };
+  if (opt.table) {
+    opt.table->columns = timeseries_columns(sim.plant().dof(), sim.plant().task_dim(),
+                                            sim.controller().strength_names());
+    opt.table->values.clear();
+    opt.table->values.reserve(opt.table->columns.size() *
+                              static_cast<std::size_t>(sim.total_steps() / every + 2));
+    keep();
   }
   acc.add(sim.sample(), 0.0);
 
@@ -39,6 +60,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (rec->full()) rec->flush();
       rec->push(sim.sample());
     }
+    if (opt.table && sim.step_index() % every == 0) keep();
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

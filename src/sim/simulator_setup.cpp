@@ -79,19 +79,25 @@ SimSample make_sim_sample(int n, int m) {
 
 Simulator::~Simulator() = default;
 
-Simulator::Simulator(const Scenario& sc)
+Simulator::Simulator(const Scenario& sc) : Simulator(sc, nullptr) {}
+
+Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_controller)
     : sc_(sc),
       // the simulation integrates the true arm; the controller uses the nominal one (Remark 3)
       plant_(built(sc.source, [&] { return make_robot(sc.plant_given ? sc.plant : sc.robot); })),
       nominal_(built(sc.source, [&] { return make_robot(sc.robot); })),
       surface_(built(sc.source, [&] { return make_surface(sc.surface); })),
       contact_(make_contact_model(sc.contact)),
-      controller_(built(sc.source,
-                        [&] {
-                          return make_controller(sc.controller, nominal_,
-                                                 make_force_targets(sc.force), sc.initial.q_rest,
-                                                 payload_of(sc.robot), sc.actuators.torque_limits);
-                        })),
+      // a caller's controller replaces the scenario's controller section
+      controller_(user_controller
+                      ? std::move(user_controller)
+                      : built(sc.source,
+                              [&] {
+                                return make_controller(sc.controller, nominal_,
+                                                       make_force_targets(sc.force),
+                                                       sc.initial.q_rest, payload_of(sc.robot),
+                                                       sc.actuators.torque_limits);
+                              })),
       trajectory_(built(sc.source,
                         [&] {
                           return Trajectory(sc.trajectory, position_rows(plant_->task_dim()),

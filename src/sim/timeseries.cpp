@@ -81,11 +81,17 @@ TimeseriesRecorder::TimeseriesRecorder(std::string path, int dof, int task_dim,
 }
 
 bool TimeseriesRecorder::push(const SimSample& s) noexcept {
+  timeseries_row(s, n_strengths_, spatial_, row_.data());
+  return out_.push(row_.data());
+}
+
+void timeseries_row(const SimSample& s, std::size_t n_strengths, bool spatial,
+                    double* row) noexcept {
   // in the order of timeseries_columns
   std::size_t c = 0;
-  auto put = [&](double v) noexcept { row_[c++] = v; };
+  auto put = [&](double v) noexcept { row[c++] = v; };
   auto put_all = [&](const auto& v) noexcept {
-    for (Eigen::Index i = 0; i < v.size(); ++i) row_[c++] = v[i];
+    for (Eigen::Index i = 0; i < v.size(); ++i) row[c++] = v[i];
   };
   // the first p rows of a task vector (p = the position rows), then for a spatial task the
   // moment rows (zero unless the task is a pose)
@@ -103,24 +109,23 @@ bool TimeseriesRecorder::push(const SimSample& s) noexcept {
   put_all(s.ref.x);
   put(s.fn);
   put_force(s.force);
-  if (spatial_) put_moment(s.force);
+  if (spatial) put_moment(s.force);
   put_all(s.tau);
   put(s.ctrl.d_m);
   put(s.ctrl.k_m);
   put(s.ctrl.s);
   put(s.fn > 0.0 ? 1.0 : 0.0);
-  for (std::size_t i = 0; i < n_strengths_; ++i) put(s.ctrl.strengths[i]);
+  for (std::size_t i = 0; i < n_strengths; ++i) put(s.ctrl.strengths[i]);
   put(s.delta);
   put(s.ctrl.f_m);
   put_force(s.fdist);
   for (Eigen::Index i = 0; i < p; ++i) put(s.ref.x[i] - s.x[i]);
   put(s.ctrl.damped_inverse ? 1.0 : 0.0);
   put(s.saturated ? 1.0 : 0.0);
-  if (spatial_) {
+  if (spatial) {
     for (Eigen::Index i = 0; i < p; ++i) put(s.normal[i]);
     put(s.ctrl.rot_err);
   }
-  return out_.push(row_.data());
 }
 
 }  // namespace fuzzyforce

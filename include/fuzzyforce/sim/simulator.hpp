@@ -76,6 +76,11 @@ class Simulator {
   /// Build every object from a validated scenario. Throws ScenarioError (core/error.hpp)
   /// when the scenario cannot be simulated (an unreachable start, a singular start pose).
   explicit Simulator(const Scenario& scenario);
+  /// Same with a controller of the caller's in place of the scenario's controller section (a
+  /// user's own law, e.g. the Python bindings' callable); null: the scenario's own. It must be
+  /// sized for the scenario's robot (dof and task); the simulator calls activate() once here and
+  /// update()/advance() exactly as for a built-in controller.
+  Simulator(const Scenario& scenario, std::unique_ptr<Controller> controller);
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;

@@ -24,6 +24,20 @@ std::string task_axis_name(int i);
 std::vector<std::string> timeseries_columns(int dof, int task_dim,
                                             const std::vector<std::string>& strength_names);
 
+/// One row of timeseries.csv for `s` into `row` (timeseries_columns(...).size() values, in
+/// that order), `n_strengths` rule strengths; `spatial` for a task of 3 or 6 rows. The flag
+/// columns (contact, damped, saturated) are 0 or 1. noexcept, no heap.
+void timeseries_row(const SimSample& s, std::size_t n_strengths, bool spatial,
+                    double* row) noexcept;
+
+/// The rows of timeseries.csv kept in memory instead of (or besides) the file: the same columns
+/// and the same doubles the file holds (its numbers read back to them exactly).
+struct TimeseriesTable {
+  std::vector<std::string> columns;
+  std::vector<double> values;  ///< row-major, columns.size() per row
+  std::size_t rows() const noexcept { return columns.empty() ? 0 : values.size() / columns.size(); }
+};
+
 /// Records SimSamples as rows of timeseries.csv; push() is noexcept and allocation-free.
 class TimeseriesRecorder {
  public:

@@ -1,0 +1,136 @@
+"""fuzzyforce.Simulator: stepping equals run(); a Python controller reimplementing eq. 7
+reproduces the built-in impedance controller; reset; state shapes."""
+
+import numpy as np
+import pytest
+
+from conftest import source_path
+
+IMPEDANCE = source_path("scenarios", "huang2003-impedance.yaml")
+# past the paper's disturbance pulse (2 s to 2.06 s)
+SHORT = {"simulation.duration": 2.5}
+
+
+def eq7_controller(ff, scenario):
+    """Eq. 7 written in numpy from the model's joint-space M, C dq, G, J, dJ/dt dq:
+    tau = J^T [M_r (a_d + m_m^-1 (d_m e_dot + k_m e + f - f_d)) + C_r r_dot + G_r - f],
+    M_r = J^-T M J^-1, C_r r_dot = J^-T C dq - M_r Jdot dq, G_r = J^-T G, f_d = f_dm n."""
+    model = ff.robot(scenario)
+    c = scenario.to_dict()["controller"]
+    m_m, d_m, k_m = c["inertia"], c["damping"], c["stiffness"]
+    f_dm = scenario.desired_force
+
+    def law(ci):
+        d = model.compute(ci.q, ci.dq)
+        J = d["J"]
+        Jinv = np.linalg.inv(J)
+        e = ci.x_d - d["x_task"]
+        e_dot = ci.v_d - J @ ci.dq
+        f = ci.force
+        w = ci.a_d + (d_m * e_dot + k_m * e + f - f_dm * ci.normal) / m_m
+        Mr = Jinv.T @ d["M"] @ Jinv
+        Cr = Jinv.T @ d["c"] - Mr @ d["Jdot_dq"]
+        Gr = Jinv.T @ d["g"]
+        return J.T @ (Mr @ w + Cr + Gr - f)
+
+    return law
+
+
+def test_python_eq7_reproduces_impedance(ff):
+    sc = ff.load(IMPEDANCE, set=SHORT)
+    builtin = ff.run(sc)
+    mine = ff.run(sc, controller=eq7_controller(ff, sc))
+    assert builtin.status == mine.status == "ok"
+    for c in ["q1", "q2", "dq1", "dq2", "x", "y", "fn", "fx", "fy", "tau1", "tau2"]:
+        a, b = builtin.timeseries[c], mine.timeseries[c]
+        scale = max(1.0, float(np.max(np.abs(a))))
+        assert np.max(np.abs(a - b)) <= 1e-12 * scale, (c, np.max(np.abs(a - b)))
+    for k in ["min_normal_force_N", "max_normal_force_N", "rms_force_error_N",
+              "rms_position_error_m", "max_abs_torque_Nm", "max_penetration_m"]:
+        assert mine.metrics[k] == pytest.approx(builtin.metrics[k], rel=1e-12, abs=1e-15), k
+    assert mine.metrics["separations"] == builtin.metrics["separations"]
+
+
+def test_python_controller_called_at_control_period(ff):
+    # sampled control: one update per control period (kelvin-voigt, no algebraic loop)
+    sets = {"simulation.duration": 0.1, "simulation.control_period": 1e-3}
+    sc = ff.load(IMPEDANCE, set=sets)
+    times = []
+    law = eq7_controller(ff, sc)
+
+    def spy(ci):
+        times.append(ci.t)
+        return law(ci)
+
+    sim = ff.Simulator(sc, controller=spy)
+    sim.run()
+    assert sim.controller_calls == len(times) == 100
+    assert np.allclose(np.diff(times), 1e-3, rtol=0, atol=1e-12)
+    # and the held torque equals the built-in one's under the same sampling
+    builtin, mine = ff.run(sc), ff.run(sc, controller=law)
+    assert np.max(np.abs(builtin.timeseries["fn"] - mine.timeseries["fn"])) < 1e-11
+
+
+def test_step_equals_run(ff):
+    sc = ff.load(IMPEDANCE, set={"simulation.duration": 0.2})
+    r = ff.run(sc)
+    sim = ff.Simulator(sc)
+    assert sim.state.t == 0.0 and sim.total_steps == 2000
+    fn = [sim.state.fn]
+    while not sim.done:
+        sim.step()
+        if sim.steps % 10 == 0:
+            fn.append(sim.state.fn)
+    assert np.array_equal(np.array(fn), r.timeseries["fn"])
+    end = sim.state
+    sim.reset()
+    assert sim.state.t == 0.0 and sim.steps == 0
+    sim.run(until=0.1)
+    assert sim.steps == 1000
+    sim.run()
+    assert np.array_equal(sim.state.q, end.q) and sim.state.fn == end.fn
+
+
+def test_state_shapes(ff):
+    sim = ff.Simulator(source_path("scenarios", "panda-plane-circle.yaml"),
+                       set={"simulation.duration": 0.01})
+    s = sim.state
+    assert s.q.shape == (7,) and s.dq.shape == (7,) and s.tau.shape == (7,)
+    assert s.x.shape == (3,) and s.force.shape == (6,) and s.normal.shape == (6,)
+    assert s.q.dtype == np.float64 and isinstance(s.contact, bool)
+    seen = {}
+
+    def zero(ci):
+        seen.update(q=ci.q.shape, force=ci.force.shape, x_d=ci.x_d.shape, R_d=ci.R_d.shape)
+        return np.zeros(7)
+
+    ff.Simulator(source_path("scenarios", "panda-plane-circle.yaml"), controller=zero,
+                 set={"simulation.duration": 0.001}).run()
+    assert seen == {"q": (7,), "force": (6,), "x_d": (6,), "R_d": (3, 3)}
+
+
+def test_controller_state_hooks(ff):
+    sets = {"simulation.duration": 0.01, "simulation.control_period": 1e-3}
+
+    class Counting:
+        def __init__(self):
+            self.advanced = 0.0
+            self.resets = 0
+
+        def reset(self):
+            self.resets += 1
+            self.advanced = 0.0
+
+        def advance(self, dt):
+            self.advanced += dt
+
+        def __call__(self, ci):
+            return [0.0, 0.0]
+
+    c = Counting()
+    sim = ff.Simulator(IMPEDANCE, controller=c, set=sets)
+    assert c.resets == 1
+    sim.run()
+    assert c.advanced == pytest.approx(0.009, abs=1e-12)
+    sim.reset()
+    assert c.resets == 2 and c.advanced == 0.0
