@@ -3,7 +3,8 @@
 # `cmake --install BUILD --component python` into the interpreter's site-packages under
 # CMAKE_INSTALL_PREFIX (Debian: /usr/local/lib/python3.X/dist-packages, on python3's path).
 
-pybind11_add_module(fuzzyforce_python MODULE fuzzyforce_module.cpp)
+# NO_EXTRAS: no LTO (a slow link, and GCC 12 false -Wstringop-overflow warnings under it)
+pybind11_add_module(fuzzyforce_python MODULE NO_EXTRAS fuzzyforce_module.cpp)
 set_target_properties(fuzzyforce_python PROPERTIES OUTPUT_NAME fuzzyforce
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(fuzzyforce_python PRIVATE fuzzyforce fmt::fmt)

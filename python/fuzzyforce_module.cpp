@@ -12,6 +12,7 @@
 #include <pybind11/stl.h>
 
 #include <charconv>
+#include <exception>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -271,9 +272,12 @@ class PythonController final : public Controller {
       const py::object r = f_(PyControlInput{in});
       const Array a = Array::ensure(r);
       if (!a || a.ndim() != 1 || a.shape(0) != dof_) {
-        throw py::value_error(fmt::format(
-            "controller: expected it to return {} joint torques (N m), found {}", dof_,
-            py::str(py::repr(r)).cast<std::string>()));
+        PyErr_Clear();  // Array::ensure's own conversion error, if any
+        const std::string message =
+            fmt::format("controller: expected it to return {} joint torques (N m), found {}",
+                        dof_, py::str(py::repr(r)).cast<std::string>());
+        PyErr_SetString(PyExc_ValueError, message.c_str());
+        throw py::error_already_set();
       }
       const auto v = a.unchecked<1>();
       for (int i = 0; i < dof_; ++i) out.tau[i] = v(i);
@@ -387,11 +391,19 @@ PyResult run_py(const py::object& scenario, const py::object& set,
   RunOptions opt;
   opt.table = &table;
   Metrics m;
+  std::exception_ptr failure;
   {
     py::gil_scoped_release nogil;
-    m = run_scenario(p.sc, opt, std::move(c));
+    try {
+      m = run_scenario(p.sc, opt, std::move(c));
+    } catch (...) {
+      failure = std::current_exception();
+    }
   }
+  // an exception of the Python controller first (it may have caused a ScenarioError: a start
+  // state that cannot be simulated)
   if (slot) slot->rethrow();
+  if (failure) std::rethrow_exception(failure);
   PyResult r;
   r.metrics = metrics_dict(m);
   r.status = m.status;
@@ -444,7 +456,12 @@ class PySimulator {
   PySimulator(const py::object& scenario, const py::object& controller, const py::object& set)
       : p_(scenario_of(scenario, set)), controller_obj_(controller) {
     std::unique_ptr<Controller> c = controller_of(controller, p_.sc, slot_);
-    sim_ = std::make_unique<Simulator>(p_.sc, std::move(c));
+    try {
+      sim_ = std::make_unique<Simulator>(p_.sc, std::move(c));
+    } catch (...) {
+      if (slot_) slot_->rethrow();
+      throw;
+    }
     if (slot_) slot_->rethrow();
     start_ = sim_->snapshot();
   }
@@ -897,14 +914,14 @@ contact-retention margins. See docs/python.md.
 )";
   m.attr("__version__") = "0.1.0";
 
-  static py::exception<ScenarioError> scenario_error(m, "ScenarioError", PyExc_ValueError);
-  scenario_error.doc() =
+  auto& scenario_error = py::register_exception<ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+  scenario_error.attr("__doc__") =
       "Bad input: a scenario (or sweep, URDF) that cannot be loaded, built or simulated. str(e) is "
       "the CLI's one-line message `FILE:LINE: key.path: expected ..., found ...` (the CLI prints "
       "it after 'error: ').";
-  static py::exception<SimulationError> simulation_error(m, "SimulationError",
-                                                         PyExc_RuntimeError);
-  simulation_error.doc() =
+  auto& simulation_error =
+      py::register_exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  simulation_error.attr("__doc__") =
       "A simulation step failed numerically; str(e) is the probable cause (the metrics' failure).";
 
   // ---- Scenario

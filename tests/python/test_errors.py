@@ -68,7 +68,7 @@ def test_controller_errors(ff):
         return [0.0, 0.0, 0.0]
 
     with pytest.raises(ValueError, match="expected it to return 2 joint torques"):
-        ff.run(IMPEDANCE, set={"simulation.duration": 0.01}, controller=wrong_size)
+        ff.run(IMPEDANCE, set={"simulation.duration": 0.01, "metrics.from": 0.0}, controller=wrong_size)
 
     class Boom(Exception):
         pass
@@ -79,8 +79,8 @@ def test_controller_errors(ff):
         return [0.0, 0.0]
 
     with pytest.raises(Boom):
-        ff.run(IMPEDANCE, set={"simulation.duration": 0.01}, controller=boom)
-    sim = ff.Simulator(IMPEDANCE, controller=boom, set={"simulation.duration": 0.01})
+        ff.run(IMPEDANCE, set={"simulation.duration": 0.01, "metrics.from": 0.0}, controller=boom)
+    sim = ff.Simulator(IMPEDANCE, controller=boom, set={"simulation.duration": 0.01, "metrics.from": 0.0})
     with pytest.raises(Boom):
         sim.run()
     assert sim.t > 0.005 - 1e-12
@@ -88,10 +88,10 @@ def test_controller_errors(ff):
 
 def test_failed_run_is_a_status(ff):
     # a torque law that throws the arm away: the run fails numerically, no exception
-    r = ff.run(IMPEDANCE, set={"simulation.duration": 0.5},
+    r = ff.run(IMPEDANCE, set={"simulation.duration": 0.5, "metrics.from": 0.0},
                controller=lambda ci: [1e9, -1e9])
     assert r.status == "failed" and r.failure and r.metrics["status"] == "failed"
     sim = ff.Simulator(IMPEDANCE, controller=lambda ci: [1e9, -1e9],
-                       set={"simulation.duration": 0.5})
+                       set={"simulation.duration": 0.5, "metrics.from": 0.0})
     with pytest.raises(ff.SimulationError):
         sim.run()

@@ -63,9 +63,16 @@ def check_against_cli(ff, tmp_path, path, sets):
     return r
 
 
+# the spatial (URDF arm, 3-D surface) scenarios take 3-8 s each at their full 8-12 s: they are
+# cut to their first 2 s, on both sides; the planar ones run whole
+SHORTENED = {"panda-heightfield-raster.yaml", "panda-plane-circle.yaml",
+             "ur5e-mesh-contour.yaml", "ur5e-sphere-polish.yaml"}
+
+
 @pytest.mark.parametrize("path", SCENARIOS, ids=[os.path.basename(p) for p in SCENARIOS])
 def test_run_equals_cli(ff, tmp_path, path):
-    check_against_cli(ff, tmp_path, path, {})
+    sets = {"simulation.duration": 2.0} if os.path.basename(path) in SHORTENED else {}
+    check_against_cli(ff, tmp_path, path, sets)
 
 
 def test_overrides_equal_cli_set(ff, tmp_path):
@@ -79,7 +86,7 @@ def test_overrides_equal_cli_set(ff, tmp_path):
 
 def test_scenario_object_and_sample_period(ff):
     sc = ff.load(source_path("scenarios", "huang2003-impedance.yaml"),
-                 set={"simulation.duration": 0.5})
+                 set={"simulation.duration": 0.5, "metrics.from": 0.0})
     assert sc.duration == 0.5 and sc.dt == 1e-4 and sc.controller_type == "impedance"
     d = sc.to_dict()
     assert d["controller"]["damping"] == 15.0
@@ -97,7 +104,7 @@ def test_scenario_object_and_sample_period(ff):
 
 def test_shapes_and_dtypes(ff):
     r = ff.run(source_path("scenarios", "panda-plane-circle.yaml"),
-               set={"simulation.duration": 0.2})
+               set={"simulation.duration": 0.2, "metrics.from": 0.0})
     n = len(r.timeseries["t"])
     assert n == 201
     for c, a in r.timeseries.items():
@@ -113,6 +120,6 @@ def test_shapes_and_dtypes(ff):
 def test_to_pandas(ff):
     pd = pytest.importorskip("pandas")
     r = ff.run(source_path("scenarios", "huang2003-impedance.yaml"),
-               set={"simulation.duration": 0.1})
+               set={"simulation.duration": 0.1, "metrics.from": 0.0})
     df = r.to_pandas()
     assert isinstance(df, pd.DataFrame) and list(df.columns) == r.columns

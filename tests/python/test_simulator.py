@@ -53,7 +53,7 @@ def test_python_eq7_reproduces_impedance(ff):
 
 def test_python_controller_called_at_control_period(ff):
     # sampled control: one update per control period (kelvin-voigt, no algebraic loop)
-    sets = {"simulation.duration": 0.1, "simulation.control_period": 1e-3}
+    sets = {"simulation.duration": 0.1, "metrics.from": 0.0, "simulation.control_period": 1e-3}
     sc = ff.load(IMPEDANCE, set=sets)
     times = []
     law = eq7_controller(ff, sc)
@@ -64,15 +64,18 @@ def test_python_controller_called_at_control_period(ff):
 
     sim = ff.Simulator(sc, controller=spy)
     sim.run()
-    assert sim.controller_calls == len(times) == 100
-    assert np.allclose(np.diff(times), 1e-3, rtol=0, atol=1e-12)
+    # the start state's update (t = 0) and one at each control instant, t = 1 ms, ..., 100 ms
+    assert sim.controller_calls == len(times) == 101
+    instants = np.unique(times)
+    assert len(instants) == 101
+    assert np.allclose(np.diff(instants), 1e-3, rtol=0, atol=1e-12)
     # and the held torque equals the built-in one's under the same sampling
     builtin, mine = ff.run(sc), ff.run(sc, controller=law)
     assert np.max(np.abs(builtin.timeseries["fn"] - mine.timeseries["fn"])) < 1e-11
 
 
 def test_step_equals_run(ff):
-    sc = ff.load(IMPEDANCE, set={"simulation.duration": 0.2})
+    sc = ff.load(IMPEDANCE, set={"simulation.duration": 0.2, "metrics.from": 0.0})
     r = ff.run(sc)
     sim = ff.Simulator(sc)
     assert sim.state.t == 0.0 and sim.total_steps == 2000
@@ -93,7 +96,7 @@ def test_step_equals_run(ff):
 
 def test_state_shapes(ff):
     sim = ff.Simulator(source_path("scenarios", "panda-plane-circle.yaml"),
-                       set={"simulation.duration": 0.01})
+                       set={"simulation.duration": 0.01, "metrics.from": 0.0})
     s = sim.state
     assert s.q.shape == (7,) and s.dq.shape == (7,) and s.tau.shape == (7,)
     assert s.x.shape == (3,) and s.force.shape == (6,) and s.normal.shape == (6,)
@@ -105,12 +108,12 @@ def test_state_shapes(ff):
         return np.zeros(7)
 
     ff.Simulator(source_path("scenarios", "panda-plane-circle.yaml"), controller=zero,
-                 set={"simulation.duration": 0.001}).run()
+                 set={"simulation.duration": 0.001, "metrics.from": 0.0}).run()
     assert seen == {"q": (7,), "force": (6,), "x_d": (6,), "R_d": (3, 3)}
 
 
 def test_controller_state_hooks(ff):
-    sets = {"simulation.duration": 0.01, "simulation.control_period": 1e-3}
+    sets = {"simulation.duration": 0.01, "metrics.from": 0.0, "simulation.control_period": 1e-3}
 
     class Counting:
         def __init__(self):
@@ -125,12 +128,14 @@ def test_controller_state_hooks(ff):
             self.advanced += dt
 
         def __call__(self, ci):
+            self.last_t = ci.t
             return [0.0, 0.0]
 
     c = Counting()
     sim = ff.Simulator(IMPEDANCE, controller=c, set=sets)
     assert c.resets == 1
     sim.run()
-    assert c.advanced == pytest.approx(0.009, abs=1e-12)
+    # the controller's state moved forward exactly to the last control instant
+    assert c.advanced == pytest.approx(c.last_t, abs=1e-12) and c.last_t > 0.008
     sim.reset()
     assert c.resets == 2 and c.advanced == 0.0

@@ -58,7 +58,7 @@ def counts():
 
 
 def test_no_leaks_over_1000_runs(ff):
-    sc = ff.load(IMPEDANCE, set={"simulation.duration": 0.002})
+    sc = ff.load(IMPEDANCE, set={"simulation.duration": 0.002, "metrics.from": 0.0})
     law = lambda ci: [0.0, 0.0]  # noqa: E731
     for _ in range(50):  # warm up caches (numpy, pybind11 type info)
         ff.run(sc)
