@@ -37,11 +37,11 @@ def best(f, repeat):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--duration", type=float, default=1.0)
+    ap.add_argument("--duration", type=float, default=0.5)
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args()
     path = os.path.join(HERE, "..", "scenarios", "huang2003-impedance.yaml")
-    sc = ff.load(path, set={"simulation.duration": args.duration})
+    sc = ff.load(path, set={"simulation.duration": args.duration, "metrics.from": 0.0})
 
     def simulate(controller):
         sim = ff.Simulator(sc, controller=controller)
