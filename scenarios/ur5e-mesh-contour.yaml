@@ -26,10 +26,14 @@ contact:
 
 trajectory:
   type: waypoints
-  points: [[0.40, -0.04, 0.09], [0.50, -0.04, 0.09], [0.50, 0.04, 0.09], [0.40, 0.04, 0.09], [0.40, -0.04, 0.09]]
+  # on the block's top (z between 0.0786 and 0.0794 m along this path), not projected: the
+  # projection of a path onto a faceted mesh has a kink at every facet edge, and its
+  # acceleration there spiked the torque to 6.3 kN m in single samples (11 spikes over 2 kN m in
+  # 9 s with project: true); at z = 0.078 m the reference is at most 1.4 mm inside the part, which the force loop absorbs
+  points: [[0.40, -0.04, 0.078], [0.50, -0.04, 0.078], [0.50, 0.04, 0.078], [0.40, 0.04, 0.078], [0.40, -0.04, 0.078]]
   time_law: quintic
   durations: [2.5, 2.0, 2.5, 2.0]
-  project: true
+  project: false
 
 force:
   desired: 10.0

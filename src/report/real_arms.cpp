@@ -152,13 +152,6 @@ std::vector<std::string> make_arm_figures(const RealArmsData& d) {
   return names;
 }
 
-std::string yes_no(bool b) { return b ? "yes" : "no"; }
-
-bool is_rigid(const ContactVariant& v) {
-  return v.spec.model == ContactModelType::kRigidBilateral ||
-         v.spec.model == ContactModelType::kRigidUnilateral;
-}
-
 }  // namespace
 
 double inverse_apparent_mass(const Simulator& sim) {
@@ -326,28 +319,33 @@ std::string real_arms_markdown(const RealArmsData& d) {
   // margins
   md += "### Contact-retention margins on each arm (N)\n\n| scenario |";
   for (const ContactVariant& v : d.variants) md += fmt::format(" {}: impedance / fuzzy |", contact_title(v));
-  md += " rigid closed form |\n|---|";
-  for (std::size_t i = 0; i <= d.variants.size(); ++i) md += "---|";
+  md += " rigid closed form | rigid unilateral: bisection / closed form |\n|---|";
+  for (std::size_t i = 0; i <= d.variants.size() + 1; ++i) md += "---|";
   md += "\n";
-  double worst_cf = 0.0, worst_ctrl = 0.0;
-  std::string worst_cf_at, worst_ctrl_at;
+  double worst_ctrl = 0.0;
+  std::string worst_ctrl_at;
+  // bisection / closed form on rigid unilateral contact (impedance), per arm
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  std::string lo_at, hi_at;
+  std::vector<std::string> ratio_cells;
   for (const RealArm& a : d.arms) {
     md += fmt::format("| `{}` |", a.name);
+    std::string ratio = "-";
     for (const ContactVariant& v : d.variants) {
       const RealArmCell* ci = find_cell(d, a.name, "impedance", v.key);
       const RealArmCell* cf = find_cell(d, a.name, "fuzzy", v.key);
       md += fmt::format(" {} / {} |", ci ? format_margin(ci->margin) : "-",
                         cf ? format_margin(cf->margin) : "-");
-      if (!is_rigid(v) || ci == nullptr || cf == nullptr) continue;
-      for (const RealArmCell* c : {ci, cf}) {
-        if (!c->margin.bracketed || c->margin.opens_without_disturbance) continue;
-        const double dev = std::abs(c->margin.margin / a.closed_form_margin - 1.0);
-        if (dev > worst_cf) {
-          worst_cf = dev;
-          worst_cf_at = fmt::format("`{}`, {}, {}", a.name, c->controller, contact_title(v));
-        }
+      if (ci == nullptr || cf == nullptr) continue;
+      const bool usable_i = ci->margin.bracketed && !ci->margin.opens_without_disturbance;
+      const bool usable_f = cf->margin.bracketed && !cf->margin.opens_without_disturbance;
+      if (v.spec.model == ContactModelType::kRigidUnilateral && usable_i) {
+        const double r = ci->margin.margin / a.closed_form_margin;
+        ratio = fmt::format("{:.3f}", r);
+        if (r < lo) lo = r, lo_at = a.name;
+        if (r > hi) hi = r, hi_at = a.name;
       }
-      if (ci->margin.bracketed && cf->margin.bracketed && ci->margin.margin > 0.0) {
+      if (usable_i && usable_f && ci->margin.margin > 0.0) {
         const double dev = std::abs(cf->margin.margin / ci->margin.margin - 1.0);
         if (dev > worst_ctrl) {
           worst_ctrl = dev;
@@ -355,16 +353,34 @@ std::string real_arms_markdown(const RealArmsData& d) {
         }
       }
     }
-    md += fmt::format(" {:.4g} |\n", a.closed_form_margin);
+    md += fmt::format(" {:.4g} | {} |\n", a.closed_form_margin, ratio);
+  }
+  // where the tool lags its reference most (the closed form's neglected terms)
+  double lag = 0.0;
+  std::string lag_at;
+  for (const RealArm& a : d.arms) {
+    const RealArmCell* c = find_cell(d, a.name, "impedance", figure_variant_of(d, a).key);
+    if (c != nullptr && c->metrics.max_tangential_error_m > lag) {
+      lag = c->metrics.max_tangential_error_m;
+      lag_at = a.name;
+    }
   }
   const MarginOptions mo{};
+  md += fmt::format("\nBisection to {} % as above.", 100.0 * mo.rel_tol);
+  if (hi > 0.0) {
+    md += fmt::format(
+        " On rigid unilateral contact the bisected impedance margin is {:.3f} to {:.3f} times the "
+        "closed form f_dm m_app / m_m (`{}` and `{}`). The closed form is first order: it leaves "
+        "out n^T (d_m e_dot + k_m e) and m_m n^T (r_ddot_d - r_ddot), small on the paper's circle "
+        "where the tool stays on its reference, and not small where the tool lags it: the largest "
+        "tangential error in the scenarios' own environments is {:.3g} mm (`{}`, fixed "
+        "impedance).",
+        lo, hi, lo_at, hi_at, 1e3 * lag, lag_at);
+  }
   md += fmt::format(
-      "\nBisection to {} % as above. On rigid contact the bisection agrees with the closed form "
-      "f_dm m_app / m_m to within {:.1f} % on every arm and for both controllers (the largest "
-      "gap: {}), and the fuzzy margin is within {:.1f} % of the impedance one (largest: {}): on "
-      "real arms as on the paper's, the fuzzy tuning of d_m and k_m does not move the rigid "
-      "margin; the arm's apparent mass along the normal and m_m do.\n\n",
-      100.0 * mo.rel_tol, 100.0 * worst_cf, worst_cf_at.empty() ? "-" : worst_cf_at,
+      " The fuzzy margin is within {:.1f} % of the impedance one on every arm and environment "
+      "(largest gap: {}): on real arms as on the paper's, the fuzzy tuning of d_m and k_m does not "
+      "move the margin; the arm's apparent mass along the normal and m_m do.\n\n",
       100.0 * worst_ctrl, worst_ctrl_at.empty() ? "-" : worst_ctrl_at);
 
   // metrics of the shipped environment

@@ -405,6 +405,11 @@ TEST_P(SpatialStepAllocation, ThousandStepsAllocateNothing) {
   if (std::string(c.scenario) == "ur5e-sphere-polish") {
     o.push_back({"contact.friction", "{coefficient: 0.3, model: stick_slip}"});
   }
+  if (std::string(c.scenario) == "ur5e-mesh-contour" && contact.rfind("rigid", 0) == 0) {
+    // a constraint starts on the surface: the planned path projected onto the mesh (the shipped
+    // file plans it 1.4 mm inside the part for the compliant contact)
+    o.push_back({"trajectory.project", "true"});
+  }
   const std::string ctrl = c.controller;
   if (ctrl == "impedance") {
     o.push_back({"controller", "{type: impedance, inertia: 1.2, damping: 15, stiffness: 60}"});

@@ -22,7 +22,7 @@ std::string scenario_file(const std::string& name) {
 // the worst deviations over the steady windows [1, 1.9] s and [3, T] s (before the pulse and
 // after it has died out), and the smallest normal force over the whole run
 struct Steady {
-  double force_dev = 0.0, rot_err = 0.0, min_fn = 1e300;
+  double force_dev = 0.0, rot_err = 0.0, min_fn = 1e300, max_tau = 0.0;
   long separations = 0;
 };
 
@@ -34,6 +34,7 @@ Steady run_steady(Simulator& sim, double f_dm) {
     if (!sim.failure().empty()) break;
     const SimSample& x = sim.sample();
     s.min_fn = std::min(s.min_fn, x.fn);
+    s.max_tau = std::max(s.max_tau, x.tau.cwiseAbs().maxCoeff());
     const bool c = x.fn > 0.0;
     if (in_contact && !c) ++s.separations;
     in_contact = c;
@@ -63,6 +64,9 @@ TEST_P(ShippedSpatial, KeepsContactAndHoldsForceAndAxis) {
   EXPECT_GT(s.min_fn, 0.0) << name;
   const double force_tol = name == "ur5e-mesh-contour" ? 0.08 : name == "ur5e-sphere-polish" ? 0.03 : 0.02;
   EXPECT_LT(s.force_dev, force_tol * f_dm) << name;
+  // no torque spike: the shipped scenarios peak at 21-31 N m (a reference projected onto the
+  // faceted mesh once spiked it to 6.3 kN m at facet edges)
+  EXPECT_LT(s.max_tau, 60.0) << name;
   const double axis_tol = name == "ur5e-mesh-contour" ? 5.0 : 1.0;
   EXPECT_LT(s.rot_err, axis_tol * M_PI / 180.0) << name;
   RecordProperty("force_dev_N", std::to_string(s.force_dev));
