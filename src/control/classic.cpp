@@ -68,7 +68,7 @@ double ClassicController::normal_force(const ControlInput& in) const noexcept {
 
 double ClassicController::normal_velocity(const ControlInput& in) const noexcept {
   const int p = position_rows_;
-  return in.normal.head(p).dot(data_.xdot.head(p));
+  return in.normal.head(p).dot(data().xdot.head(p));
 }
 
 void ClassicController::cancel_measured_moment(const ControlInput& in) noexcept {

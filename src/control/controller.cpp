@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fuzzyforce/core/fixed_size.hpp"
+
 namespace fuzzyforce {
 
 namespace {
@@ -26,6 +28,17 @@ void require_non_negative(double v, const char* what) {
 bool all_finite(const ControlInput& in) noexcept {
   return std::isfinite(in.t) && in.q.allFinite() && in.dq.allFinite() && in.force.allFinite() &&
          in.normal.allFinite() && in.x_d.allFinite() && in.v_d.allFinite() && in.a_d.allFinite();
+}
+
+// tau = J^T [M_r w + C_r r_dot + G_r - f_sub] for N joints and M task rows (kAnySize: the
+// run-time sizes; 2 x 2, the planar arm, with fixed-size products)
+template <int N, int M>
+void task_torque(const RobotData& d, const TaskSpaceData& ts, const VectorX& w,
+                 const VectorX& f_sub, VectorQ& tau) noexcept {
+  SizedVector<M, kMaxTask> task = sized<M, M>(ts.Mr) * sized<M>(w);
+  task += sized<M>(ts.Cr_rdot) + sized<M>(ts.Gr) - sized<M>(f_sub);
+  tau.resize(d.J.cols());
+  sized<N>(tau).noalias() = sized<M, N>(d.J).transpose() * task;
 }
 
 }  // namespace
@@ -123,21 +136,27 @@ void TaskSpaceController::set_singularity_handling(double w_min, double mu_max) 
 
 Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
   if (!all_finite(in)) return Status::kNonFinite;
-  model_->compute(in.q, in.dq, data_);
-  const Status st = compute_task_space(data_, ts_, w_min_, mu_max_);
+  if (in.model_data != nullptr) {
+    data_at_ = in.model_data;
+  } else {
+    model_->compute(in.q, in.dq, data_);
+    data_at_ = &data_;
+  }
+  const RobotData& d = *data_at_;
+  const Status st = compute_task_space(d, ts_, w_min_, mu_max_);
   if (st != Status::kOk) return st;
   if (payload_mass_ > 0.0) {
     // the nominal payload's weight m g at its centre c, and its moment about the tool point
     const Eigen::Vector3d w = payload_mass_ * gravity_;
     f_comp_ = in.force;
     f_comp_.head<3>() -= w;
-    if (f_comp_.size() == 6) f_comp_.tail<3>() -= (data_.R * payload_com_).cross(w);
+    if (f_comp_.size() == 6) f_comp_.tail<3>() -= (d.R * payload_com_).cross(w);
   }
-  e_.head(position_rows_) = in.x_d.head(position_rows_) - data_.x;
-  e_dot_.noalias() = in.v_d - data_.xdot;
+  e_.head(position_rows_) = in.x_d.head(position_rows_) - d.x;
+  e_dot_.noalias() = in.v_d - d.xdot;
   if (position_rows_ == e_.size()) return Status::kOk;
   // a pose: the angular rows from the rotation vector of R_d R^T
-  const Eigen::AngleAxisd err(in.R_d * data_.R.transpose());
+  const Eigen::AngleAxisd err(in.R_d * d.R.transpose());
   rot_err_ = err.angle();
   e_.tail<3>() = err.angle() * err.axis();
   if (!e_.allFinite()) return Status::kNonFinite;
@@ -159,14 +178,16 @@ Status TaskSpaceController::torque_from_task_acceleration(const ControlInput& in
     // orientation impedance on the angular rows of a pose
     w_.tail<3>() = in.a_d.tail<3>() + ko_ * e_.tail<3>() + do_ * e_dot_.tail<3>();
   }
-  // tau = J^T [M_r w + C_r r_dot + G_r - f_sub]
-  VectorX task = ts_.Mr * w_;
-  task += ts_.Cr_rdot + ts_.Gr - f_sub;
-  out.tau.noalias() = data_.J.transpose() * task;
+  const RobotData& d = data();
+  if (d.J.rows() == 2 && d.J.cols() == 2) {
+    task_torque<2, 2>(d, ts_, w_, f_sub, out.tau);
+  } else {
+    task_torque<kAnySize, kAnySize>(d, ts_, w_, f_sub, out.tau);
+  }
   if (ts_.operational) {
     // a redundant arm: tau_0 = C dq + G - k (q - q_rest) - d dq, projected by N^T
-    tau0_ = data_.c + data_.g - kn_ * (in.q - q_rest_) - dn_ * in.dq;
-    null_space_torque(data_, ts_, tau0_, tau_null_);
+    tau0_ = d.c + d.g - kn_ * (in.q - q_rest_) - dn_ * in.dq;
+    null_space_torque(d, ts_, tau0_, tau_null_);
     out.tau += tau_null_;
   }
   out.d_m = d_m;

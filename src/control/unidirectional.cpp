@@ -151,26 +151,26 @@ Status UnidirectionalController::update(const ControlInput& in, ControlOutput& o
   // tau_rest = J^T [Lambda a + mu + p] (+ the null-space torque of a redundant arm)
   VectorX task = ts_.Mr * w_;
   task += ts_.Cr_rdot + ts_.Gr;
-  out.tau.noalias() = data_.J.transpose() * task;
+  out.tau.noalias() = data().J.transpose() * task;
   if (ts_.operational) {
-    tau0_ = data_.c + data_.g - kn_ * (in.q - q_rest_) - dn_ * in.dq;
-    null_space_torque(data_, ts_, tau0_, tau_null_);
+    tau0_ = data().c + data().g - kn_ * (in.q - q_rest_) - dn_ * in.dq;
+    null_space_torque(data(), ts_, tau0_, tau_null_);
     out.tau += tau_null_;
   }
   // the normal damping acts on the tool's own normal velocity (the penetration rate of a resting surface), not on n^T e_dot (a tangential
   // lag tilts v_d against n, and m_app would multiply it), and it is one-sided: motion off the
   // surface (n^T r_dot > 0) meets beta, motion into it beta_in
-  const double n_rdot = n.dot(data_.xdot.head(rows));
+  const double n_rdot = n.dot(data().xdot.head(rows));
   double beta = n_rdot > 0.0 ? p_.normal_damping : p_.approach_damping;
   if (period_ > 0.0) beta = std::min(beta, kMaxDampingPerPeriod / period_);
   // the push's torque J^T (-u n) and the damping's J^T Lambda (-beta v_n n)
   task.setZero();
   task.head(rows) = -u * n;
-  tau_u_.noalias() = data_.J.transpose() * task;
+  tau_u_.noalias() = data().J.transpose() * task;
   w_.setZero();
   w_.head(rows) = (-beta * n_rdot) * n;
   task.noalias() = ts_.Mr * w_;
-  tau_d_.noalias() = data_.J.transpose() * task;
+  tau_d_.noalias() = data().J.transpose() * task;
   // with known torque limits the push and then the damping are scaled (s_u, s_d in [0, 1]) so
   // that no joint clips: the arm pushes as hard as it can along n and keeps following the path,
   // where a per-joint clip would turn the task force off both; the push comes first, so a large
@@ -181,7 +181,7 @@ Status UnidirectionalController::update(const ControlInput& in, ControlOutput& o
   out.tau.noalias() += s_d * tau_d_;
   if (s_u < 1.0 || s_d < 1.0) last_clamp_ = 2;  // a torque is at its limit: the integral holds
   // reported: the normal damping in N s/m (beta m_app), no normal stiffness
-  out.d_m = p_.normal_damping * apparent_mass(data_, in.normal);
+  out.d_m = p_.normal_damping * apparent_mass(data(), in.normal);
   out.k_m = 0.0;
   out.s = 0.0;
   out.f_m = f_m;

@@ -5,7 +5,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
+#include "fuzzyforce/core/fixed_size.hpp"
 #include "fuzzyforce/sim/disturbance.hpp"
 #include "fuzzyforce/sim/integrator.hpp"
 
@@ -19,6 +21,13 @@ constexpr double kImpactTol = 1e-12;
 constexpr int kMaxEventsPerStep = 8;
 // bisection steps locating a transition: 2^-50 of dt
 constexpr int kEventBisections = 50;
+
+// a and b hold the same doubles, bit for bit (so that a model evaluated at one is the model at
+// the other)
+bool same_bits(const VectorQ& a, const VectorQ& b) noexcept {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
+}
 
 }  // namespace
 
@@ -54,6 +63,10 @@ Status Simulator::control(SimSample& s) noexcept {
     }
   }
   if (pose_) cin_.R_d = desired_rotation(cin_.normal);
+  // the plant's evaluation at s (evaluate) is the controller's own model at its input when the
+  // nominal model is the plant and the controller reads the true state: shared, not recomputed
+  const bool same_state = !sensing_ || (same_bits(cin_.q, s.q) && same_bits(cin_.dq, s.dq));
+  cin_.model_data = nominal_ == plant_ && same_state ? &pd_ : nullptr;
   const Status st = controller_->update(cin_, s.ctrl);
   s.tau = s.ctrl.tau;
   s.saturated = saturate(tau_limits_, s.tau);
@@ -62,10 +75,12 @@ Status Simulator::control(SimSample& s) noexcept {
   return st;
 }
 
-void Simulator::accelerations(SimSample& s) noexcept {
+template <int N, int M>
+void Simulator::accelerations_sized(SimSample& s) noexcept {
   // eq. 1 with the disturbance of Section 4: M qdd = tau + J^T (f + f_dist) - C dq - G
-  VectorQ rhs = s.tau - pd_.c - pd_.g;
-  rhs.noalias() += pd_.J.transpose() * (s.force + s.fdist);
+  const auto J = sized<M, N>(pd_.J);
+  SizedVector<N, kMaxDof> rhs = sized<N>(s.tau) - sized<N>(pd_.c) - sized<N>(pd_.g);
+  rhs.noalias() += J.transpose() * (sized<M>(s.force) + sized<M>(s.fdist));
   if (rhs.size() == 2) {
     // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate)
     const double m00 = pd_.M(0, 0), m01 = pd_.M(0, 1), m11 = pd_.M(1, 1);
@@ -74,10 +89,19 @@ void Simulator::accelerations(SimSample& s) noexcept {
     s.qdd[0] = (m11 * rhs[0] - m01 * rhs[1]) / det;
     s.qdd[1] = (m00 * rhs[1] - m01 * rhs[0]) / det;
   } else {
-    s.qdd = llt_.solve(rhs);
+    s.qdd = llt_.solve(VectorQ(rhs));
   }
-  s.xddot = pd_.Jdot_dq;
-  s.xddot.noalias() += pd_.J * s.qdd;
+  sized<M>(s.xddot) = sized<M>(pd_.Jdot_dq);
+  sized<M>(s.xddot).noalias() += J * sized<N>(s.qdd);
+}
+
+void Simulator::accelerations(SimSample& s) noexcept {
+  // the planar 2-link arm with fixed-size products, any other arm with the run-time sizes
+  if (planar_2x2_) {
+    accelerations_sized<2, 2>(s);
+  } else {
+    accelerations_sized<kAnySize, kAnySize>(s);
+  }
 }
 
 inline Status Simulator::respond(double fn, bool control_now, SimSample& out) noexcept {
@@ -181,7 +205,13 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
   out.normal.head(space_) = sq_.normal;  // a pose's angular rows stay zero
   out.tangents = sq_.tangents;
   out.delta = sq_.distance;
-  trajectory_.evaluate(t, out.ref);
+  // the reference is a function of t alone, and RK4's two midpoint stages (and often the last
+  // stage and the step's end) share their t: evaluated once per distinct t
+  if (!(t == ref_t_)) {
+    trajectory_.evaluate(t, ref_);
+    ref_t_ = t;
+  }
+  out.ref = ref_;
   // pulses switched on and off by the step's midpoint (exact impulse when the pulse edges fall
   // on step boundaries)
   disturbance_force(sc_.disturbances, t_dist, out.normal, out.tangents, out.fdist);

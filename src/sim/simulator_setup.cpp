@@ -83,7 +83,9 @@ Simulator::Simulator(const Scenario& sc)
     : sc_(sc),
       // the simulation integrates the true arm; the controller uses the nominal one (Remark 3)
       plant_(built(sc.source, [&] { return make_robot(sc.plant_given ? sc.plant : sc.robot); })),
-      nominal_(built(sc.source, [&] { return make_robot(sc.robot); })),
+      // without a separate plant the two are one model (immutable), which lets the controller
+      // reuse the plant's evaluation at each stage (Simulator::control)
+      nominal_(sc.plant_given ? built(sc.source, [&] { return make_robot(sc.robot); }) : plant_),
       surface_(built(sc.source, [&] { return make_surface(sc.surface); })),
       contact_(make_contact_model(sc.contact)),
       controller_(built(sc.source,
@@ -110,6 +112,7 @@ Simulator::Simulator(const Scenario& sc)
 
   const int n = plant_->dof(), m = plant_->task_dim();
   space_ = position_rows(m);
+  planar_2x2_ = n == 2 && m == 2;
   pose_ = m == 6;
   if (sc.trajectory.orientation.mode == OrientationMode::kFixed) {
     const auto& a = sc.trajectory.orientation.rpy;
@@ -128,6 +131,7 @@ Simulator::Simulator(const Scenario& sc)
   st_.now = make_sim_sample(n, m);
   stage_ = make_sim_sample(n, m);
   probe_ = make_sim_sample(n, m);
+  ref_ = make_reference(space_);
   pd_ = make_data(*plant_);
   sq_ = make_surface_query(space_);
   cin_ = make_control_input(*plant_);

@@ -46,6 +46,12 @@ struct ControlInput {
   /// The desired tool orientation of a pose task (base frame); the angular rows of x_d, v_d and
   /// a_d are unused and those of v_d, a_d are omega_d, alpha_d (rad/s, rad/s^2).
   Eigen::Matrix3d R_d = Eigen::Matrix3d::Identity();
+  /// Optional: the controller's own model already evaluated at exactly (q, dq), e.g. by a
+  /// simulator whose plant is the controller's nominal model and whose controller reads the true
+  /// state. The controller then uses it instead of calling RobotModel::compute again (the same
+  /// numbers, bit for bit). Null (the default): the controller computes its model itself. Read
+  /// only during update(); the caller keeps it valid and unchanged until update() returns.
+  const RobotData* model_data = nullptr;
 };
 
 /// Most rule strengths a controller reports: one per rule of the engine's capacity (Rule Set 1
@@ -155,8 +161,12 @@ class TaskSpaceController : public Controller {
   int position_rows() const noexcept { return position_rows_; }
 
  protected:
-  /// Fill data_ and ts_ from the measured state. Call first in update().
+  /// Fill ts_ (and data_, unless the input brings the model's data) from the measured state.
+  /// Call first in update().
   Status prepare(const ControlInput& in) noexcept;
+  /// The nominal model at the input's state: ControlInput::model_data when given, else data_.
+  /// Valid after prepare(), until update() returns.
+  const RobotData& data() const noexcept { return *data_at_; }
   /// eq. 7 with the given d_m, k_m, after prepare().
   Status torque(const ControlInput& in, double d_m, double k_m, ControlOutput& out) noexcept;
   /// The torque of a task-space acceleration command, after prepare(): the caller fills the
@@ -184,7 +194,8 @@ class TaskSpaceController : public Controller {
   Eigen::Vector3d payload_com_ = Eigen::Vector3d::Zero(), gravity_ = Eigen::Vector3d::Zero();
   VectorX f_comp_;
   VectorQ q_rest_, tau0_, tau_null_;
-  RobotData data_;
+  RobotData data_;                      // the model at the input's state, when computed here
+  const RobotData* data_at_ = &data_;   // what data() returns: &data_ or in.model_data
   TaskSpaceData ts_;
   VectorX e_, e_dot_, w_;
 };

@@ -21,6 +21,7 @@
 /// Status.
 
 #include <Eigen/Cholesky>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -139,6 +140,8 @@ class Simulator {
   Status constraint_force(bool control_now, SimSample& out) noexcept;
   Status control(SimSample& s) noexcept;
   void accelerations(SimSample& s) noexcept;
+  template <int N, int M>
+  void accelerations_sized(SimSample& s) noexcept;  // N joints, M task rows (or kAnySize)
   Status advance(double h, bool control_now, const SimSample& k1, VectorQ& q,
                  VectorQ& dq) noexcept;
   Status step_with_events(bool control_now, VectorQ& q, VectorQ& dq) noexcept;
@@ -164,6 +167,7 @@ class Simulator {
   bool sensing_ = false;    // the controller reads the sensors (not the true state)
   bool constraint_ = false; // contact_->is_constraint(), asked once
   int space_ = 0;           // position rows of the task = the surface's dimension
+  bool planar_2x2_ = false; // 2 joints and 2 task rows: the fixed-size paths of the step
   bool friction_ = false;   // contact.friction.coefficient > 0
   bool has_payload_ = false;  // the plant holds a payload the force sensor weighs
   NominalPayload payload_;
@@ -177,6 +181,8 @@ class Simulator {
   Eigen::Matrix3d desired_rotation(const VectorX& normal) const noexcept;
   State st_;                // everything that evolves outside the sensors (snapshot/restore)
   SimSample stage_, probe_;
+  Reference ref_;  // the reference at ref_t_ (evaluate keeps the last one)
+  double ref_t_ = std::numeric_limits<double>::quiet_NaN();
   RobotData pd_;
   SurfaceQuery sq_;
   ControlInput cin_;
