@@ -50,7 +50,7 @@ GOALS = [
     ("step", "one simulation step: RK4, compliant contact, continuous fuzzy control",
      "BM_SimStep_Ours", "Simulator::step, paper scenario, fuzzy_unidirectional, Kelvin-Voigt",
      "BM_SimStep_Mujoco", "MuJoCo mj_step, RK4, same arm, one frictionless sphere-sphere "
-     "contact, joint PD", 5.0, False),
+     "contact, joint PD", 12.0, False),
 ]
 
 # informative pairs, no goal
@@ -71,11 +71,12 @@ PROFILE_PARTS = [
     ("step", "Simulator::step, the whole step", r"fuzzyforce::Simulator::step\(\)"),
     ("update", "FuzzyUnidirectionalController::update (the controller, every stage)",
      r"FuzzyUnidirectionalController::update\("),
-    ("compute", "Planar2Link::compute (plant and nominal model)", r"Planar2Link::compute\("),
+    ("compute", "Planar2Link::compute (the plant; the controller reuses its RobotData)",
+     r"Planar2Link::compute\("),
     ("task_space", "compute_task_space (J^-1, M_r, C_r r_dot, G_r)", r"compute_task_space\("),
     ("closed_form", "rule_set_2_closed_form", r"rule_set_2_closed_form\("),
-    ("accelerations", "Simulator::accelerations (the solve for qdd)",
-     r"Simulator::accelerations\("),
+    ("accelerations", "Simulator::accelerations_sized (the solve for qdd)",
+     r"Simulator::accelerations_sized<"),
     ("llt", "Eigen::LLT::compute (the generic factorisation of M)", r"Eigen::LLT<.*::compute<"),
     ("sincos", "libm sincos", r":__sincos"),
     ("exp", "libm exp", r":__ieee754_exp|:__exp\b|:exp@"),
@@ -293,11 +294,31 @@ def main():
         values["rtf.wall"] = f"{rtf_wall:.3g}"
         values["rtf.cpu"] = f"{rtf_cpu:.3g}"
         values["run10.cpu_ms"] = f"{t10 * 1e-6:.4g}"
+        rtf_met = rtf_cpu >= 250.0
+        if not rtf_met:
+            missed.append(("rtf", "the paper's 10 s scenario",
+                           f"real-time factor {rtf_cpu:.3g} (CPU) against a goal of >= 250"))
         w(f"| the paper's 10 s scenario at dt 1e-4, no file output | run_scenario, "
           f"huang2003-fuzzy.yaml | {fmt_time(t10)} | - | - | real-time factor {rtf_cpu:.3g} "
-          f"(CPU), {rtf_wall:.3g} (wall) | real-time factor reported | yes |")
+          f"(CPU), {rtf_wall:.3g} (wall) | real-time factor >= 250 (CPU) | "
+          f"{'yes' if rtf_met else 'no'} |")
     else:
         w("| the paper's 10 s scenario | run_scenario | - | - | - | - | - | not measured |")
+    # the sweep of bench/run.sh: N paper runs with --jobs 1 and --jobs 2 (wall seconds)
+    sweep_path = os.path.join(args.build, "sweep_jobs.txt")
+    if os.path.exists(sweep_path):
+        with open(sweep_path, encoding="utf-8") as f:
+            sw = dict(line.split("=", 1) for line in f.read().split() if "=" in line)
+        j1, j2, n = float(sw["jobs1"]), float(sw["jobs2"]), int(sw["runs"])
+        speedup = j1 / j2
+        values["sweep.speedup"] = f"{speedup:.3g}"
+        sweep_met = speedup >= 1.8
+        if not sweep_met:
+            missed.append(("sweep", "sweep on 2 jobs",
+                           f"speed-up {speedup:.3g}x against a goal of >= 1.8x"))
+        w(f"| a sweep of {n} paper runs ({sw['duration']} s each), wall time | fuzzyforce sweep "
+          f"--jobs 2 | {j2:.3g} s | --jobs 1 | {j1:.3g} s | {speedup:.3g}x (load average "
+          f"before: {sw['load']}) | >= 1.8x | {'yes' if sweep_met else 'no'} |")
         missed.append(("run", "run_scenario", "not measured"))
     if t10 is not None and t100 is not None:
         # noise on a shared machine only adds time: compare the fastest repetition of each

@@ -25,9 +25,33 @@ void require_non_negative(double v, const char* what) {
   }
 }
 
+// below: N joints and M task rows, fixed (the planar 2-link arm, 2 x 2) or kAnySize (the
+// run-time sizes), one code for both (core/fixed_size.hpp)
+
+template <int N, int M>
 bool all_finite(const ControlInput& in) noexcept {
-  return std::isfinite(in.t) && in.q.allFinite() && in.dq.allFinite() && in.force.allFinite() &&
-         in.normal.allFinite() && in.x_d.allFinite() && in.v_d.allFinite() && in.a_d.allFinite();
+  return std::isfinite(in.t) && sized<N>(in.q).allFinite() && sized<N>(in.dq).allFinite() &&
+         sized<M>(in.force).allFinite() && sized<M>(in.normal).allFinite() &&
+         sized<M>(in.x_d).allFinite() && sized<M>(in.v_d).allFinite() &&
+         sized<M>(in.a_d).allFinite();
+}
+
+// e = r_d - r on the position rows (a pose's angular rows are set apart), e_dot = v_d - J dq
+template <int M>
+void task_errors(const ControlInput& in, const RobotData& d, int position_rows, VectorX& e,
+                 VectorX& e_dot) noexcept {
+  e.template head<M>(position_rows) = in.x_d.template head<M>(position_rows) - sized<M>(d.x);
+  sized<M>(e_dot) = sized<M>(in.v_d) - sized<M>(d.xdot);
+}
+
+// w = r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d), f_d = f_dm n (eq. 7, 8)
+template <int M>
+void impedance_acceleration(const ControlInput& in, const VectorX& e, const VectorX& e_dot,
+                            const VectorX& f, double f_dm, double d_m, double k_m, double m_m,
+                            VectorX& w) noexcept {
+  sized<M>(w) =
+      sized<M>(in.a_d) +
+      (d_m * sized<M>(e_dot) + k_m * sized<M>(e) + sized<M>(f) - f_dm * sized<M>(in.normal)) / m_m;
 }
 
 // tau = J^T [M_r w + C_r r_dot + G_r - f_sub] for N joints and M task rows (kAnySize: the
@@ -61,8 +85,8 @@ ControlOutput make_control_output(const RobotModel& model) {
   return out;
 }
 
-TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> nominal, const ForceTargets& targets,
-                                         double m_m)
+TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> nominal,
+                                         const ForceTargets& targets, double m_m)
     : model_(std::move(nominal)), targets_(targets), m_m_(m_m) {
   if (model_ == nullptr) throw std::invalid_argument("controller: expected a model, got none");
   const RobotModel& model = *model_;
@@ -86,6 +110,7 @@ TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> nomin
   e_dot_ = VectorX::Zero(model.task_dim());
   w_ = VectorX::Zero(model.task_dim());
   position_rows_ = model.task_dim() == 6 ? 3 : model.task_dim();
+  planar_2x2_ = model.dof() == 2 && model.task_dim() == 2;
   q_rest_ = VectorQ::Zero(model.dof());
   tau0_ = VectorQ::Zero(model.dof());
   tau_null_ = VectorQ::Zero(model.dof());
@@ -135,7 +160,9 @@ void TaskSpaceController::set_singularity_handling(double w_min, double mu_max) 
 }
 
 Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
-  if (!all_finite(in)) return Status::kNonFinite;
+  if (!(planar_2x2_ ? all_finite<2, 2>(in) : all_finite<kAnySize, kAnySize>(in))) {
+    return Status::kNonFinite;
+  }
   if (in.model_data != nullptr) {
     data_at_ = in.model_data;
   } else {
@@ -152,8 +179,11 @@ Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
     f_comp_.head<3>() -= w;
     if (f_comp_.size() == 6) f_comp_.tail<3>() -= (d.R * payload_com_).cross(w);
   }
-  e_.head(position_rows_) = in.x_d.head(position_rows_) - d.x;
-  e_dot_.noalias() = in.v_d - d.xdot;
+  if (planar_2x2_) {
+    task_errors<2>(in, d, position_rows_, e_, e_dot_);
+  } else {
+    task_errors<kAnySize>(in, d, position_rows_, e_, e_dot_);
+  }
   if (position_rows_ == e_.size()) return Status::kOk;
   // a pose: the angular rows from the rotation vector of R_d R^T
   const Eigen::AngleAxisd err(in.R_d * d.R.transpose());
@@ -165,25 +195,31 @@ Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
 
 Status TaskSpaceController::torque(const ControlInput& in, double d_m, double k_m,
                                    ControlOutput& out) noexcept {
-  // w = r_ddot_d + m_m^-1 (d_m e_dot + k_m e + f - f_d), f_d = f_dm n (eq. 7, 8)
   const VectorX& f = force(in);
-  w_.noalias() = in.a_d + (d_m * e_dot_ + k_m * e_ + f - targets_.f_dm * in.normal) / m_m_;
+  if (planar_2x2_) {
+    impedance_acceleration<2>(in, e_, e_dot_, f, targets_.f_dm, d_m, k_m, m_m_, w_);
+  } else {
+    impedance_acceleration<kAnySize>(in, e_, e_dot_, f, targets_.f_dm, d_m, k_m, m_m_, w_);
+  }
   return torque_from_task_acceleration(in, f, d_m, k_m, out);
 }
 
 Status TaskSpaceController::torque_from_task_acceleration(const ControlInput& in,
                                                           const VectorX& f_sub, double d_m,
                                                           double k_m, ControlOutput& out) noexcept {
+  return planar_2x2_ ? torque_sized<2, 2>(in, f_sub, d_m, k_m, out)
+                     : torque_sized<kAnySize, kAnySize>(in, f_sub, d_m, k_m, out);
+}
+
+template <int N, int M>
+Status TaskSpaceController::torque_sized(const ControlInput& in, const VectorX& f_sub, double d_m,
+                                         double k_m, ControlOutput& out) noexcept {
   if (position_rows_ != w_.size()) {
     // orientation impedance on the angular rows of a pose
     w_.tail<3>() = in.a_d.tail<3>() + ko_ * e_.tail<3>() + do_ * e_dot_.tail<3>();
   }
   const RobotData& d = data();
-  if (d.J.rows() == 2 && d.J.cols() == 2) {
-    task_torque<2, 2>(d, ts_, w_, f_sub, out.tau);
-  } else {
-    task_torque<kAnySize, kAnySize>(d, ts_, w_, f_sub, out.tau);
-  }
+  task_torque<N, M>(d, ts_, w_, f_sub, out.tau);
   if (ts_.operational) {
     // a redundant arm: tau_0 = C dq + G - k (q - q_rest) - d dq, projected by N^T
     tau0_ = d.c + d.g - kn_ * (in.q - q_rest_) - dn_ * in.dq;
@@ -192,18 +228,19 @@ Status TaskSpaceController::torque_from_task_acceleration(const ControlInput& in
   }
   out.d_m = d_m;
   out.k_m = k_m;
-  out.f_m = in.normal.dot(force(in));
+  out.f_m = sized<M>(in.normal).dot(sized<M>(force(in)));
   out.damped_inverse = ts_.damped;
   out.rot_err = rot_err_;
-  if (!out.tau.allFinite()) {
+  if (!sized<N>(out.tau).allFinite()) {
     out.tau.setZero();
     return Status::kNonFinite;
   }
   return Status::kOk;
 }
 
-ImpedanceController::ImpedanceController(std::shared_ptr<const RobotModel> nominal, const ForceTargets& targets,
-                                         double m_m, double d_m, double k_m)
+ImpedanceController::ImpedanceController(std::shared_ptr<const RobotModel> nominal,
+                                         const ForceTargets& targets, double m_m, double d_m,
+                                         double k_m)
     : TaskSpaceController(std::move(nominal), targets, m_m), d_m_(d_m), k_m_(k_m) {
   require_non_negative(d_m, "controller.damping (d_m)");
   require_non_negative(k_m, "controller.stiffness (k_m)");

@@ -10,15 +10,28 @@
 #include <string>
 #include <utility>
 
+#include "fuzzyforce/core/fixed_size.hpp"
+
 namespace fuzzyforce {
 
 namespace {
 
-// every signal of fuzzy/signals.hpp at this update (e, e_dot from prepare())
-fuzzy::SignalValues signals_of(const ControlInput& in, const VectorX& force, const VectorX& e,
-                               const VectorX& e_dot, const ForceTargets& t, double lambda) noexcept {
-  return fuzzy::signal_values(in.normal.dot(e_dot), in.normal.dot(e), lambda,
-                              in.normal.dot(force), t.f_dm, t.f_min, t.f_max);
+// every signal of fuzzy/signals.hpp at this update (e, e_dot from prepare()), for M task rows
+// (2: the planar arm's fixed-size path, kAnySize: any task; core/fixed_size.hpp)
+template <int M>
+fuzzy::SignalValues signals_sized(const ControlInput& in, const VectorX& force, const VectorX& e,
+                                  const VectorX& e_dot, const ForceTargets& t,
+                                  double lambda) noexcept {
+  const auto n = sized<M>(in.normal);
+  return fuzzy::signal_values(n.dot(sized<M>(e_dot)), n.dot(sized<M>(e)), lambda,
+                              n.dot(sized<M>(force)), t.f_dm, t.f_min, t.f_max);
+}
+
+fuzzy::SignalValues signals_of(bool planar_2x2, const ControlInput& in, const VectorX& force,
+                               const VectorX& e, const VectorX& e_dot, const ForceTargets& t,
+                               double lambda) noexcept {
+  return planar_2x2 ? signals_sized<2>(in, force, e, e_dot, t, lambda)
+                    : signals_sized<kAnySize>(in, force, e, e_dot, t, lambda);
 }
 
 // w_r / sum w on success, zeros on the fallback
@@ -47,10 +60,9 @@ GainRange rule_base_gains(const fuzzy::RuleBase& rules, double lambda) noexcept 
 
 }  // namespace
 
-FuzzyUnidirectionalController::FuzzyUnidirectionalController(std::shared_ptr<const RobotModel> nominal,
-                                                             const ForceTargets& targets,
-                                                             double m_m,
-                                                             const fuzzy::RuleSetParams& params)
+FuzzyUnidirectionalController::FuzzyUnidirectionalController(
+    std::shared_ptr<const RobotModel> nominal, const ForceTargets& targets, double m_m,
+    const fuzzy::RuleSetParams& params)
     : TaskSpaceController(std::move(nominal), targets, m_m),
       params_(params),
       rules_(fuzzy::make_rule_set_2(params)) {}
@@ -63,7 +75,8 @@ Status FuzzyUnidirectionalController::update(const ControlInput& in, ControlOutp
   }
   // eq. 11-12 and 18
   using fuzzy::Signal;
-  const fuzzy::SignalValues v = signals_of(in, force(in), e(), e_dot(), targets_, params_.lambda);
+  const fuzzy::SignalValues v =
+      signals_of(planar_2x2_, in, force(in), e(), e_dot(), targets_, params_.lambda);
   const double s = value(v, Signal::kSlidingVariable);
   // eq. 20, then k_m = lambda d_m (eq. 19)
   const auto cf = fuzzy::rule_set_2_closed_form(s, value(v, Signal::kForceBelowMin),
@@ -95,7 +108,8 @@ Status FuzzyRuleSet1Controller::update(const ControlInput& in, ControlOutput& ou
   }
   namespace rs1 = fuzzy::rule_set_1;
   using fuzzy::Signal;
-  const fuzzy::SignalValues v = signals_of(in, force(in), e(), e_dot(), targets_, params_.lambda);
+  const fuzzy::SignalValues v =
+      signals_of(planar_2x2_, in, force(in), e(), e_dot(), targets_, params_.lambda);
   std::array<double, rs1::kNumInputs> x{};
   x[rs1::kDe] = value(v, Signal::kNormalVelocityError);
   x[rs1::kE] = value(v, Signal::kNormalPositionError);
@@ -115,7 +129,9 @@ FuzzyRuleBaseController::FuzzyRuleBaseController(std::shared_ptr<const RobotMode
                                                  fuzzy::RuleBase rules,
                                                  const std::vector<fuzzy::Signal>& signals,
                                                  double lambda)
-    : TaskSpaceController(std::move(nominal), targets, m_m), rules_(std::move(rules)), lambda_(lambda) {
+    : TaskSpaceController(std::move(nominal), targets, m_m),
+      rules_(std::move(rules)),
+      lambda_(lambda) {
   if (!std::isfinite(lambda) || !(lambda > 0.0)) {
     throw std::invalid_argument(
         fmt::format("fuzzy_rule_base: lambda must be finite and > 0, got {}", lambda));
@@ -142,7 +158,8 @@ Status FuzzyRuleBaseController::update(const ControlInput& in, ControlOutput& ou
     out.tau.setZero();
     return st;
   }
-  const fuzzy::SignalValues v = signals_of(in, force(in), e(), e_dot(), targets_, lambda_);
+  const fuzzy::SignalValues v =
+      signals_of(planar_2x2_, in, force(in), e(), e_dot(), targets_, lambda_);
   const std::size_t n_in = rules_.n_inputs();
   std::array<double, fuzzy::kMaxInputs> x{};
   for (std::size_t i = 0; i < n_in; ++i) x[i] = value(v, signals_[i]);

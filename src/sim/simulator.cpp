@@ -43,16 +43,21 @@ const VectorX& Simulator::measured_wrench(const SimSample& s) noexcept {
   return measured_;
 }
 
-Status Simulator::control(SimSample& s) noexcept {
+// The stage in N joints and M task rows (kAnySize: the run-time sizes; a fixed size is the
+// planar 2-link arm, whose position rows are all of its task rows). The functions below are
+// one code for both: a fixed size only turns the copies and products into fixed-size ones.
+
+template <int N, int M>
+Status Simulator::control_sized(SimSample& s) noexcept {
   cin_.t = s.t;
-  cin_.q = s.q;
-  cin_.dq = s.dq;
-  cin_.force = measured_wrench(s);
-  cin_.normal = s.normal;
+  assign<N>(cin_.q, s.q);
+  assign<N>(cin_.dq, s.dq);
+  assign<M>(cin_.force, measured_wrench(s));
+  assign<M>(cin_.normal, s.normal);
   // the reference is a position: a pose's angular rows of x_d, v_d, a_d stay zero
-  cin_.x_d.head(space_) = s.ref.x;
-  cin_.v_d.head(space_) = s.ref.v;
-  cin_.a_d.head(space_) = s.ref.a;
+  cin_.x_d.template head<M>(space_) = sized<M>(s.ref.x);
+  cin_.v_d.template head<M>(space_) = sized<M>(s.ref.v);
+  cin_.a_d.template head<M>(space_) = sized<M>(s.ref.a);
   if (sensing_) {
     // what the sensors reported at the last step boundary (Sensors::sample)
     cin_.q += sensors_.q_noise();
@@ -68,9 +73,9 @@ Status Simulator::control(SimSample& s) noexcept {
   const bool same_state = !sensing_ || (same_bits(cin_.q, s.q) && same_bits(cin_.dq, s.dq));
   cin_.model_data = nominal_ == plant_ && same_state ? &pd_ : nullptr;
   const Status st = controller_->update(cin_, s.ctrl);
-  s.tau = s.ctrl.tau;
+  assign<N>(s.tau, s.ctrl.tau);
   s.saturated = saturate(tau_limits_, s.tau);
-  st_.held_tau = s.tau;
+  assign<N>(st_.held_tau, s.tau);
   st_.held_saturated = s.saturated;
   return st;
 }
@@ -95,35 +100,32 @@ void Simulator::accelerations_sized(SimSample& s) noexcept {
   sized<M>(s.xddot).noalias() += J * sized<N>(s.qdd);
 }
 
-void Simulator::accelerations(SimSample& s) noexcept {
-  // the planar 2-link arm with fixed-size products, any other arm with the run-time sizes
-  if (planar_2x2_) {
-    accelerations_sized<2, 2>(s);
-  } else {
-    accelerations_sized<kAnySize, kAnySize>(s);
-  }
-}
-
-inline Status Simulator::respond(double fn, bool control_now, SimSample& out) noexcept {
+template <int N, int M>
+Status Simulator::respond_sized(double fn, bool control_now, SimSample& out) noexcept {
   // the normal force fn on the tool (and friction), the torque (the controller's at a control
   // instant, else the held one), then eq. 1
   out.fn = fn;
-  out.force = fn * out.normal;
+  sized<M>(out.force) = fn * sized<M>(out.normal);
   const bool sticking = friction_ && fn > 0.0 && slide_friction(fn, out);
   Status st = Status::kOk;
   if (control_now) {
-    st = control(out);
+    st = control_sized<N, M>(out);
   } else {
-    out.tau = st_.held_tau;
+    assign<N>(out.tau, st_.held_tau);
     out.saturated = st_.held_saturated;
   }
-  accelerations(out);
+  accelerations_sized<N, M>(out);
   if (sticking) {
     stick_friction(fn, out);
-    if (control_now && st == Status::kOk) st = control(out);
-    accelerations(out);
+    if (control_now && st == Status::kOk) st = control_sized<N, M>(out);
+    accelerations_sized<N, M>(out);
   }
   return st;
+}
+
+Status Simulator::respond(double fn, bool control_now, SimSample& out) noexcept {
+  return planar_2x2_ ? respond_sized<2, 2>(fn, control_now, out)
+                     : respond_sized<kAnySize, kAnySize>(fn, control_now, out);
 }
 
 bool Simulator::slide_friction(double fn, SimSample& out) noexcept {
@@ -186,11 +188,12 @@ Status Simulator::constraint_force(bool control_now, SimSample& out) noexcept {
   return st;
 }
 
-Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
-                           double t_dist, bool contact_mode, SimSample& out) noexcept {
+template <int N, int M>
+Status Simulator::evaluate_sized(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
+                                 double t_dist, bool contact_mode, SimSample& out) noexcept {
   out.t = t;
-  out.q = q;
-  out.dq = dq;
+  assign<N>(out.q, q);
+  assign<N>(out.dq, dq);
   plant_->compute(q, dq, pd_);
   if (pd_.M.rows() == 2) {
     const double det = pd_.M(0, 0) * pd_.M(1, 1) - pd_.M(0, 1) * pd_.M(1, 0);
@@ -199,10 +202,10 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
     llt_.compute(pd_.M);
     if (llt_.info() != Eigen::Success) return Status::kSingular;
   }
-  out.x = pd_.x;
-  out.xdot = pd_.xdot;
+  assign<M>(out.x, pd_.x);
+  assign<M>(out.xdot, pd_.xdot);
   surface_->query(pd_.x, sq_);
-  out.normal.head(space_) = sq_.normal;  // a pose's angular rows stay zero
+  out.normal.template head<M>(space_) = sized<M>(sq_.normal);  // a pose's angular rows stay zero
   out.tangents = sq_.tangents;
   out.delta = sq_.distance;
   // the reference is a function of t alone, and RK4's two midpoint stages (and often the last
@@ -211,7 +214,9 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
     trajectory_.evaluate(t, ref_);
     ref_t_ = t;
   }
-  out.ref = ref_;
+  assign<M>(out.ref.x, ref_.x);
+  assign<M>(out.ref.v, ref_.v);
+  assign<M>(out.ref.a, ref_.a);
   // pulses switched on and off by the step's midpoint (exact impulse when the pulse edges fall
   // on step boundaries)
   disturbance_force(sc_.disturbances, t_dist, out.normal, out.tangents, out.fdist);
@@ -223,11 +228,19 @@ Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool c
   if (constraint_ && contact_mode) {
     st = constraint_force(control_now, out);
   } else {
-    st = respond(contact_->normal_force(out.delta, -out.normal.dot(out.xdot)), control_now, out);
+    const double vn = -sized<M>(out.normal).dot(sized<M>(out.xdot));
+    st = respond_sized<N, M>(contact_->normal_force(out.delta, vn), control_now, out);
   }
   if (st != Status::kOk) return st;
-  if (!out.qdd.allFinite()) return Status::kNonFinite;
+  if (!sized<N>(out.qdd).allFinite()) return Status::kNonFinite;
   return Status::kOk;
+}
+
+Status Simulator::evaluate(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
+                           double t_dist, bool contact_mode, SimSample& out) noexcept {
+  return planar_2x2_
+             ? evaluate_sized<2, 2>(t, q, dq, control_now, t_dist, contact_mode, out)
+             : evaluate_sized<kAnySize, kAnySize>(t, q, dq, control_now, t_dist, contact_mode, out);
 }
 
 Status Simulator::evaluate_mode(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
@@ -249,7 +262,9 @@ Status Simulator::advance(double h, bool control_now, const SimSample& k1, Vecto
   auto stage = [&](double t, const VectorQ& qs, const VectorQ& dqs) noexcept {
     return evaluate(t, qs, dqs, control_now, t_dist, mode, stage_);
   };
-  return integrate(sc_.simulation.integrator, k1.t, h, k1.qdd, stage, stage_.qdd, q, dq);
+  const IntegratorType type = sc_.simulation.integrator;
+  return planar_2x2_ ? integrate<2>(type, k1.t, h, k1.qdd, stage, stage_.qdd, q, dq)
+                     : integrate(type, k1.t, h, k1.qdd, stage, stage_.qdd, q, dq);
 }
 
 void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
@@ -257,7 +272,7 @@ void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
   plant_->compute(q, dq, pd_);
   llt_.compute(pd_.M);
   surface_->query(pd_.x, sq_);
-  const auto Jp = pd_.J.topRows(space_);          // the position rows
+  const auto Jp = pd_.J.topRows(space_);                    // the position rows
   const double vn = sq_.normal.dot(pd_.xdot.head(space_));  // < 0 while approaching the solid
   const VectorQ u = llt_.solve(VectorQ(Jp.transpose() * sq_.normal));
   const double inv_meff = sq_.normal.dot(Jp * u);
@@ -367,7 +382,8 @@ Status Simulator::finish_step(double t1) noexcept {
     st = evaluate_mode(t1, end_q_, end_dq_, false, t_dist, st_.now, true);
     if (st == Status::kOk) {
       sensors_.sample(measured_wrench(st_.now));
-      if (control_instant(st_.k)) st = evaluate_mode(t1, end_q_, end_dq_, true, t_dist, st_.now, true);
+      if (control_instant(st_.k))
+        st = evaluate_mode(t1, end_q_, end_dq_, true, t_dist, st_.now, true);
     }
   } else {
     st = evaluate_mode(t1, end_q_, end_dq_, control_instant(st_.k), t_dist, st_.now, true);

@@ -178,6 +178,11 @@ class TaskSpaceController : public Controller {
   /// d_m and k_m are what out reports. On a non-finite torque out.tau is zeroed (kNonFinite).
   Status torque_from_task_acceleration(const ControlInput& in, const VectorX& f_sub, double d_m,
                                        double k_m, ControlOutput& out) noexcept;
+  /// torque_from_task_acceleration for N joints and M task rows (fixed: the planar 2 x 2 path;
+  /// kAnySize: any arm), core/fixed_size.hpp.
+  template <int N, int M>
+  Status torque_sized(const ControlInput& in, const VectorX& f_sub, double d_m, double k_m,
+                      ControlOutput& out) noexcept;
   /// Velocity error e_dot = v_d - J dq and position error e = r_d - r, after prepare().
   const VectorX& e() const noexcept { return e_; }
   const VectorX& e_dot() const noexcept { return e_dot_; }
@@ -189,6 +194,7 @@ class TaskSpaceController : public Controller {
   double kn_ = 0.0, dn_ = 0.0;  // null space
   double ko_ = 0.0, do_ = 0.0;  // orientation
   int position_rows_ = 0;
+  bool planar_2x2_ = false;  // 2 joints, 2 task rows: the fixed-size paths (core/fixed_size.hpp)
   double rot_err_ = 0.0;
   double payload_mass_ = 0.0;
   Eigen::Vector3d payload_com_ = Eigen::Vector3d::Zero(), gravity_ = Eigen::Vector3d::Zero();

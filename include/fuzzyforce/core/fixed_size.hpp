@@ -27,6 +27,18 @@ auto sized(Mat& A) noexcept {
   return A.template topLeftCorner<R, C>(A.rows(), A.cols());
 }
 
+/// dst = src for vectors of compile-time size N: a fixed N copies N entries (dst is given
+/// size N); kAnySize is the ordinary assignment (dst takes src's size).
+template <int N, class D, class S>
+void assign(D& dst, const S& src) noexcept {
+  if constexpr (N == kAnySize) {
+    dst = src;
+  } else {
+    dst.resize(N);
+    dst.template head<N>() = src.template head<N>();
+  }
+}
+
 /// A vector of at most kMax entries whose size is N when N is fixed: the type of a temporary
 /// of a sized() expression.
 template <int N, int kMax>

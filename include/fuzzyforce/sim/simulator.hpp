@@ -135,13 +135,20 @@ class Simulator {
   Status evaluate_mode(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
                        double t_dist, SimSample& out, bool count_opening) noexcept;
   Status respond(double fn, bool control_now, SimSample& out) noexcept;
+  // the sized forms behind evaluate, respond, control and accelerations: N joints and M task
+  // rows, fixed (the planar 2-link arm) or kAnySize (core/fixed_size.hpp)
+  template <int N, int M>
+  Status evaluate_sized(double t, const VectorQ& q, const VectorQ& dq, bool control_now,
+                        double t_dist, bool contact_mode, SimSample& out) noexcept;
+  template <int N, int M>
+  Status respond_sized(double fn, bool control_now, SimSample& out) noexcept;
+  template <int N, int M>
+  Status control_sized(SimSample& s) noexcept;
   bool slide_friction(double fn, SimSample& out) noexcept;
   void stick_friction(double fn, SimSample& out) noexcept;
   Status constraint_force(bool control_now, SimSample& out) noexcept;
-  Status control(SimSample& s) noexcept;
-  void accelerations(SimSample& s) noexcept;
   template <int N, int M>
-  void accelerations_sized(SimSample& s) noexcept;  // N joints, M task rows (or kAnySize)
+  void accelerations_sized(SimSample& s) noexcept;
   Status advance(double h, bool control_now, const SimSample& k1, VectorQ& q,
                  VectorQ& dq) noexcept;
   Status step_with_events(bool control_now, VectorQ& q, VectorQ& dq) noexcept;
