@@ -304,6 +304,7 @@ def main():
           f"{'yes' if rtf_met else 'no'} |")
     else:
         w("| the paper's 10 s scenario | run_scenario | - | - | - | - | - | not measured |")
+        missed.append(("run", "run_scenario", "not measured"))
     # the sweep of bench/run.sh: N paper runs with --jobs 1 and --jobs 2 (wall seconds)
     sweep_path = os.path.join(args.build, "sweep_jobs.txt")
     if os.path.exists(sweep_path):
@@ -319,7 +320,6 @@ def main():
         w(f"| a sweep of {n} paper runs ({sw['duration']} s each), wall time | fuzzyforce sweep "
           f"--jobs 2 | {j2:.3g} s | --jobs 1 | {j1:.3g} s | {speedup:.3g}x (load average "
           f"before: {sw['load']}) | >= 1.8x | {'yes' if sweep_met else 'no'} |")
-        missed.append(("run", "run_scenario", "not measured"))
     if t10 is not None and t100 is not None:
         # noise on a shared machine only adds time: compare the fastest repetition of each
         m10, m100 = get("BM_RunScenario/10", "cpu_min"), get("BM_RunScenario/100", "cpu_min")
