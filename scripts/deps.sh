@@ -11,6 +11,7 @@ PACKAGES=(
   liburdfdom-dev libkdl-parser-dev
   gnuplot-nox clang libclang-rt-14-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  valgrind
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
