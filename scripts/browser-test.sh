@@ -56,7 +56,7 @@ rm -f "$out/long/timeseries.csv"
 for f in impedance fuzzy; do
   sed 's/^  duration: 10.0/  duration: 2.5/' scenarios/huang2003-$f.yaml > "$out/scenarios/huang2003-$f.yaml"
 done
-"$bin" reproduce huang2003 --scenarios "$out/scenarios" --out "$out/reproduce" --no-figures > /dev/null
+"$bin" reproduce huang2003 --scenarios "$out/scenarios" --out "$out/reproduce" --no-figures --no-real-arms > /dev/null
 report_view=$(ls "$out"/reproduce/runs/*/view.html | head -1)
 # a small margin sweep: 2 controllers x 3 stiffnesses, the pulse magnitude that opens the contact
 # bisected to 4 N (6 rows, 36 runs of 2.3 s); sweep.html once from `sweep`, once from `merge`
