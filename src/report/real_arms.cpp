@@ -1,6 +1,7 @@
 #include "fuzzyforce/report/real_arms.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/core/parallel.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/model/build.hpp"
@@ -215,6 +217,15 @@ RealArmsData real_arms_study(const RealArmsOptions& opt) {
         j.cell.run = run_folder(a.name, j.cell.controller, v.key);
         j.sc = *base;
         j.sc.contact = v.spec;
+        try {
+          Simulator probe(j.sc);  // a scenario the simulator refuses is a skipped cell
+        } catch (const ScenarioError& e) {
+          // the reason without the scenario file's path (the cell names the scenario)
+          std::string why = e.what();
+          const std::string prefix = j.sc.source + ": ";
+          if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+          j.cell.skipped = why;
+        }
         jobs.push_back(std::move(j));
       }
     }
@@ -224,6 +235,7 @@ RealArmsData real_arms_study(const RealArmsOptions& opt) {
   const std::size_t n_jobs = jobs.size();
   tracked_parallel_for(2 * n_jobs + d.arms.size(), opt.jobs, opt.progress, "real arms",
                        [&](std::size_t i) {
+    if (i < 2 * n_jobs && !jobs[i % n_jobs].cell.skipped.empty()) return;
     if (i < n_jobs) {
       const std::string dir = (fs::path(opt.out_dir) / "runs" / jobs[i].cell.run).string();
       fs::create_directories(dir);
@@ -295,7 +307,7 @@ std::string real_arms_markdown(const RealArmsData& d) {
     for (const ContactVariant& v : d.variants) {
       const RealArmCell* ci = find_cell(d, a.name, "impedance", v.key);
       const RealArmCell* cf = find_cell(d, a.name, "fuzzy", v.key);
-      if (ci == nullptr || cf == nullptr) continue;
+      if (ci == nullptr || cf == nullptr || !ci->skipped.empty() || !cf->skipped.empty()) continue;
       const ClaimsColumn col = judge_claims(v.key, ci->metrics, cf->metrics,
                                             a.fuzzy.controller.fuzzy, dist.start);
       md += fmt::format("| `{}` | {} |", a.name, contact_title(v));
@@ -334,9 +346,11 @@ std::string real_arms_markdown(const RealArmsData& d) {
     for (const ContactVariant& v : d.variants) {
       const RealArmCell* ci = find_cell(d, a.name, "impedance", v.key);
       const RealArmCell* cf = find_cell(d, a.name, "fuzzy", v.key);
-      md += fmt::format(" {} / {} |", ci ? format_margin(ci->margin) : "-",
-                        cf ? format_margin(cf->margin) : "-");
-      if (ci == nullptr || cf == nullptr) continue;
+      const auto cell = [](const RealArmCell* c) {
+        return c == nullptr || !c->skipped.empty() ? std::string("-") : format_margin(c->margin);
+      };
+      md += fmt::format(" {} / {} |", cell(ci), cell(cf));
+      if (ci == nullptr || cf == nullptr || !ci->skipped.empty() || !cf->skipped.empty()) continue;
       const bool usable_i = ci->margin.bracketed && !ci->margin.opens_without_disturbance;
       const bool usable_f = cf->margin.bracketed && !cf->margin.opens_without_disturbance;
       if (v.spec.model == ContactModelType::kRigidUnilateral && usable_i) {
@@ -366,6 +380,16 @@ std::string real_arms_markdown(const RealArmsData& d) {
     }
   }
   const MarginOptions mo{};
+  std::vector<std::string> skipped;
+  for (const RealArmCell& c : d.cells) {
+    if (c.controller == "impedance" && !c.skipped.empty()) {
+      skipped.push_back(fmt::format("`{}` under {}: {}", c.arm, c.variant, c.skipped));
+    }
+  }
+  if (!skipped.empty()) {
+    md += "\nNot simulated (\"-\", both controllers): " + fmt::format("{}", fmt::join(skipped, "; ")) +
+          ".\n";
+  }
   md += fmt::format("\nBisection to {} % as above.", 100.0 * mo.rel_tol);
   if (hi > 0.0) {
     md += fmt::format(
@@ -393,7 +417,7 @@ std::string real_arms_markdown(const RealArmsData& d) {
     const ContactVariant& v = figure_variant_of(d, a);
     for (const char* ctrl : {"impedance", "fuzzy"}) {
       const RealArmCell* c = find_cell(d, a.name, ctrl, v.key);
-      if (c == nullptr) continue;
+      if (c == nullptr || !c->skipped.empty()) continue;
       const Metrics& m = c->metrics;
       md += fmt::format("| `{}` ({}) | {} | {} | {:.4g} | {:.4g} | {:.3g} | {} | {:.3g} | {:.4g} |\n",
                         a.name, contact_title(v), ctrl, m.separations,

@@ -55,6 +55,9 @@ struct RealArmCell {
   std::string run;         ///< run folder, relative to out_dir/runs
   Metrics metrics;
   MarginResult margin;
+  /// non-empty: the cell cannot be simulated (the simulator's reason, e.g. a constraint whose
+  /// start is off the surface) and has no run or margin
+  std::string skipped;
 };
 
 struct RealArmsData {
