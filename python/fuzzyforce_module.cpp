@@ -35,6 +35,7 @@
 #include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 #include "fuzzyforce/sim/timeseries.hpp"
+#include "fuzzyforce/sweep/detail.hpp"
 #include "fuzzyforce/sweep/runner.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
@@ -747,31 +748,6 @@ py::dict evaluate_py(const PyRuleBase& r, const py::object& inputs, bool strengt
 // ---------------------------------------------------------------------------------------------
 // sweeps: results.csv as columns
 
-// one CSV line into fields (fields with a comma or a quote are quoted, "" inside)
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  return out;
-}
 
 // a column as int64 / uint64 / float64 (empty cells NaN, only for floats) or, when any cell is
 // not a number, a list of str
@@ -820,11 +796,11 @@ py::dict read_results(const std::string& path) {
   if (!in) throw std::runtime_error(fmt::format("{}: cannot read the sweep's results", path));
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = csv_fields(line);
+  const std::vector<std::string> header = sweep_detail::csv_split(line);
   std::vector<std::vector<std::string>> cols(header.size());
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    std::vector<std::string> f = csv_fields(line);
+    std::vector<std::string> f = sweep_detail::csv_split(line);
     f.resize(header.size());
     for (std::size_t j = 0; j < header.size(); ++j) cols[j].push_back(std::move(f[j]));
   }

@@ -11,6 +11,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fuzzyforce/sweep/detail.hpp"
 #include "fuzzyforce/view/html.hpp"
 #include "fuzzyforce/view/json.hpp"
 #include "fuzzyforce/view/plot.hpp"
@@ -19,31 +20,6 @@ namespace fuzzyforce {
 
 namespace {
 
-// one CSV line, "quoted, fields" with "" for a quote
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
-}
 
 double number(const std::string& s) {
   if (s.empty()) return std::nan("");
@@ -68,11 +44,12 @@ bool write_sweep_html(const PlotSpec& plot, const std::string& out_dir, const st
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
   while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (header.empty()) {
-      header = csv_fields(line);
+      header = sweep_detail::csv_split(line);
     } else {
-      auto f = csv_fields(line);
+      auto f = sweep_detail::csv_split(line);
       f.resize(header.size());
       rows.push_back(std::move(f));
     }
