@@ -184,7 +184,7 @@ class Parser {
         skip();
         std::string key = string();
         expect(':');
-        v.object.emplace_back(std::move(key), value(depth + 1));
+        v.object.push_back(JsonMember{std::move(key), value(depth + 1)});
       } while (take(','));
       expect('}');
     } else if (c == '[') {

@@ -5,7 +5,6 @@
 /// Strings are escaped so that the text can sit inside an HTML <script> element: '<', '>' and
 /// '&' are written as \u003c, \u003e, \u0026, so no "</script>" can end the element early.
 
-#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -22,6 +21,8 @@ std::string json_number(double v);
 /// A list of numbers, [a,b,...], each as json_number.
 std::string json_numbers(const std::vector<double>& values);
 
+struct JsonMember;
+
 /// A parsed JSON value.
 struct JsonValue {
   enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
@@ -30,10 +31,17 @@ struct JsonValue {
   double number = 0.0;
   std::string string;
   std::vector<JsonValue> array;
-  std::vector<std::pair<std::string, JsonValue>> object;  ///< in file order
+  std::vector<JsonMember> object;  ///< in file order
 
   /// The member `key` of an object, or nullptr.
   const JsonValue* find(std::string_view key) const;
+};
+
+/// One member of a JSON object. A named struct rather than std::pair<std::string, JsonValue>:
+/// a pair cannot be instantiated while JsonValue is still incomplete (libstdc++ with clang).
+struct JsonMember {
+  std::string key;
+  JsonValue value;
 };
 
 /// Parses one JSON value (RFC 8259; \u escapes of the Basic Multilingual Plane and surrogate
