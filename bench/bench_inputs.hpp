@@ -98,6 +98,15 @@ inline Scenario paper_fuzzy_scenario(double duration) {
   return sc;
 }
 
+/// The 7-joint 3-D scenario of the step rows: scenarios/panda-plane-circle.yaml (RK4 at
+/// 1e-4 s, Kelvin-Voigt 1e4 N/m on a tilted plane, fuzzy_unidirectional on the pose task).
+inline Scenario panda_plane_scenario(double duration) {
+  Scenario sc =
+      load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/panda-plane-circle.yaml");
+  sc.simulation.duration = duration;
+  return sc;
+}
+
 /// A URDF arm of robots/ as the 6- and 7-joint dynamics rows use it: the chain from `base` to
 /// `tip`, a tool centre point at `tool` in the tip link's frame, the `pose` task, gravity
 /// (0, 0, -9.81).

@@ -51,6 +51,11 @@ GOALS = [
      "BM_SimStep_Ours", "Simulator::step, paper scenario, fuzzy_unidirectional, Kelvin-Voigt",
      "BM_SimStep_Mujoco", "MuJoCo mj_step, RK4, same arm, one frictionless sphere-sphere "
      "contact, joint PD", 12.0, False),
+    ("step7", "one 7-joint 3-D simulation step: RK4, Kelvin-Voigt on a plane, continuous fuzzy "
+     "control in operational space (pose task, null space)",
+     "BM_SimStep7_Ours", "Simulator::step, panda-plane-circle, fuzzy_unidirectional",
+     "BM_SimStep7_Mujoco", "MuJoCo mj_step, RK4, the same URDF, a tool sphere on a plane "
+     "geom (one frictionless contact), joint PD with bias compensation", 3.0, False),
 ]
 
 # informative pairs, no goal

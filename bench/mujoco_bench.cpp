@@ -9,12 +9,14 @@
 #include <array>
 #include <exception>
 #include <fstream>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "bench_inputs.hpp"
+#include "fuzzyforce/sim/simulator.hpp"
 #include "support/mujoco_arm.hpp"
 #include "support/urdf_mujoco.hpp"
 
@@ -197,6 +199,28 @@ void BM_Dynamics6_MujocoMinimal(benchmark::State& state) {
 }
 BENCHMARK(BM_Dynamics6_MujocoMinimal);
 
+// the timed loop of the step rows: 2000 warm-up steps (the contact settles), then one
+// control() and one mj_step per iteration; the counter contacts_per_step is 1 when the tool
+// stays on the workpiece as intended
+template <class Control>
+void time_mj_steps(benchmark::State& state, const mjModel* m, mjData* d, Control& control) {
+  for (int k = 0; k < 2000; ++k) {
+    control();
+    mj_step(m, d);
+  }
+  long steps = 0, contacts = 0;
+  for (auto _ : state) {
+    control();
+    mj_step(m, d);
+    contacts += d->ncon;
+    ++steps;
+    benchmark::DoNotOptimize(d->qacc);
+    benchmark::ClobberMemory();
+  }
+  state.counters["contacts_per_step"] =
+      steps > 0 ? static_cast<double>(contacts) / static_cast<double>(steps) : 0.0;
+}
+
 // one mj_step with the RK4 integrator at dt = 1e-4 s, the tool sphere pressed onto the
 // workpiece sphere (one frictionless contact) by a joint PD with gravity compensation, updated
 // once per step
@@ -228,24 +252,85 @@ void BM_SimStep_Mujoco(benchmark::State& state) {
     }
   };
   mj_forward(m.get(), d.get());
-  for (int k = 0; k < 2000; ++k) {
-    control();
-    mj_step(m.get(), d.get());
-  }
-  long steps = 0, contacts = 0;
-  for (auto _ : state) {
-    control();
-    mj_step(m.get(), d.get());
-    contacts += d->ncon;
-    ++steps;
-    benchmark::DoNotOptimize(d->qacc);
-    benchmark::ClobberMemory();
-  }
-  // active contacts per step: 1 when the tool stays on the workpiece as intended
-  state.counters["contacts_per_step"] =
-      steps > 0 ? static_cast<double>(contacts) / static_cast<double>(steps) : 0.0;
+  time_mj_steps(state, m.get(), d.get(), control);
 }
 BENCHMARK(BM_SimStep_Mujoco);
+
+// the peer of BM_SimStep7_Ours: one mj_step (RK4, dt = 1e-4 s) of the Panda from the same URDF
+// (MuJoCo's import, static bodies fused, tests/support/urdf_mujoco.hpp), started in the
+// scenario's initial posture, a 10 mm tool sphere at the scenario's tool point held 1 mm into
+// a plane geom parallel to the scenario's tilted plane (one frictionless contact, MuJoCo's
+// default soft contact), under a joint PD toward that posture with gravity and bias
+// compensation (qfrc_bias) and the feed-forward J^T f that presses f_dm along the inward
+// normal, updated once per step. The links' own collision geoms are switched off, so the
+// tool-plane pair is the only one MuJoCo's collision stage keeps.
+void BM_SimStep7_Mujoco(benchmark::State& state) {
+  Scenario sc;
+  try {
+    sc = panda_plane_scenario(1.0);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const Simulator sim(sc);
+  const auto* chain = dynamic_cast<const SerialChain*>(&sim.plant());
+  if (chain == nullptr || sc.surface.type != "plane") {
+    state.SkipWithError("panda-plane-circle is not a URDF arm on a plane");
+    return;
+  }
+  const int n = chain->dof();
+  const VectorQ q0 = sim.sample().q;
+  const Eigen::Vector3d p(sc.surface.point[0], sc.surface.point[1], sc.surface.point[2]);
+  const Eigen::Vector3d nrm =
+      Eigen::Vector3d(sc.surface.normal[0], sc.surface.normal[1], sc.surface.normal[2])
+          .normalized();
+  constexpr double kRadius = 0.01, kDepth = 0.001;
+  // the plane a sphere of kRadius about the tool point enters by kDepth when the tool point is
+  // on the scenario's plane; zaxis is the plane geom's normal
+  const Eigen::Vector3d at = p + (kDepth - kRadius) * nrm;
+  std::ostringstream world, tool;
+  world << std::setprecision(17) << "<geom name=\"workpiece\" type=\"plane\" size=\"1 1 0.01\" pos=\""
+        << at.x() << ' ' << at.y() << ' ' << at.z() << "\" zaxis=\"" << nrm.x() << ' ' << nrm.y()
+        << ' ' << nrm.z() << "\" condim=\"1\"/>";
+  const Transform& X = chain->description().tool;
+  tool << std::setprecision(17) << "<geom name=\"tool\" type=\"sphere\" size=\"" << kRadius
+       << "\" pos=\"" << X.t.x() << ' ' << X.t.y() << ' ' << X.t.z() << "\" condim=\"1\"/>";
+  std::string error;
+  const MjModelPtr m = testing::load_urdf_with_site(
+      read_text(sc.robot.file), chain->description().joints.back().name, X, "tool",
+      error, tool.str(), world.str());
+  if (!m || m->nq != n || m->nv != n) {
+    state.SkipWithError(m ? "MuJoCo's model has other joints" : error.c_str());
+    return;
+  }
+  const int tool_geom = mj_name2id(m.get(), mjOBJ_GEOM, "tool");
+  const int plane_geom = mj_name2id(m.get(), mjOBJ_GEOM, "workpiece");
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (g != tool_geom && g != plane_geom) m->geom_contype[g] = m->geom_conaffinity[g] = 0;
+  }
+  for (int k = 0; k < 3; ++k) m->opt.gravity[k] = chain->description().gravity[k];
+  m->opt.timestep = sc.simulation.dt;
+  m->opt.integrator = mjINT_RK4;
+  MjDataPtr d(mj_makeData(m.get()));
+  for (int j = 0; j < n; ++j) d->qpos[j] = q0[j];
+  mj_forward(m.get(), d.get());
+  // the feed-forward torque at the start posture: J^T (-f_dm n), J of the tool site
+  std::array<mjtNum, 3 * kMaxDof> jacp{};
+  mj_jacSite(m.get(), d.get(), jacp.data(), nullptr, mj_name2id(m.get(), mjOBJ_SITE, "tool"));
+  VectorQ tau_ff = VectorQ::Zero(n);
+  for (int j = 0; j < n; ++j) {
+    for (int r = 0; r < 3; ++r) tau_ff[j] -= jacp[r * n + j] * sc.force.desired * nrm[r];
+  }
+  constexpr double kp = 200.0, kd = 20.0;
+  auto control = [&] {
+    for (int j = 0; j < n; ++j) {
+      d->qfrc_applied[j] =
+          kp * (q0[j] - d->qpos[j]) - kd * d->qvel[j] + d->qfrc_bias[j] + tau_ff[j];
+    }
+  };
+  time_mj_steps(state, m.get(), d.get(), control);
+}
+BENCHMARK(BM_SimStep7_Mujoco);
 
 }  // namespace
 }  // namespace fuzzyforce::bench

@@ -151,6 +151,34 @@ void BM_SimStep_Ours(benchmark::State& state) {
 }
 BENCHMARK(BM_SimStep_Ours);
 
+// one RK4 step of panda-plane-circle: 7 joints, pose task (operational space, null space,
+// orientation impedance), Kelvin-Voigt on a plane, fuzzy_unidirectional at every stage; the
+// peer of BM_SimStep7_Mujoco
+void BM_SimStep7_Ours(benchmark::State& state) {
+  Scenario sc;
+  try {
+    // 20 s: far more than a repetition steps through (~1 s), and the constructor's workspace
+    // check (inverse kinematics along the reference every millisecond) stays short
+    sc = panda_plane_scenario(20.0);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  Simulator sim(sc);
+  long failures = 0, contacts = 0, steps = 0;
+  for (auto _ : state) {
+    failures += sim.step() != Status::kOk;
+    contacts += sim.sample().delta > 0.0;
+    ++steps;
+    benchmark::DoNotOptimize(sim.sample().fn);
+  }
+  if (failures > 0) state.SkipWithError("simulator step failed");
+  state.counters["sim_time_s"] = sim.time();
+  state.counters["contacts_per_step"] =
+      steps > 0 ? static_cast<double>(contacts) / static_cast<double>(steps) : 0.0;
+}
+BENCHMARK(BM_SimStep7_Ours);
+
 // the paper's scenario end to end (metrics, no file output); Arg = simulated duration in s
 void BM_RunScenario(benchmark::State& state) {
   const double duration = static_cast<double>(state.range(0));

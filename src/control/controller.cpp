@@ -170,7 +170,8 @@ Status TaskSpaceController::prepare(const ControlInput& in) noexcept {
     data_at_ = &data_;
   }
   const RobotData& d = *data_at_;
-  const Status st = compute_task_space(d, ts_, w_min_, mu_max_);
+  const Status st = compute_task_space(d, ts_, w_min_, mu_max_,
+                                       in.model_data != nullptr ? in.mass_factor : nullptr);
   if (st != Status::kOk) return st;
   if (payload_mass_ > 0.0) {
     // the nominal payload's weight m g at its centre c, and its moment about the tool point

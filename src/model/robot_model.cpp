@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fuzzyforce/core/fixed_size.hpp"
+#include "fuzzyforce/core/small_cholesky.hpp"
+
 namespace fuzzyforce {
 
 RobotData make_data(const RobotModel& model) {
@@ -79,36 +82,81 @@ Status task_space_fixed(const RobotData& d, TaskSpaceData& ts) noexcept {
   return Status::kOk;
 }
 
-// Khatib's operational-space form for a task that is not a small square one
-Status operational_space(const RobotData& d, TaskSpaceData& ts, double w_min, double mu_max) noexcept {
-  const Eigen::LLT<MatrixQ> llt(d.M);
-  if (llt.info() != Eigen::Success) return Status::kSingular;
-  const MatrixQX MinvJt = llt.solve(MatrixQX(d.J.transpose()));
-  MatrixX Linv = d.J * MinvJt;
-  const MatrixX JJt = d.J * d.J.transpose();
-  const double w = std::sqrt(std::max(0.0, JJt.determinant()));
+// Khatib's operational-space form for a task that is not a small square one, for N joints and
+// T task rows known at compile time (kAnySize: the general path; core/fixed_size.hpp). With
+// M = L L^T and Y = L^-1 J^T: Lambda^-1 = J M^-1 J^T = Y^T Y and M^-1 J^T = L^-T Y
+// (core/small_cholesky.hpp: plain loops, no blocked kernels for these few rows).
+template <int N, int T>
+Status operational_space_sized(const RobotData& d, TaskSpaceData& ts, double w_min,
+                               double mu_max, const MatrixQ* mass_factor) noexcept {
+  using MatN = SizedMatrix<N, N, kMaxDof, kMaxDof>;
+  using MatNT = SizedMatrix<N, T, kMaxDof, kMaxTask>;
+  using MatT = SizedMatrix<T, T, kMaxTask, kMaxTask>;
+  const auto J = sized<T, N>(d.J);
+  MatN L;
+  if (mass_factor != nullptr) {
+    L = sized<N, N>(*mass_factor);
+  } else {
+    L = sized<N, N>(d.M);
+    if (!cholesky_in_place(L)) return Status::kSingular;
+  }
+  MatNT MinvJt = J.transpose();  // J^T; then L^-1 J^T; then M^-1 J^T
+  const Eigen::Index m = MinvJt.cols();
+  // J J^T and Lambda^-1 = (L^-1 J^T)^T (L^-1 J^T) are symmetric: their lower triangles (all
+  // that the factorisations below read) from dot products of columns
+  const auto lower_gram = [m](const MatNT& Y, MatT& G) {
+    G.resize(m, m);
+    for (Eigen::Index j = 0; j < m; ++j)
+      for (Eigen::Index i = j; i < m; ++i) G(i, j) = Y.col(i).dot(Y.col(j));
+  };
+  MatT JJt, Linv;
+  lower_gram(MinvJt, JJt);
+  lower_solve_in_place(L, MinvJt);
+  lower_gram(MinvJt, Linv);
+  lower_transpose_solve_in_place(L, MinvJt);
+  const double tr_JJt = JJt.diagonal().sum();  // tr(J J^T)
+  // the manipulability sqrt(det(J J^T)); 0 when J J^T is singular to working precision
+  double w = 0.0;
+  if (cholesky_in_place(JJt)) {
+    w = 1.0;
+    for (Eigen::Index i = 0; i < m; ++i) w *= JJt(i, i);
+  }
   bool damped = false;
   if (w < w_min && mu_max > 0.0) {
     const double r = w / w_min;
     const double mu2 = (1.0 - r * r) * mu_max * mu_max;
-    Linv.diagonal().array() += mu2 * Linv.trace() / JJt.trace();
+    Linv.diagonal().array() += mu2 * Linv.diagonal().sum() / tr_JJt;
     damped = true;
   } else if (!(w > 1e-12)) {
     return Status::kSingular;
   }
-  const Eigen::LLT<MatrixX> lt(Linv);
-  if (lt.info() != Eigen::Success) return Status::kSingular;
-  const auto m = d.J.rows();
-  ts.Mr = lt.solve(MatrixX::Identity(m, m));
-  ts.Jbar.noalias() = MinvJt * ts.Mr;
-  ts.Cr_rdot.noalias() = ts.Jbar.transpose() * d.c;
-  ts.Cr_rdot.noalias() -= ts.Mr * d.Jdot_dq;
-  ts.Gr.noalias() = ts.Jbar.transpose() * d.g;
+  if (!cholesky_in_place(Linv)) return Status::kSingular;
+  MatT Lambda = MatT::Identity(m, m);
+  lower_solve_in_place(Linv, Lambda);
+  lower_transpose_solve_in_place(Linv, Lambda);
+  const MatNT Jbar = MinvJt * Lambda;
+  ts.Mr = Lambda;
+  ts.Jbar = Jbar;
+  ts.Cr_rdot.noalias() = Jbar.transpose() * sized<N>(d.c);
+  ts.Cr_rdot.noalias() -= Lambda * sized<T>(d.Jdot_dq);
+  ts.Gr.noalias() = Jbar.transpose() * sized<N>(d.g);
   ts.det_J = w;
   ts.damped = damped;
   ts.operational = true;
   if (!ts.Mr.allFinite() || !ts.Cr_rdot.allFinite() || !ts.Gr.allFinite()) return Status::kNonFinite;
   return Status::kOk;
+}
+
+// the shipped arms' sizes (7 and 6 joints; pose and position tasks) at compile time
+Status operational_space(const RobotData& d, TaskSpaceData& ts, double w_min, double mu_max,
+                         const MatrixQ* L) noexcept {
+  const auto n = d.M.rows();
+  const auto m = d.J.rows();
+  if (n == 7 && m == 6) return operational_space_sized<7, 6>(d, ts, w_min, mu_max, L);
+  if (n == 6 && m == 6) return operational_space_sized<6, 6>(d, ts, w_min, mu_max, L);
+  if (n == 7 && m == 3) return operational_space_sized<7, 3>(d, ts, w_min, mu_max, L);
+  if (n == 6 && m == 3) return operational_space_sized<6, 3>(d, ts, w_min, mu_max, L);
+  return operational_space_sized<kAnySize, kAnySize>(d, ts, w_min, mu_max, L);
 }
 
 }  // namespace
@@ -124,9 +172,11 @@ void null_space_torque(const RobotData& d, const TaskSpaceData& ts, const Vector
   out.noalias() -= d.J.transpose() * task;
 }
 
-Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double w_min,
-                          double mu_max) noexcept {
-  if (d.J.rows() != d.J.cols() || d.J.rows() > 3) return operational_space(d, ts, w_min, mu_max);
+Status compute_task_space(const RobotData& d, TaskSpaceData& ts, double w_min, double mu_max,
+                          const MatrixQ* mass_factor) noexcept {
+  if (d.J.rows() != d.J.cols() || d.J.rows() > 3) {
+    return operational_space(d, ts, w_min, mu_max, mass_factor);
+  }
   ts.operational = false;
   constexpr double kMinDet = 1e-12;
   double det = 0.0;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "fuzzyforce/core/fixed_size.hpp"
+#include "fuzzyforce/core/small_cholesky.hpp"
 #include "fuzzyforce/sim/disturbance.hpp"
 #include "fuzzyforce/sim/integrator.hpp"
 
@@ -72,6 +73,8 @@ Status Simulator::control_sized(SimSample& s) noexcept {
   // nominal model is the plant and the controller reads the true state: shared, not recomputed
   const bool same_state = !sensing_ || (same_bits(cin_.q, s.q) && same_bits(cin_.dq, s.dq));
   cin_.model_data = nominal_ == plant_ && same_state ? &pd_ : nullptr;
+  // evaluate factorised M for more than 2 joints (the 2x2 path uses Cramer's rule)
+  cin_.mass_factor = cin_.model_data != nullptr && pd_.M.rows() > 2 ? &mass_factor_ : nullptr;
   const Status st = controller_->update(cin_, s.ctrl);
   assign<N>(s.tau, s.ctrl.tau);
   s.saturated = saturate(tau_limits_, s.tau);
@@ -86,15 +89,16 @@ void Simulator::accelerations_sized(SimSample& s) noexcept {
   const auto J = sized<M, N>(pd_.J);
   SizedVector<N, kMaxDof> rhs = sized<N>(s.tau) - sized<N>(pd_.c) - sized<N>(pd_.g);
   rhs.noalias() += J.transpose() * (sized<M>(s.force) + sized<M>(s.fdist));
-  if (rhs.size() == 2) {
-    // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate)
+  if constexpr (N == 2) {
+    // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate), inline
     const double m00 = pd_.M(0, 0), m01 = pd_.M(0, 1), m11 = pd_.M(1, 1);
     const double det = m00 * m11 - m01 * m01;
     s.qdd.resize(2);
     s.qdd[0] = (m11 * rhs[0] - m01 * rhs[1]) / det;
     s.qdd[1] = (m00 * rhs[1] - m01 * rhs[0]) / det;
   } else {
-    s.qdd = llt_.solve(VectorQ(rhs));
+    s.qdd = rhs;
+    solve_mass(s.qdd);
   }
   sized<M>(s.xddot) = sized<M>(pd_.Jdot_dq);
   sized<M>(s.xddot).noalias() += J * sized<N>(s.qdd);
@@ -156,7 +160,8 @@ void Simulator::stick_friction(double fn, SimSample& out) noexcept {
   const Eigen::Index nt = T.cols();
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSpace - 1, kMaxSpace - 1> W(nt, nt);
   for (Eigen::Index c = 0; c < nt; ++c) {
-    const VectorQ u = llt_.solve(VectorQ(Jp.transpose() * T.col(c)));
+    VectorQ u = Jp.transpose() * T.col(c);
+    solve_mass(u);
     W.col(c) = T.transpose() * (Jp * u);
   }
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpace - 1, 1> a_t =
@@ -199,8 +204,8 @@ Status Simulator::evaluate_sized(double t, const VectorQ& q, const VectorQ& dq, 
     const double det = pd_.M(0, 0) * pd_.M(1, 1) - pd_.M(0, 1) * pd_.M(1, 0);
     if (!(pd_.M(0, 0) > 0.0 && det > 0.0)) return Status::kSingular;
   } else {
-    llt_.compute(pd_.M);
-    if (llt_.info() != Eigen::Success) return Status::kSingular;
+    mass_factor_ = pd_.M;
+    if (!cholesky_in_place(mass_factor_)) return Status::kSingular;
   }
   assign<M>(out.x, pd_.x);
   assign<M>(out.xdot, pd_.xdot);
@@ -270,15 +275,29 @@ Status Simulator::advance(double h, bool control_now, const SimSample& k1, Vecto
 void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
   // Newton impact along n: dq+ = dq- + p M^-1 J^T n, p from the contact's law
   plant_->compute(q, dq, pd_);
-  llt_.compute(pd_.M);
+  const Eigen::LLT<MatrixQ> llt(pd_.M);
   surface_->query(pd_.x, sq_);
   const auto Jp = pd_.J.topRows(space_);                    // the position rows
   const double vn = sq_.normal.dot(pd_.xdot.head(space_));  // < 0 while approaching the solid
-  const VectorQ u = llt_.solve(VectorQ(Jp.transpose() * sq_.normal));
+  const VectorQ u = llt.solve(VectorQ(Jp.transpose() * sq_.normal));
   const double inv_meff = sq_.normal.dot(Jp * u);
   const ImpactOutcome out = contact_->impact(vn, inv_meff);
   if (vn < 0.0) dq += out.impulse * u;
   st_.contact_mode = out.sticks;
+}
+
+void Simulator::solve_mass(VectorQ& b) const noexcept {
+  if (b.size() == 2) {
+    // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate)
+    const double m00 = pd_.M(0, 0), m01 = pd_.M(0, 1), m11 = pd_.M(1, 1);
+    const double det = m00 * m11 - m01 * m01;
+    const double b0 = b[0], b1 = b[1];
+    b[0] = (m11 * b0 - m01 * b1) / det;
+    b[1] = (m00 * b1 - m01 * b0) / det;
+    return;
+  }
+  lower_solve_in_place(mass_factor_, b);
+  lower_transpose_solve_in_place(mass_factor_, b);
 }
 
 Status Simulator::step_with_events(bool control_now, VectorQ& q, VectorQ& dq) noexcept {
@@ -396,7 +415,10 @@ Status Simulator::finish_step(double t1) noexcept {
     set_failure(Status::kPenetration, "simulation.max_penetration");
     return Status::kPenetration;
   }
-  if (plant_->kinetic_energy(st_.now.q, st_.now.dq) > sc_.simulation.max_kinetic_energy) {
+  // 1/2 dq^T M dq with the M the evaluation above computed at this state (the plant's own
+  // kinetic_energy would run its forward pass again)
+  const VectorQ& dq = st_.now.dq;
+  if (0.5 * dq.dot(pd_.M * dq) > sc_.simulation.max_kinetic_energy) {
     set_failure(Status::kEnergyBlowUp, "simulation.max_kinetic_energy");
     return Status::kEnergyBlowUp;
   }

@@ -141,8 +141,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   pd_ = make_data(*plant_);
   sq_ = make_surface_query(space_);
   cin_ = make_control_input(*plant_);
-  // compute() rather than the size constructor: the latter leaves m_info uninitialised (UBSan)
-  llt_.compute(MatrixQ::Identity(n, n));
+  mass_factor_ = MatrixQ::Identity(n, n);
   st_.held_tau = VectorQ::Zero(n);
   end_q_ = VectorQ::Zero(n);
   end_dq_ = VectorQ::Zero(n);

@@ -5,11 +5,13 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
 
 #include "fuzzyforce/control/controller.hpp"
+#include "fuzzyforce/core/small_cholesky.hpp"
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "fuzzyforce/model/urdf.hpp"
 
@@ -172,6 +174,40 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(i.param.arm.file == kPanda.file ? "panda" : "ur5e") +
              (i.param.task == TaskKind::kPose ? "_pose" : "_position");
     });
+
+// the simulator hands the controller its own Cholesky factor of M (ControlInput::mass_factor):
+// the operational-space form must then give the same numbers, bit for bit, as when it
+// factorises M itself; on every arm and task, including a planar task on a 7-joint arm, which
+// takes the general (run-time size) instantiation rather than one of the shipped sizes, and
+// which must match the definitions as those do
+TEST(OperationalSpaceFactor, AGivenFactorOfMGivesTheSameNumbers) {
+  for (const Arm& a : {kPanda, kUr5e}) {
+    for (const TaskKind task : {TaskKind::kPlanar, TaskKind::kPosition, TaskKind::kPose}) {
+      const auto arm = shipped(a, task);
+      RobotData d = make_data(*arm);
+      TaskSpaceData own = make_task_space_data(*arm), given = make_task_space_data(*arm);
+      Rng r(43);
+      for (int k = 0; k < 20; ++k) {
+        VectorQ q, dq;
+        random_state(*arm, r, q, dq);
+        arm->compute(q, dq, d);
+        MatrixQ L = d.M;
+        ASSERT_TRUE(cholesky_in_place(L));
+        ASSERT_EQ(compute_task_space(d, own), Status::kOk);
+        ASSERT_EQ(compute_task_space(d, given, 0.0, 0.0, &L), Status::kOk);
+        EXPECT_TRUE(own.Mr == given.Mr && own.Jbar == given.Jbar &&
+                    own.Cr_rdot == given.Cr_rdot && own.Gr == given.Gr &&
+                    own.det_J == given.det_J)
+            << a.file << " task rows " << d.J.rows() << " state " << k;
+        const Eigen::MatrixXd M = d.M, J = d.J;
+        const Eigen::MatrixXd Lambda = (J * M.inverse() * J.transpose()).inverse();
+        EXPECT_LT(rel(own.Mr, Lambda), 1e-10) << a.file << " task rows " << d.J.rows();
+        EXPECT_NEAR(own.det_J, std::sqrt((J * J.transpose()).determinant()),
+                    1e-10 * (1.0 + own.det_J));
+      }
+    }
+  }
+}
 
 // the redundant arm's null-space torque pulls toward q_rest without touching the task: with the
 // task at rest on its reference, a posture away from q_rest gets a torque whose task

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -65,6 +66,37 @@ TEST(SpatialEnergy, FrictionWorkClosesTheEnergyBalance) {
     std::printf("%s: friction work %.6g J, energy residual %.3g J\n", model, w_fric, residual);
     EXPECT_LT(std::abs(residual), 1e-5 * std::abs(w_fric)) << model << ": residual " << residual
                                                             << " J, friction work " << w_fric;
+  }
+}
+
+// Stick-slip friction sticks: with a coefficient far above what the controller's tangential
+// pull reaches, Karnopp's stick force (from the tangential inverse apparent mass
+// T^T J M^-1 J^T at the current M) must keep the tool's sliding speed inside the stick band
+// |v_t| < v_s = 1 mm/s for the whole run, on the planar 2-link arm (whose accelerations use
+// the 2x2 closed form) as on the 7-joint one. The speed is not driven to zero exactly: the
+// force is found at the torque of the first pass, and the controller then reacts to the force
+// it measures (0.37 mm/s planar, 0.32 mm/s Panda, measured). With the planar arm's stick force
+// computed from a stale factor of M (the bug this test was written for: the 2x2 path never
+// factorised M) the tool slid at 14 mm/s.
+TEST(SpatialEnergy, StickSlipFrictionHoldsTheToolOnEveryArm) {
+  for (const char* name : {"huang2003-fuzzy", "panda-plane-circle"}) {
+    const std::vector<Override> o{
+        {"disturbances", "[]"},
+        {"contact.friction", "{coefficient: 20.0, model: stick_slip, velocity_threshold: 1.0e-3}"},
+        {"simulation.duration", "0.3"},
+        {"metrics.from", "0.0"}};
+    Simulator sim(load_scenario(scenario_file(name), o));
+    double worst = 0.0;
+    while (sim.step_index() < sim.total_steps()) {
+      ASSERT_EQ(sim.step(), Status::kOk) << name << ": " << sim.failure();
+      const SimSample& s = sim.sample();
+      ASSERT_GT(s.delta, 0.0) << name << ": contact lost at t = " << s.t;
+      if (s.t < 0.01) continue;  // the start: the reference already moves, the tool does not
+      const auto n = s.tangents.rows();
+      worst = std::max(worst, (s.tangents.transpose() * s.xdot.head(n)).norm());
+    }
+    std::printf("%s: largest sliding speed while stuck %.3g m/s\n", name, worst);
+    EXPECT_LT(worst, 1e-3) << name;
   }
 }
 

@@ -73,9 +73,15 @@ inline MjModelPtr load_urdf(const std::string& xml, bool fusestatic, std::string
 /// joints that the kinematics and dynamics read (body poses, inertial frames, masses, principal
 /// moments, joint anchors and axes) is then copied back from the URDF's own compile: the result
 /// is MuJoCo's import of the URDF, bit for bit, plus the site.
+///
+/// `body_extra` and `world_extra` are MJCF elements added after the site on that body and at the
+/// start of <worldbody> (the benchmarks' tool sphere and workpiece plane, say). They must not
+/// add bodies, joints or sites; geoms added to a body with an <inertial> (every body MuJoCo
+/// writes for a URDF link with one) do not change its mass or inertia.
 inline MjModelPtr load_urdf_with_site(const std::string& xml, const std::string& joint,
                                       const Transform& X, const std::string& site,
-                                      std::string& error) {
+                                      std::string& error, const std::string& body_extra = "",
+                                      const std::string& world_extra = "") {
   const MjModelPtr urdf = load_urdf(xml, true, error);
   if (!urdf) return nullptr;
   const int jnt = mj_name2id(urdf.get(), mjOBJ_JOINT, joint.c_str());
@@ -116,8 +122,16 @@ inline MjModelPtr load_urdf_with_site(const std::string& xml, const std::string&
   std::ostringstream s;
   s << std::setprecision(17) << "<site name=\"" << site << "\" pos=\"" << X.t.x() << ' ' << X.t.y()
     << ' ' << X.t.z() << "\" quat=\"" << qs.w() << ' ' << qs.x() << ' ' << qs.y() << ' ' << qs.z()
-    << "\"/>";
+    << "\"/>" << body_extra;
   mjcf.insert(end + 1, s.str());
+  if (!world_extra.empty()) {
+    const auto world = mjcf.find("<worldbody>");
+    if (world == std::string::npos) {
+      error = "no <worldbody> in the MJCF MuJoCo wrote";
+      return nullptr;
+    }
+    mjcf.insert(world + std::string("<worldbody>").size(), world_extra);
+  }
   MjModelPtr m = load_xml_text(mjcf, "chain.xml", error);
   if (!m) return nullptr;
 

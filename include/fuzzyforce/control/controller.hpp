@@ -52,6 +52,10 @@ struct ControlInput {
   /// numbers, bit for bit). Null (the default): the controller computes its model itself. Read
   /// only during update(); the caller keeps it valid and unchanged until update() returns.
   const RobotData* model_data = nullptr;
+  /// Optional, with model_data only: the Cholesky factor L of model_data->M (lower triangle,
+  /// core/small_cholesky.hpp), which the operational-space form then uses instead of
+  /// factorising M again (the same numbers, bit for bit). Null: the controller factorises M.
+  const MatrixQ* mass_factor = nullptr;
 };
 
 /// Most rule strengths a controller reports: one per rule of the engine's capacity (Rule Set 1

@@ -44,4 +44,9 @@ void assign(D& dst, const S& src) noexcept {
 template <int N, int kMax>
 using SizedVector = Eigen::Matrix<double, N, 1, Eigen::ColMajor, N == kAnySize ? kMax : N, 1>;
 
+/// A matrix of at most kMaxR x kMaxC entries whose size is R x C where R and C are fixed.
+template <int R, int C, int kMaxR, int kMaxC>
+using SizedMatrix = Eigen::Matrix<double, R, C, Eigen::ColMajor, R == kAnySize ? kMaxR : R,
+                                  C == kAnySize ? kMaxC : C>;
+
 }  // namespace fuzzyforce

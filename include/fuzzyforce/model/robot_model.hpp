@@ -121,9 +121,11 @@ TaskSpaceData make_task_space_data(const RobotModel& model);
 /// metric of M.
 /// Returns Status::kSingular when no inverse is formed (w <= 1e-12 without damping, or M not
 /// positive definite; the outputs are then left unchanged) and kNonFinite for a non-finite
-/// result. noexcept, no heap.
+/// result. `mass_factor`, when given, is the Cholesky factor L of data.M (lower triangle, as
+/// cholesky_in_place of core/small_cholesky.hpp writes it), which the operational-space path
+/// then uses instead of factorising M itself. noexcept, no heap.
 Status compute_task_space(const RobotData& data, TaskSpaceData& ts, double w_min = 0.0,
-                          double mu_max = 0.0) noexcept;
+                          double mu_max = 0.0, const MatrixQ* mass_factor = nullptr) noexcept;
 
 /// The torque that leaves the task unaccelerated, N^T tau0 = tau0 - J^T Jbar^T tau0, after an
 /// operational-space compute_task_space (for the square path it is zero). noexcept, no heap.

@@ -158,6 +158,9 @@ class Simulator {
                  VectorQ& dq) noexcept;
   Status step_with_events(bool control_now, VectorQ& q, VectorQ& dq) noexcept;
   void impact(VectorQ& q, VectorQ& dq) noexcept;
+  /// b := M^-1 b with the M of the last evaluate (pd_.M): Cramer's rule for 2 joints, else
+  /// mass_factor_.
+  void solve_mass(VectorQ& b) const noexcept;
   bool control_instant(long k) const noexcept;
   void set_failure(Status st, const char* where) noexcept;
   Status finish_step(double t1) noexcept;
@@ -198,7 +201,8 @@ class Simulator {
   RobotData pd_;
   SurfaceQuery sq_;
   ControlInput cin_;
-  Eigen::LLT<MatrixQ> llt_;
+  // the Cholesky factor L of pd_.M (lower triangle; more than 2 joints), set by evaluate
+  MatrixQ mass_factor_;
   VectorQ tau_limits_;
   VectorQ end_q_, end_dq_;
   std::string failure_;
