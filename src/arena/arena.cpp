@@ -99,7 +99,7 @@ std::vector<CellDef> arena_cells(const ArenaOptions& opt) {
   if (opt.quick) {
     arms[0].contacts = {"rigid_unilateral", "kv1e4"};
   } else if (opt.panda) {
-    // a Panda step costs about 20 us: one contact model, both conditions
+    // a Panda step costs about 10x a 2-link one: one contact model, both conditions
     arms.push_back({"panda", "panda-plane-circle.yaml", false, {"kv1e4"}});
   }
   const std::vector<ArenaController> ctrls = arena_controllers(opt.tuned_dir);

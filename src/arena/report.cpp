@@ -439,14 +439,23 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
   for (const Ratio& r : ratios) {
     if (r.condition != "realistic" || std::isnan(r.ratio) || r.ratio >= 2.0) continue;
     const bool at_fdm = std::abs(r.ours_margin - 10.0) <= 0.5;
+    // the tuned pair: both entries carry the tuner's gains, not a reference's
+    const bool tuned_pair = r.ours.find('@') == std::string::npos &&
+                            r.theirs.find('@') == std::string::npos;
     md += fmt::format(
         "- Not met: {} on {} ({}): {} N against {} N, ratio {}.{}\n", r.ours, r.contact, r.arm,
         num(r.ours_margin), num(r.theirs_margin), ratio_text(r),
         at_fdm ? " Ours sits at f_dm = 10 N, the bound of any causal controller on a surface "
                  "faster than the force measurement (docs/controllers.md, \"What bounds the "
                  "margin\")."
-               : " See docs/controllers.md, \"What bounds the margin\" (torque headroom, "
-                 "latency).");
+        : tuned_pair
+            ? " Both are tuned: the tuner also raised the fuzzy controller's own margin (its "
+              "target inertia m_m in docs/arena/tuned/fuzzy_unidirectional.yaml is below the "
+              "paper's 1.2, and the margin grows about as 1/m_m: "
+              "docs/huang2003/report.md, the sensitivity to m_m), while ours is bounded by the "
+              "torque headroom and the latency (docs/controllers.md, \"What bounds the margin\")."
+            : " See docs/controllers.md, \"What bounds the margin\" (torque headroom, "
+              "latency).");
   }
   md += "\n## Figures\n\n";
   md += "Margins per controller and contact model (a margin of 0, the contact opens with no "
