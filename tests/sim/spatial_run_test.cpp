@@ -4,8 +4,11 @@
 // on a plane, friction against the sliding, rigid unilateral events on a sphere.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -51,8 +54,8 @@ class ShippedSpatial : public ::testing::TestWithParam<const char*> {};
 
 // each shipped 3-D scenario keeps contact through the printed 2 N pulse; the normal force stays
 // within 2 % of f_dm in steady state on the plane and the heightfield, and within what was
-// measured elsewhere (docs/scenario.md, the 3-D scenarios): 2.2 % on the sphere (the raster's turns
-// with friction 0.3 against the paper's k_m), 6.3 % on the mesh (its normal is faceted: the
+// measured elsewhere (docs/scenario.md, the 3-D scenarios): 2.2 % on the sphere (eq. 7's k_m e
+// along the normal, from the friction lag across the curvature: ShippedSpatialSphere below), 6.3 % on the mesh (its normal is faceted: the
 // pseudo-normal of each triangle, so the force direction jumps at every edge); the tool axis stays
 // within 1 degree of the normal except on the mesh (5 degrees)
 TEST_P(ShippedSpatial, KeepsContactAndHoldsForceAndAxis) {
@@ -71,6 +74,42 @@ TEST_P(ShippedSpatial, KeepsContactAndHoldsForceAndAxis) {
   EXPECT_LT(s.rot_err, axis_tol * M_PI / 180.0) << name;
   RecordProperty("force_dev_N", std::to_string(s.force_dev));
   RecordProperty("rot_err_rad", std::to_string(s.rot_err));
+}
+
+// Where the sphere's 2.2 % comes from: friction 0.3 holds the tool about 4 cm behind its
+// reference (mu f_n / k_m), and on a sphere of radius R a reference 4 cm away lies below the
+// tool's tangent plane by about d^2 / (2 R): eq. 7's stiffness term k_m e then has a component
+// along the normal, k_m n^T e, which the law adds to the force. Take that term out and what is
+// left is within the 2 %; without friction (no lag) the force itself is within 1 %.
+TEST(ShippedSpatialSphere, ItsForceExcessIsTheStiffnessTermOfTheFrictionLag) {
+  const auto worst = [](const std::vector<Override>& o, bool remove_stiffness_term) {
+    std::vector<Override> all{{"simulation.duration", "4.0"}};
+    all.insert(all.end(), o.begin(), o.end());
+    Simulator sim(load_scenario(scenario_file("ur5e-sphere-polish"), all));
+    const double f_dm = sim.scenario().force.desired;
+    double dev = 0.0;
+    while (sim.step_index() < sim.total_steps()) {
+      EXPECT_EQ(sim.step(), Status::kOk) << sim.failure();
+      const SimSample& x = sim.sample();
+      if (!((x.t >= 1.0 && x.t <= 1.9) || x.t >= 3.0)) continue;
+      double f = x.fn - f_dm;
+      if (remove_stiffness_term) {
+        const Eigen::Vector3d e = x.ref.x.head<3>() - x.x.head<3>();
+        f += x.ctrl.k_m * x.normal.head<3>().dot(e);
+      }
+      dev = std::max(dev, std::abs(f));
+    }
+    return dev / f_dm;
+  };
+  const double with_friction = worst({}, false);
+  const double without_the_term = worst({}, true);
+  const double frictionless = worst({{"contact.friction", "{coefficient: 0.0}"}}, false);
+  std::printf("sphere: steady |f_n - f_dm| / f_dm %.4f with friction, %.4f once k_m n^T e is "
+              "taken out, %.4f without friction\n",
+              with_friction, without_the_term, frictionless);
+  EXPECT_GT(with_friction, 0.02);  // the excess this test explains
+  EXPECT_LT(without_the_term, 0.02);
+  EXPECT_LT(frictionless, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedSpatial,
