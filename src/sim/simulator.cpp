@@ -23,6 +23,16 @@ constexpr int kMaxEventsPerStep = 8;
 // bisection steps locating a transition: 2^-50 of dt
 constexpr int kEventBisections = 50;
 
+// x = M^-1 b for a 2x2 symmetric positive definite M (checked in evaluate): Cramer's rule;
+// x may alias b
+template <class Vec>
+inline void cramer_2x2(const MatrixQ& M, double b0, double b1, Vec& x) noexcept {
+  const double m00 = M(0, 0), m01 = M(0, 1), m11 = M(1, 1);
+  const double det = m00 * m11 - m01 * m01;
+  x[0] = (m11 * b0 - m01 * b1) / det;
+  x[1] = (m00 * b1 - m01 * b0) / det;
+}
+
 // a and b hold the same doubles, bit for bit (so that a model evaluated at one is the model at
 // the other)
 bool same_bits(const VectorQ& a, const VectorQ& b) noexcept {
@@ -73,8 +83,6 @@ Status Simulator::control_sized(SimSample& s) noexcept {
   // nominal model is the plant and the controller reads the true state: shared, not recomputed
   const bool same_state = !sensing_ || (same_bits(cin_.q, s.q) && same_bits(cin_.dq, s.dq));
   cin_.model_data = nominal_ == plant_ && same_state ? &pd_ : nullptr;
-  // evaluate factorised M for more than 2 joints (the 2x2 path uses Cramer's rule)
-  cin_.mass_factor = cin_.model_data != nullptr && pd_.M.rows() > 2 ? &mass_factor_ : nullptr;
   const Status st = controller_->update(cin_, s.ctrl);
   assign<N>(s.tau, s.ctrl.tau);
   s.saturated = saturate(tau_limits_, s.tau);
@@ -90,12 +98,8 @@ void Simulator::accelerations_sized(SimSample& s) noexcept {
   SizedVector<N, kMaxDof> rhs = sized<N>(s.tau) - sized<N>(pd_.c) - sized<N>(pd_.g);
   rhs.noalias() += J.transpose() * (sized<M>(s.force) + sized<M>(s.fdist));
   if constexpr (N == 2) {
-    // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate), inline
-    const double m00 = pd_.M(0, 0), m01 = pd_.M(0, 1), m11 = pd_.M(1, 1);
-    const double det = m00 * m11 - m01 * m01;
     s.qdd.resize(2);
-    s.qdd[0] = (m11 * rhs[0] - m01 * rhs[1]) / det;
-    s.qdd[1] = (m00 * rhs[1] - m01 * rhs[0]) / det;
+    cramer_2x2(pd_.M, rhs[0], rhs[1], s.qdd);  // inline: the 2-link step's hot path
   } else {
     s.qdd = rhs;
     solve_mass(s.qdd);
@@ -288,12 +292,7 @@ void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
 
 void Simulator::solve_mass(VectorQ& b) const noexcept {
   if (b.size() == 2) {
-    // 2x2 symmetric positive definite: Cramer's rule (checked in evaluate)
-    const double m00 = pd_.M(0, 0), m01 = pd_.M(0, 1), m11 = pd_.M(1, 1);
-    const double det = m00 * m11 - m01 * m01;
-    const double b0 = b[0], b1 = b[1];
-    b[0] = (m11 * b0 - m01 * b1) / det;
-    b[1] = (m00 * b1 - m01 * b0) / det;
+    cramer_2x2(pd_.M, b[0], b[1], b);
     return;
   }
   lower_solve_in_place(mass_factor_, b);

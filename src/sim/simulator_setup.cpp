@@ -142,6 +142,9 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   sq_ = make_surface_query(space_);
   cin_ = make_control_input(*plant_);
   mass_factor_ = MatrixQ::Identity(n, n);
+  // evaluate factorises M for more than 2 joints (the 2x2 path uses Cramer's rule); the
+  // controller reads the factor only with model_data, which control() sets per stage
+  cin_.mass_factor = n > 2 ? &mass_factor_ : nullptr;
   st_.held_tau = VectorQ::Zero(n);
   end_q_ = VectorQ::Zero(n);
   end_dq_ = VectorQ::Zero(n);
