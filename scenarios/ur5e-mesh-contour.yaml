@@ -1,6 +1,6 @@
 # Contour following on a meshed part: the UR5e-class arm follows a closed rectangle of waypoints
 # (quintic rest-to-rest segments) on the top of workpieces/part.stl (a rounded block 0.2 x 0.15 x
-# 0.08 m, 4800 triangles), projected onto the mesh, at 10 N with the tool along the normal.
+# 0.08 m, 76800 triangles), at 10 N with the tool along the mesh's smooth normal.
 # Keys: docs/scenario.md.
 name: ur5e-mesh-contour
 
@@ -26,10 +26,11 @@ contact:
 
 trajectory:
   type: waypoints
-  # on the block's top (z between 0.0786 and 0.0794 m along this path), not projected: the
+  # on the block's top (z between 0.0785 and 0.0794 m along this path), not projected: the
   # projection of a path onto a faceted mesh has a kink at every facet edge, and its
-  # acceleration there spiked the torque to 6.3 kN m in single samples (11 spikes over 2 kN m in
-  # 9 s with project: true); at z = 0.078 m the reference is at most 1.4 mm inside the part, which the force loop absorbs
+  # acceleration there spikes the torque (to 1.5 kN m in single samples with project: true,
+  # scripts/mesh-facets.sh); at z = 0.078 m the reference is at most 1.4 mm inside the part,
+  # which the force loop absorbs
   points: [[0.40, -0.04, 0.078], [0.50, -0.04, 0.078], [0.50, 0.04, 0.078], [0.40, 0.04, 0.078], [0.40, -0.04, 0.078]]
   time_law: quintic
   durations: [2.5, 2.0, 2.5, 2.0]

@@ -4,17 +4,24 @@
 The block is the superellipsoid |x/a|^p + |y/b|^p + |(z - c)/c|^p = 1 with a = 0.1 m, b = 0.075 m,
 c = 0.04 m and p = 4: a 0.2 m x 0.15 m x 0.08 m block with rounded edges and corners, standing on
 z = 0 and centred on the z axis. It is tessellated like a cube-sphere: the surface of the cube
-[-1, 1]^3 is cut into N x N squares a face (N = 20), every lattice point u is pushed out along its
+[-1, 1]^3 is cut into N x N squares a face (N = 80), every lattice point u is pushed out along its
 direction to the block, r(u) = (|u_x/a|^p + |u_y/b|^p + |u_z/c|^p)^(-1/p), and each square is
 two triangles, counter-clockwise seen from outside. Lattice points shared by two or three faces
-are one vertex, so the mesh is watertight by construction: 6 N^2 squares, 12 N^2 = 4800
-triangles, 6 N^2 + 2 = 2402 vertices.
+are one vertex, so the mesh is watertight by construction: 6 N^2 squares, 12 N^2 = 76800
+triangles, 6 N^2 + 2 = 38402 vertices.
+
+N = 80 is a fine export: the facets' centroids lie at most 0.054 mm inside the block (0.019 mm
+on the top, where the shipped contour runs), the chord tolerance of a fine STL export from CAD.
+A coarser tessellation is a real effect on contact, not only on looks: the force rings at every
+facet edge the tool crosses (docs/scenario.md, scripts/mesh-facets.sh measures it for N = 20,
+40, 80).
 
 The enclosed volume tends to 8 a b c Gamma(1 + 1/p)^3 / Gamma(1 + 3/p) = 4.34e-3 m^3 as N grows
 (the triangles cut chords: the mesh's volume is slightly below it).
 
     /usr/bin/python3 workpieces/make_part.py            # writes workpieces/part.stl
     /usr/bin/python3 workpieces/make_part.py OUT.stl    # writes elsewhere
+    /usr/bin/python3 workpieces/make_part.py OUT.stl 20 # N = 20 squares a face (4800 triangles)
 """
 
 import math
@@ -23,7 +30,7 @@ import struct
 import sys
 
 A, B, C, P = 0.1, 0.075, 0.04, 4.0
-N = 20
+N = 80
 
 
 def on_block(u):
@@ -75,7 +82,12 @@ def triangles():
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
+    global N
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "part.stl")
+    if len(sys.argv) > 2:
+        if not sys.argv[2].isdigit() or int(sys.argv[2]) < 1:
+            sys.exit(f"make_part.py: N: expected a positive integer, found '{sys.argv[2]}'")
+        N = int(sys.argv[2])
     points, tris = triangles()
     data = bytearray(b"fuzzyforce workpiece: rounded block, workpieces/make_part.py".ljust(80, b" "))
     data += struct.pack("<I", len(tris))

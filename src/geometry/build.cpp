@@ -1,6 +1,7 @@
 #include "fuzzyforce/geometry/build.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -89,8 +90,13 @@ std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
       throw std::invalid_argument("surface.scale: expected a positive finite number, got " +
                                   std::to_string(spec.scale));
     }
+    if (!(spec.crease_angle > 0.0 && spec.crease_angle <= 180.0)) {
+      throw std::invalid_argument("surface.crease_angle: expected degrees in (0, 180], got " +
+                                  std::to_string(spec.crease_angle));
+    }
     return from_file(spec, [&] {
-      return make_mesh(read_stl(spec.file), spec.solid, spec.scale, origin);
+      return make_mesh(read_stl(spec.file), spec.solid, spec.scale, origin,
+                       spec.crease_angle * std::numbers::pi / 180.0);
     });
   }
   throw std::invalid_argument(

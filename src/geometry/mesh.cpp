@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
@@ -132,11 +133,14 @@ struct EdgeUse {
 }  // namespace
 
 TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
-                           const Eigen::Vector3d& offset)
+                           const Eigen::Vector3d& offset, double crease_angle)
     : side_(solid == Solid::kInside ? 1.0 : -1.0) {
   geometry_detail::require_solid3("make_mesh", solid);
   geometry_detail::require_positive3("make_mesh", "scale", scale);
   geometry_detail::require_finite3("make_mesh", "offset", offset);
+  if (!(crease_angle > 0.0 && crease_angle <= std::numbers::pi)) {
+    refuse(fmt::format("expected a crease angle in (0, pi] rad, found {}", crease_angle));
+  }
   // a point of the mesh in the soup's own coordinates, for messages
   const auto show = [&](const Eigen::Vector3d& x) { return show_point((x - offset) / scale); };
   const auto placed = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
@@ -382,6 +386,58 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
     }
     vertex_normal_[v] /= length;
   }
+
+  // the smooth normal's corner normals: around each corner of each triangle, the angle-weighted
+  // face normals of the fan reached from the triangle without crossing a crease (an edge whose
+  // two faces' normals differ by more than crease_angle), the smoothing groups of a renderer
+  const double cos_crease = std::cos(crease_angle);
+  const auto corner_angle = [&](std::size_t t, int k) {
+    const Eigen::Vector3d e1 = corner(t, (k + 1) % 3) - corner(t, k);
+    const Eigen::Vector3d e2 = corner(t, (k + 2) % 3) - corner(t, k);
+    return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+  };
+  const auto smooth_across = [&](std::size_t a, std::size_t b) {
+    return face_normal_[a].dot(face_normal_[b]) >= cos_crease;
+  };
+  corner_normal_.resize(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d sum = corner_angle(t, k) * face_normal_[t];
+      // forward: across the edge leaving the corner (slot k); in the neighbour the vertex is the
+      // far end of its slot ns, so the next edge leaving it is slot ns + 1
+      std::size_t u = t;
+      int c = k;
+      bool closed = false;
+      for (int steps = 0; steps < incident[static_cast<std::size_t>(tris_[t][static_cast<std::size_t>(k)])]; ++steps) {
+        const auto [nt, ns] = neighbour[u][static_cast<std::size_t>(c)];
+        if (!smooth_across(u, static_cast<std::size_t>(nt))) break;
+        u = static_cast<std::size_t>(nt);
+        c = (ns + 1) % 3;
+        if (u == t) {
+          closed = true;
+          break;
+        }
+        sum += corner_angle(u, c) * face_normal_[u];
+      }
+      if (!closed) {
+        // backward: across the edge arriving at the corner (slot k + 2); in the neighbour that
+        // edge is slot ns, leaving the vertex, so the vertex is its corner ns
+        u = t;
+        c = k;
+        for (int steps = 0; steps < incident[static_cast<std::size_t>(tris_[t][static_cast<std::size_t>(k)])]; ++steps) {
+          const auto [nt, ns] = neighbour[u][static_cast<std::size_t>((c + 2) % 3)];
+          if (!smooth_across(u, static_cast<std::size_t>(nt))) break;
+          u = static_cast<std::size_t>(nt);
+          c = ns;
+          if (u == t) break;
+          sum += corner_angle(u, c) * face_normal_[u];
+        }
+      }
+      const double length = sum.norm();
+      corner_normal_[t][static_cast<std::size_t>(k)] =
+          length > kMinPseudoNormal ? Eigen::Vector3d(sum / length) : face_normal_[t];
+    }
+  }
   if (!(volume_ > 1e-12 * diagonal * diagonal * diagonal)) {
     refuse(fmt::format("expected a closed mesh enclosing a volume, found {:.3g} m^3", volume_));
   }
@@ -402,6 +458,7 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
   permute(tris_);
   permute(face_normal_);
   permute(edge_normal_);
+  permute(corner_normal_);
 
   double edge_sum = 0.0;
   for (std::size_t t = 0; t < n; ++t) {
@@ -515,6 +572,29 @@ MeshHit TriangleMesh::closest(const Eigen::Vector3d& x) const noexcept {
   return hit;
 }
 
+Eigen::Vector3d TriangleMesh::smooth_normal_at(const MeshHit& hit) const noexcept {
+  // Phong's interpolation: the barycentric coordinates of the closest point weigh the three
+  // corner normals; on an edge it depends on that edge's two corners alone, which are the same
+  // on both faces unless the edge or one of its ends is on a crease: continuous across every
+  // smooth edge
+  const std::size_t t = static_cast<std::size_t>(hit.triangle);
+  const std::array<int, 3>& tri = tris_[t];
+  const Eigen::Vector3d& a = vertex(tri[0]);
+  const Eigen::Vector3d e1 = vertex(tri[1]) - a, e2 = vertex(tri[2]) - a, r = hit.point - a;
+  const double d11 = e1.dot(e1), d12 = e1.dot(e2), d22 = e2.dot(e2);
+  const double r1 = r.dot(e1), r2 = r.dot(e2);
+  const double det = d11 * d22 - d12 * d12;  // > 0: no triangle of zero area is kept
+  // the closest point lies on the triangle, so the coordinates are in [0, 1] up to rounding
+  const double b1 = std::clamp((d22 * r1 - d12 * r2) / det, 0.0, 1.0);
+  const double b2 = std::clamp((d11 * r2 - d12 * r1) / det, 0.0, 1.0 - b1);
+  const std::array<Eigen::Vector3d, 3>& corner = corner_normal_[t];
+  const Eigen::Vector3d sum = (1.0 - b1 - b2) * corner[0] + b1 * corner[1] + b2 * corner[2];
+  const double length = sum.norm();
+  // the face's own normal if the three cancel (they cannot where each vertex's pseudo-normal is
+  // within 90 degrees of the normals of its faces)
+  return length > kMinPseudoNormal ? Eigen::Vector3d(sum / length) : face_normal_[t];
+}
+
 void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
   if (p.size() != 3 || !p.allFinite()) {
     fill_invalid3(out);
@@ -544,6 +624,8 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
   Eigen::Vector3d t1, t2;
   tangent_frame(n, 1.0, t1, t2);
   fill_frame(n, t1, t2, out);
+  out.smooth_normal.resize(3);
+  out.smooth_normal = side_ * smooth_normal_at(hit);
   if (hit.feature == MeshHit::Feature::kFace) return;
   // the level sets around an edge are cylinders about it, around a vertex spheres
   const double radius = std::max(delta, min_radius_);
@@ -558,8 +640,8 @@ void TriangleMesh::query(const VectorX& p, SurfaceQuery& out) const noexcept {
 }
 
 std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid, double scale,
-                                   const Eigen::Vector3d& offset) {
-  return std::make_unique<TriangleMesh>(soup, solid, scale, offset);
+                                   const Eigen::Vector3d& offset, double crease_angle) {
+  return std::make_unique<TriangleMesh>(soup, solid, scale, offset, crease_angle);
 }
 
 }  // namespace fuzzyforce

@@ -110,6 +110,7 @@ SurfaceQuery make_surface_query(int dim) {
   q.normal = VectorX::Zero(dim);
   q.tangents = MatrixXT::Zero(dim, dim - 1);
   q.hessian = MatrixX::Zero(dim, dim);
+  q.smooth_normal = VectorX::Zero(dim);
   return q;
 }
 

@@ -428,7 +428,7 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
       {"sphere", {"type", "center", "radius", "solid"}},
       {"cylinder", {"type", "point", "axis", "radius", "solid"}},
       {"heightfield", {"type", "file", "origin", "spacing", "solid"}},
-      {"mesh", {"type", "file", "scale", "origin", "solid"}}};
+      {"mesh", {"type", "file", "scale", "origin", "solid", "crease_angle"}}};
   r.require_map(f,
                 "a map with type (circle, line, ellipse, plane, sphere, cylinder, heightfield or "
                 "mesh) and its keys");
@@ -473,6 +473,8 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
     default: {  // mesh
       spec.file = read_workpiece_file(r, r.child(f, "file"), "an STL file");
       spec.scale = r.number_or(r.child(f, "scale"), positive("m per file unit"), spec.scale);
+      spec.crease_angle = r.number_or(r.child(f, "crease_angle"),
+                                      between(0.0, true, 180.0, false, "deg", ""), spec.crease_angle);
       const Field origin = r.child(f, "origin");
       if (origin.node) spec.origin = point("origin", kSpaceDim);
       break;

@@ -65,6 +65,12 @@ Status Simulator::control_sized(SimSample& s) noexcept {
   assign<N>(cin_.dq, s.dq);
   assign<M>(cin_.force, measured_wrench(s));
   assign<M>(cin_.normal, s.normal);
+  // the mesh: the controller is given its smooth normal, from the query of this stage (the
+  // evaluation that calls control_sized has just made it at s.x); a planar task (the 2x2 path)
+  // has a curve, never a mesh
+  if constexpr (M != 2) {
+    if (smooth_normal_) cin_.normal.head(space_) = sq_.smooth_normal;
+  }
   // the reference is a position: a pose's angular rows of x_d, v_d, a_d stay zero
   cin_.x_d.template head<M>(space_) = sized<M>(s.ref.x);
   cin_.v_d.template head<M>(space_) = sized<M>(s.ref.v);

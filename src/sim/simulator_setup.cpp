@@ -126,6 +126,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
     fixed_orientation_ = true;
   }
   friction_ = sc.contact.friction.coefficient > 0.0;
+  smooth_normal_ = surface_->has_smooth_normal();
   // the force/torque sensor at the tool carries the plant's payload: its weight is measured
   if (const auto p = payload_of(sc.plant_given ? sc.plant : sc.robot); p && p->mass > 0.0) {
     payload_ = *p;

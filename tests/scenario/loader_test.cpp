@@ -379,7 +379,7 @@ const Mutation kMutations[] = {
      "found 'cirle' (did you mean 'circle'?)"},
     {"surface_type_key_typo", "surface", "  type: circle", "  tpye: circle", "surface.tpye",
      "unknown key, expected one of type, center, radius, solid, point, normal, semi_axes, angle, "
-     "axis, file, origin, spacing, scale (did you mean 'type'?)"},
+     "axis, file, origin, spacing, scale, crease_angle (did you mean 'type'?)"},
     {"surface_center_missing", "surface", "  center: [0.8, -0.4]\n", "", "surface.center",
      "expected a list of 2 numbers (m), found nothing (missing key)", kSection},
     {"surface_center_scalar", "surface", "center: [0.8, -0.4]", "center: 0.8", "surface.center",

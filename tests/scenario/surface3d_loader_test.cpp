@@ -181,6 +181,10 @@ TEST(Surface3dLoader, MeshScaleAndOriginAreOptional) {
   const Folder folder;
   const Scenario s = load(folder, "  type: mesh\n  file: parts/part.stl\n  solid: outside\n");
   EXPECT_EQ(s.surface.scale, 1.0);
+  EXPECT_EQ(s.surface.crease_angle, 30.0);
+  EXPECT_EQ(load(folder, "  type: mesh\n  file: parts/part.stl\n  solid: inside\n  crease_angle: 180\n")
+                .surface.crease_angle,
+            180.0);
   EXPECT_EQ(s.surface.origin, (std::vector<double>{0.0, 0.0, 0.0}));
   EXPECT_EQ(s.surface.solid, Solid::kOutside);
 }
@@ -224,8 +228,8 @@ const Bad kBad[] = {
      "surface.axis: unknown key, expected one of type, center, radius, solid ('axis' applies to "
      "type cylinder, not sphere)"},
     {"mesh_with_spacing", kMesh, "  scale: 1.0\n", "  spacing: [1, 1]\n", 3,
-     "surface.spacing: unknown key, expected one of type, file, scale, origin, solid ('spacing' "
-     "applies to type heightfield, not mesh)"},
+     "surface.spacing: unknown key, expected one of type, file, scale, origin, solid, crease_angle "
+     "('spacing' applies to type heightfield, not mesh)"},
     // plane
     {"plane_point_planar", kPlane, "[0.5, 0.0, 0.1]", "[0.5, 0.0]", 2,
      "surface.point: expected a list of 3 numbers (m), found a list of 2 items"},
@@ -315,6 +319,10 @@ const Bad kBad[] = {
      "surface.scale: expected a number > 0 (m per file unit), found 0"},
     {"mesh_scale_string", kMesh, "scale: 1.0", "scale: mm", 3,
      "surface.scale: expected a number > 0 (m per file unit), found 'mm'"},
+    {"mesh_crease_zero", kMesh, "scale: 1.0", "scale: 1.0\n  crease_angle: 0", 4,
+     "surface.crease_angle: expected a number in (0, 180] (deg), found 0"},
+    {"mesh_crease_too_big", kMesh, "scale: 1.0", "scale: 1.0\n  crease_angle: 190", 4,
+     "surface.crease_angle: expected a number in (0, 180] (deg), found 190"},
     {"mesh_origin_planar", kMesh, "[0.5, 0.0, 0.0]", "[0.5, 0.0]", 4,
      "surface.origin: expected a list of 3 numbers (m), found a list of 2 items"},
     {"mesh_solid_bad", kMesh, "solid: inside", "solid: hollow", 5,

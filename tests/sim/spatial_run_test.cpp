@@ -53,11 +53,13 @@ Steady run_steady(Simulator& sim, double f_dm) {
 class ShippedSpatial : public ::testing::TestWithParam<const char*> {};
 
 // each shipped 3-D scenario keeps contact through the printed 2 N pulse; the normal force stays
-// within 2 % of f_dm in steady state on the plane and the heightfield, and within what was
-// measured elsewhere (docs/scenario.md, the 3-D scenarios): 2.2 % on the sphere (eq. 7's k_m e
-// along the normal, from the friction lag across the curvature: ShippedSpatialSphere below), 6.3 % on the mesh (its normal is faceted: the
-// pseudo-normal of each triangle, so the force direction jumps at every edge); the tool axis stays
-// within 1 degree of the normal except on the mesh (5 degrees)
+// within 2 % of f_dm in steady state on the plane, the heightfield and the mesh (0.41 % measured
+// on the mesh's 76800 triangles; 4.4 % on the same part tessellated with 4800, whose facet edges
+// ring the contact: scripts/mesh-facets.sh), and within 3 % on the sphere (2.2 %: eq. 7's k_m e
+// along the normal, from the friction lag across the curvature, ShippedSpatialSphere below); the
+// tool axis stays within 1 degree of the normal on the sphere (0.83 degrees) and within 1.5 on
+// the mesh (0.99 degrees): on both it is the orientation impedance's lag, about D/K times the
+// rate at which the normal turns under the moving tool (no feed-forward of that rate)
 TEST_P(ShippedSpatial, KeepsContactAndHoldsForceAndAxis) {
   const std::string name = GetParam();
   Simulator sim(load_scenario(scenario_file(name), {{"simulation.duration", "4.0"}}));
@@ -65,12 +67,12 @@ TEST_P(ShippedSpatial, KeepsContactAndHoldsForceAndAxis) {
   const Steady s = run_steady(sim, f_dm);
   EXPECT_EQ(s.separations, 0) << name;
   EXPECT_GT(s.min_fn, 0.0) << name;
-  const double force_tol = name == "ur5e-mesh-contour" ? 0.08 : name == "ur5e-sphere-polish" ? 0.03 : 0.02;
+  const double force_tol = name == "ur5e-sphere-polish" ? 0.03 : 0.02;
   EXPECT_LT(s.force_dev, force_tol * f_dm) << name;
   // no torque spike: the shipped scenarios peak at 21-31 N m (a reference projected onto the
   // faceted mesh once spiked it to 6.3 kN m at facet edges)
   EXPECT_LT(s.max_tau, 60.0) << name;
-  const double axis_tol = name == "ur5e-mesh-contour" ? 5.0 : 1.0;
+  const double axis_tol = name == "ur5e-mesh-contour" ? 1.5 : 1.0;
   EXPECT_LT(s.rot_err, axis_tol * M_PI / 180.0) << name;
   RecordProperty("force_dev_N", std::to_string(s.force_dev));
   RecordProperty("rot_err_rad", std::to_string(s.rot_err));
@@ -110,6 +112,33 @@ TEST(ShippedSpatialSphere, ItsForceExcessIsTheStiffnessTermOfTheFrictionLag) {
   EXPECT_GT(with_friction, 0.02);  // the excess this test explains
   EXPECT_LT(without_the_term, 0.02);
   EXPECT_LT(frictionless, 0.01);
+}
+
+// On the mesh the contact force acts along the distance's gradient (the facets' normal) and the
+// controller is given the smooth normal: the sample's normal and force are the gradient's, and the
+// controller's measured normal force f_m = n^T f (no sensor imperfections here) is taken along
+// the smooth normal, so it is n_smooth^T n f_n, not f_n
+TEST(ShippedSpatialMesh, TheControllerGetsTheSmoothNormalAndTheForceTheFacets) {
+  Simulator sim(load_scenario(scenario_file("ur5e-mesh-contour"), {{"simulation.duration", "1.0"}}));
+  ASSERT_TRUE(sim.surface().has_smooth_normal());
+  SurfaceQuery q = make_surface_query(3);
+  double most = 0.0;
+  int checked = 0;
+  while (sim.step_index() < sim.total_steps()) {
+    ASSERT_EQ(sim.step(), Status::kOk) << sim.failure();
+    const SimSample& x = sim.sample();
+    sim.surface().query(x.x, q);
+    EXPECT_EQ(x.normal.head<3>(), q.normal.head<3>());
+    if (!(x.fn > 0.0)) continue;
+    const Eigen::Vector3d n = q.normal.head<3>(), s = q.smooth_normal.head<3>();
+    EXPECT_LE((x.force.head<3>() - x.fn * n).norm(), 1e-12 * x.fn);
+    // the controller's output belongs to the sample's own evaluation (continuous control)
+    EXPECT_NEAR(x.ctrl.f_m, s.dot(x.force.head<3>()), 1e-12 * x.fn);
+    most = std::max(most, std::abs(x.ctrl.f_m - x.fn) / x.fn);
+    ++checked;
+  }
+  EXPECT_GT(checked, 9000);
+  EXPECT_GT(most, 1e-9);  // the two normals differ (the facets deviate from the smooth part)
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedSpatial,

@@ -35,11 +35,17 @@
 ///    the mean curvature of the level set of d through p, -trace(H) / 2 (0 on a face, 1/(2|p - c|)
 ///    around a convex edge and 1/|p - c| around a convex vertex, seen from outside);
 ///  - tangents: the smallest rotation taking +z to n applied to (x, y), continuous except where n
-///    points straight down.
+///    points straight down;
+///  - smooth_normal: Phong's interpolation of the vertex pseudo-normals at the closest point
+///    (smooth_normal_at), the normal of the smooth part the facets approximate. The gradient
+///    form above jumps by the dihedral angle where the closest point crosses an edge from inside
+///    (the medial axis); this one does not. The contact force acts along `normal` (so it stays
+///    conservative and the rigid constraint consistent with d); a controller reads this one.
 
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -52,6 +58,9 @@ namespace fuzzyforce {
 struct TriangleSoup {
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
 };
+
+/// The default crease angle of a mesh's smooth normal, rad (30 degrees, `surface.crease_angle`).
+inline constexpr double kDefaultCreaseAngle = std::numbers::pi / 6.0;
 
 /// Largest number of triangles a mesh accepts.
 inline constexpr long kMaxMeshTriangles = 2'000'000;
@@ -84,12 +93,26 @@ class TriangleMesh final : public Surface {
   /// coordinates are scaled by `scale` > 0 about the origin, then moved by `offset`:
   /// x = scale x_file + offset (m); messages give the soup's own coordinates.
   /// \throws std::invalid_argument "make_mesh: expected ..., found ..." on a refused mesh.
+  /// `crease_angle` (rad, in (0, pi]): an edge whose faces' normals differ by more is a crease
+  /// the smooth normal does not smooth across (smooth_normal_at).
   TriangleMesh(const TriangleSoup& soup, Solid solid, double scale = 1.0,
-               const Eigen::Vector3d& offset = Eigen::Vector3d::Zero());
+               const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
+               double crease_angle = kDefaultCreaseAngle);
 
   int dim() const noexcept override { return 3; }
   const char* type_name() const noexcept override { return "mesh"; }
   void query(const VectorX& p, SurfaceQuery& out) const noexcept override;
+  bool has_smooth_normal() const noexcept override { return true; }
+
+  /// The smooth normal at a hit (outward from the enclosed volume, unit): its triangle's three
+  /// corner normals weighed by the closest point's barycentric coordinates (Phong's normal
+  /// interpolation). A corner normal is the angle-weighted mean of the face normals around the
+  /// corner's vertex that are reached from the triangle without crossing a crease (an edge
+  /// whose faces differ by more than the crease angle): where no crease is near, the vertex's
+  /// pseudo-normal. So it is continuous across every edge that is not a crease (and jumps across
+  /// a crease, as a sharp edge of the part does), and it is the face normal on a face all of
+  /// whose edges are creases (a box). query() returns it times the side as smooth_normal.
+  Eigen::Vector3d smooth_normal_at(const MeshHit& hit) const noexcept;
 
   /// The closest point of the surface to p (finite) by the tree; ties go to the triangle found
   /// first, deterministically. Allocation-free.
@@ -120,6 +143,7 @@ class TriangleMesh final : public Surface {
   std::vector<Eigen::Vector3d> face_normal_;                 // unit, per triangle
   std::vector<std::array<Eigen::Vector3d, 3>> edge_normal_;  // unit pseudo-normal per edge slot
   std::vector<Eigen::Vector3d> vertex_normal_;               // unit pseudo-normal per vertex
+  std::vector<std::array<Eigen::Vector3d, 3>> corner_normal_;  // the smooth normal's, per corner
   std::vector<Node> nodes_;
   double volume_ = 0.0;
   double on_surface_ = 0.0;  // |p - c| below this: p is on the surface
@@ -128,6 +152,7 @@ class TriangleMesh final : public Surface {
 
 /// A mesh surface from a soup (see TriangleMesh).
 std::unique_ptr<Surface> make_mesh(const TriangleSoup& soup, Solid solid, double scale = 1.0,
-                                   const Eigen::Vector3d& offset = Eigen::Vector3d::Zero());
+                                   const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(),
+                                   double crease_angle = kDefaultCreaseAngle);
 
 }  // namespace fuzzyforce

@@ -31,6 +31,7 @@ struct SurfaceSpec {
   std::vector<double> origin{0.0, 0.0, 0.0};
   std::vector<double> spacing{0.0, 0.0};    ///< heightfield: [dx, dy] between grid nodes, m
   double scale = 1.0;                       ///< mesh: file units to m (0.001 for a file in mm)
+  double crease_angle = 30.0;               ///< mesh: deg; the smooth normal does not smooth across an edge whose faces differ by more
   Solid solid = Solid::kInside;
 };
 

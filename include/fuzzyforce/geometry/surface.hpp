@@ -32,6 +32,12 @@ struct SurfaceQuery {
   MatrixXT tangents;
   double curvature = 0.0; ///< signed (mean) curvature at the closest point, 1/m
   MatrixX hessian;        ///< Hessian of d at p, 1/m
+  /// Only where Surface::has_smooth_normal() (the triangle mesh): the outward unit normal of the
+  /// smooth surface the facets approximate, at the closest point, continuous across the facets'
+  /// edges. `normal` stays the gradient form (grad d = -normal), which the contact force acts
+  /// along; this one is for what a controller knows of the workpiece (its force direction and
+  /// its tool orientation). Left untouched by the other surfaces, whose `normal` is smooth.
+  VectorX smooth_normal;
 };
 
 /// A SurfaceQuery sized for a surface of dimension `dim` (configure time).
@@ -49,6 +55,8 @@ class Surface {
   virtual void query(const VectorX& p, SurfaceQuery& out) const noexcept = 0;
   /// Short name of the surface type ("circle", "line", "ellipse").
   virtual const char* type_name() const noexcept = 0;
+  /// Whether query() fills SurfaceQuery::smooth_normal (a faceted surface: the mesh).
+  virtual bool has_smooth_normal() const noexcept { return false; }
 };
 
 /// Circle of centre c and radius R > 0. Solid::kInside: the solid is the disc.

@@ -48,7 +48,9 @@ struct SimSample {
   Reference ref;    ///< r_d, its velocity and acceleration
   VectorX force;    ///< contact force on the robot, N
   double fn = 0.0;  ///< signed normal force along the outward normal, N
-  VectorX normal;   ///< outward normal at the closest surface point
+  /// outward normal at the closest surface point (the contact force's direction); the controller
+  /// is given this one, or the surface's smooth normal where it has one (the mesh)
+  VectorX normal;
   MatrixXT tangents;           ///< tangent basis at the closest surface point
   double delta = 0.0;          ///< signed distance into the solid, m
   VectorX fdist;               ///< disturbance force, N
@@ -184,6 +186,7 @@ class Simulator {
   int space_ = 0;           // position rows of the task = the surface's dimension
   bool planar_2x2_ = false; // 2 joints and 2 task rows: the fixed-size paths of the step
   bool friction_ = false;   // contact.friction.coefficient > 0
+  bool smooth_normal_ = false;  // the surface has a smooth normal for the controller (the mesh)
   bool has_payload_ = false;  // the plant holds a payload the force sensor weighs
   NominalPayload payload_;
   VectorX measured_;        // the wrench the sensor sees (contact + payload weight)
