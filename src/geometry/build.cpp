@@ -1,9 +1,14 @@
 #include "fuzzyforce/geometry/build.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <list>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "fuzzyforce/geometry/heightfield.hpp"
 #include "fuzzyforce/geometry/mesh.hpp"
@@ -52,9 +57,60 @@ std::unique_ptr<Surface> from_file(const SurfaceSpec& spec, Build build) {
   }
 }
 
+// what decides a surface read from a file: every field of the spec, and the file's size and
+// modification time (a file rewritten in place is read again)
+struct FileSurfaceKey {
+  SurfaceSpec spec;
+  std::uintmax_t size = 0;
+  std::filesystem::file_time_type modified;
+  bool operator==(const FileSurfaceKey& o) const {
+    const auto fields = [](const SurfaceSpec& s) {
+      return std::tie(s.type, s.center, s.radius, s.semi_axes, s.angle, s.point, s.normal, s.axis,
+                      s.file, s.origin, s.spacing, s.scale, s.crease_angle, s.solid);
+    };
+    return fields(spec) == fields(o.spec) && size == o.size && modified == o.modified;
+  }
+};
+
+class FileSurfaceCache {
+ public:
+  template <class Build>
+  std::shared_ptr<const Surface> get(const SurfaceSpec& spec, Build build) {
+    std::error_code ec;
+    FileSurfaceKey key{spec, std::filesystem::file_size(spec.file, ec), {}};
+    if (!ec) key.modified = std::filesystem::last_write_time(spec.file, ec);
+    if (ec) return build();  // the reader says what is wrong with the file
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (it->first == key) {
+          entries_.splice(entries_.begin(), entries_, it);  // most recently used first
+          return it->second;
+        }
+      }
+    }
+    // built outside the lock (two threads may build the same file once each; both results are
+    // equal)
+    std::shared_ptr<const Surface> surface = build();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    entries_.emplace_front(std::move(key), surface);
+    if (entries_.size() > static_cast<std::size_t>(kSurfaceCacheSize)) entries_.pop_back();
+    return surface;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::list<std::pair<FileSurfaceKey, std::shared_ptr<const Surface>>> entries_;
+};
+
+FileSurfaceCache& file_surfaces() {
+  static FileSurfaceCache cache;
+  return cache;
+}
+
 }  // namespace
 
-std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
+std::shared_ptr<const Surface> make_surface(const SurfaceSpec& spec) {
   if (spec.type == "circle") return make_circle(planar(spec.center, "center"), spec.radius, spec.solid);
   if (spec.type == "line") {
     return make_line(planar(spec.point, "point"), planar(spec.normal, "normal"), spec.solid);
@@ -80,8 +136,10 @@ std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
                                   std::to_string(spec.spacing.size()));
     }
     const Eigen::Vector2d spacing(spec.spacing[0], spec.spacing[1]);
-    return from_file(spec, [&] {
-      return make_heightfield(read_height_csv(spec.file), origin, spacing, spec.solid);
+    return file_surfaces().get(spec, [&] {
+      return from_file(spec, [&] {
+        return make_heightfield(read_height_csv(spec.file), origin, spacing, spec.solid);
+      });
     });
   }
   if (spec.type == "mesh") {
@@ -94,9 +152,11 @@ std::unique_ptr<Surface> make_surface(const SurfaceSpec& spec) {
       throw std::invalid_argument("surface.crease_angle: expected degrees in (0, 180], got " +
                                   std::to_string(spec.crease_angle));
     }
-    return from_file(spec, [&] {
-      return make_mesh(read_stl(spec.file), spec.solid, spec.scale, origin,
-                       spec.crease_angle * std::numbers::pi / 180.0);
+    return file_surfaces().get(spec, [&] {
+      return from_file(spec, [&] {
+        return make_mesh(read_stl(spec.file), spec.solid, spec.scale, origin,
+                         spec.crease_angle * std::numbers::pi / 180.0);
+      });
     });
   }
   throw std::invalid_argument(

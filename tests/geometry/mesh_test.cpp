@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -792,6 +793,40 @@ TEST(MeshStl, MakeSurfaceScalesMovesAndNamesTheFile) {
   }
   spec.scale = 0.0;
   EXPECT_THROW(make_surface(spec), std::invalid_argument);
+}
+
+// a file-based surface is built once and shared while its spec and file stay the same
+TEST(MeshStl, MakeSurfaceSharesAFileSurfaceUntilSpecOrFileChanges) {
+  TempDir dir;
+  SurfaceSpec spec;
+  spec.type = "mesh";
+  spec.file = dir.path("cube.stl");
+  spec.solid = Solid::kInside;
+  write_binary_stl(spec.file, box({0, 0, 0}, {0.1, 0.1, 0.1}));
+  const auto first = make_surface(spec);
+  EXPECT_EQ(make_surface(spec).get(), first.get());
+  SurfaceSpec scaled = spec;
+  scaled.scale = 2.0;
+  EXPECT_NE(make_surface(scaled).get(), first.get());
+  EXPECT_NEAR(query3(*make_surface(scaled), {0, 0, 0.3}).distance, -0.1, 1e-7);  // float32 coordinates in a binary STL
+  SurfaceSpec creased = spec;
+  creased.crease_angle = 60.0;
+  EXPECT_NE(make_surface(creased).get(), first.get());
+  EXPECT_EQ(make_surface(spec).get(), first.get());
+  // the same size, other content, a later modification time: read again
+  write_binary_stl(spec.file, box({1, 0, 0}, {0.1, 0.1, 0.1}));
+  fs::last_write_time(spec.file, fs::last_write_time(spec.file) + std::chrono::seconds(1));
+  const auto moved = make_surface(spec);
+  EXPECT_NE(moved.get(), first.get());
+  EXPECT_NEAR(query3(*moved, {1, 0, 0.3}).distance, -0.2, 1e-7);  // float32 coordinates in a binary STL
+  EXPECT_NEAR(query3(*first, {0, 0, 0.3}).distance, -0.2, 1e-7);  // float32 coordinates in a binary STL  // the first is still valid
+  // the cache keeps the last kSurfaceCacheSize: older ones are built again
+  for (int i = 0; i < kSurfaceCacheSize; ++i) {
+    SurfaceSpec other = spec;
+    other.scale = 1.0 + 0.1 * (i + 1);
+    make_surface(other);
+  }
+  EXPECT_NE(make_surface(spec).get(), moved.get());
 }
 
 }  // namespace

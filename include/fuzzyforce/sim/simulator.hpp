@@ -173,7 +173,7 @@ class Simulator {
   Scenario sc_;
   std::shared_ptr<const RobotModel> plant_;
   std::shared_ptr<const RobotModel> nominal_;
-  std::unique_ptr<Surface> surface_;
+  std::shared_ptr<const Surface> surface_;
   std::unique_ptr<ContactModel> contact_;
   std::unique_ptr<Controller> controller_;
   Trajectory trajectory_;
