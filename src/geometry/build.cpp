@@ -8,7 +8,6 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 
 #include "fuzzyforce/geometry/heightfield.hpp"
 #include "fuzzyforce/geometry/mesh.hpp"
@@ -63,13 +62,7 @@ struct FileSurfaceKey {
   SurfaceSpec spec;
   std::uintmax_t size = 0;
   std::filesystem::file_time_type modified;
-  bool operator==(const FileSurfaceKey& o) const {
-    const auto fields = [](const SurfaceSpec& s) {
-      return std::tie(s.type, s.center, s.radius, s.semi_axes, s.angle, s.point, s.normal, s.axis,
-                      s.file, s.origin, s.spacing, s.scale, s.crease_angle, s.solid);
-    };
-    return fields(spec) == fields(o.spec) && size == o.size && modified == o.modified;
-  }
+  bool operator==(const FileSurfaceKey&) const = default;
 };
 
 class FileSurfaceCache {

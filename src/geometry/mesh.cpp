@@ -364,15 +364,20 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
       edge_normal_[t][static_cast<std::size_t>(k)] = sum / length;
     }
   }
+  // each triangle's angle at each corner: the weights of the vertex and corner normals
+  std::vector<std::array<double, 3>> angle(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e1 = corner(t, (k + 1) % 3) - corner(t, k);
+      const Eigen::Vector3d e2 = corner(t, (k + 2) % 3) - corner(t, k);
+      angle[t][static_cast<std::size_t>(k)] = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+    }
+  }
   vertex_normal_.assign(vertices_.size(), Eigen::Vector3d::Zero());
   for (std::size_t t = 0; t < n; ++t) {
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& v = corner(t, k);
-      const Eigen::Vector3d e1 = corner(t, (k + 1) % 3) - v;
-      const Eigen::Vector3d e2 = corner(t, (k + 2) % 3) - v;
-      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
       vertex_normal_[static_cast<std::size_t>(tris_[t][static_cast<std::size_t>(k)])] +=
-          angle * face_normal_[t];
+          angle[t][static_cast<std::size_t>(k)] * face_normal_[t];
     }
   }
   for (std::size_t v = 0; v < vertices_.size(); ++v) {
@@ -391,48 +396,33 @@ TriangleMesh::TriangleMesh(const TriangleSoup& soup, Solid solid, double scale,
   // face normals of the fan reached from the triangle without crossing a crease (an edge whose
   // two faces' normals differ by more than crease_angle), the smoothing groups of a renderer
   const double cos_crease = std::cos(crease_angle);
-  const auto corner_angle = [&](std::size_t t, int k) {
-    const Eigen::Vector3d e1 = corner(t, (k + 1) % 3) - corner(t, k);
-    const Eigen::Vector3d e2 = corner(t, (k + 2) % 3) - corner(t, k);
-    return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+  const auto weighted = [&](std::size_t t, int k) -> Eigen::Vector3d {
+    return angle[t][static_cast<std::size_t>(k)] * face_normal_[t];
   };
-  const auto smooth_across = [&](std::size_t a, std::size_t b) {
-    return face_normal_[a].dot(face_normal_[b]) >= cos_crease;
+  // one way around the vertex at corner k of t, adding each face reached before a crease;
+  // forward crosses the edge leaving the vertex (slot c; in the neighbour the vertex is the far
+  // end of its slot ns, so the next edge leaving it is slot ns + 1), backward the edge arriving
+  // at it (slot c + 2; in the neighbour that edge is slot ns, leaving the vertex, its corner ns).
+  // Returns true if the walk came back to t (no crease around the vertex)
+  const auto walk = [&](std::size_t t, int k, bool forward, Eigen::Vector3d& sum) {
+    const int faces = incident[static_cast<std::size_t>(tris_[t][static_cast<std::size_t>(k)])];
+    std::size_t u = t;
+    int c = k;
+    for (int steps = 0; steps < faces; ++steps) {
+      const auto [nt, ns] = neighbour[u][static_cast<std::size_t>(forward ? c : (c + 2) % 3)];
+      if (face_normal_[u].dot(face_normal_[static_cast<std::size_t>(nt)]) < cos_crease) break;
+      u = static_cast<std::size_t>(nt);
+      c = forward ? (ns + 1) % 3 : ns;
+      if (u == t) return true;
+      sum += weighted(u, c);
+    }
+    return false;
   };
   corner_normal_.resize(n);
   for (std::size_t t = 0; t < n; ++t) {
     for (int k = 0; k < 3; ++k) {
-      Eigen::Vector3d sum = corner_angle(t, k) * face_normal_[t];
-      // forward: across the edge leaving the corner (slot k); in the neighbour the vertex is the
-      // far end of its slot ns, so the next edge leaving it is slot ns + 1
-      std::size_t u = t;
-      int c = k;
-      bool closed = false;
-      for (int steps = 0; steps < incident[static_cast<std::size_t>(tris_[t][static_cast<std::size_t>(k)])]; ++steps) {
-        const auto [nt, ns] = neighbour[u][static_cast<std::size_t>(c)];
-        if (!smooth_across(u, static_cast<std::size_t>(nt))) break;
-        u = static_cast<std::size_t>(nt);
-        c = (ns + 1) % 3;
-        if (u == t) {
-          closed = true;
-          break;
-        }
-        sum += corner_angle(u, c) * face_normal_[u];
-      }
-      if (!closed) {
-        // backward: across the edge arriving at the corner (slot k + 2); in the neighbour that
-        // edge is slot ns, leaving the vertex, so the vertex is its corner ns
-        u = t;
-        c = k;
-        for (int steps = 0; steps < incident[static_cast<std::size_t>(tris_[t][static_cast<std::size_t>(k)])]; ++steps) {
-          const auto [nt, ns] = neighbour[u][static_cast<std::size_t>((c + 2) % 3)];
-          if (!smooth_across(u, static_cast<std::size_t>(nt))) break;
-          u = static_cast<std::size_t>(nt);
-          c = ns;
-          if (u == t) break;
-          sum += corner_angle(u, c) * face_normal_[u];
-        }
-      }
+      Eigen::Vector3d sum = weighted(t, k);
+      if (!walk(t, k, true, sum)) walk(t, k, false, sum);
       const double length = sum.norm();
       corner_normal_[t][static_cast<std::size_t>(k)] =
           length > kMinPseudoNormal ? Eigen::Vector3d(sum / length) : face_normal_[t];

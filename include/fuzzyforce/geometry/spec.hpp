@@ -33,6 +33,7 @@ struct SurfaceSpec {
   double scale = 1.0;                       ///< mesh: file units to m (0.001 for a file in mm)
   double crease_angle = 30.0;               ///< mesh: deg; the smooth normal does not smooth across an edge whose faces differ by more
   Solid solid = Solid::kInside;
+  bool operator==(const SurfaceSpec&) const = default;
 };
 
 }  // namespace fuzzyforce
