@@ -26,10 +26,8 @@ out=out/browser
 start=$(date +%s)
 
 if ! command -v chromium > /dev/null; then
-  SUDO=""; [ "$(id -u)" != 0 ] && SUDO="sudo"
   echo "installing chromium"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
+  scripts/deps.sh --browser > /dev/null
 fi
 start=$(date +%s)  # the install is not part of the measured time
 [ -x "$bin" ] || { echo "error: $bin missing: build first (scripts/build.sh)"; exit 1; }

@@ -33,16 +33,7 @@ fail() {
 [ "$(id -u)" = 0 ] || fail "needs root (it installs slurm-wlm and munge and runs slurmd)"
 
 # --- packages ---------------------------------------------------------------------------------
-missing=()
-for p in slurm-wlm munge; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  say "installing ${missing[*]}"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" \
-    > /dev/null || fail "apt-get install ${missing[*]}"
-fi
+scripts/deps.sh --slurm > /dev/null || fail "scripts/deps.sh --slurm (installs slurm-wlm and munge)"
 for c in munged munge slurmctld slurmd sbatch squeue scancel sinfo; do
   command -v "$c" > /dev/null || fail "$c not found after installing slurm-wlm and munge"
 done

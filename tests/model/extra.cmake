@@ -2,9 +2,15 @@
 # missing library stops the configure instead of silently dropping the check
 find_package(mujoco QUIET)
 if(NOT (mujoco_FOUND AND TARGET mujoco::mujoco))
-  message(FATAL_ERROR "MuJoCo not found: the tests cross-check the dynamics against it "
-    "(tests/model/mujoco_check.cpp). Install the Debian packages libmujoco-dev and libqhull-dev "
-    "(scripts/deps.sh), or configure with -DFUZZYFORCE_BUILD_TESTS=OFF.")
+  # pass on CMake's own reason: Debian's mujocoConfig.cmake reports a missing dependency (OpenGL,
+  # qhull) in mujoco_NOT_FOUND_MESSAGE and only then says "not found"
+  set(_ff_mujoco_reason "")
+  if(mujoco_NOT_FOUND_MESSAGE)
+    set(_ff_mujoco_reason " (CMake: ${mujoco_NOT_FOUND_MESSAGE})")
+  endif()
+  message(FATAL_ERROR "MuJoCo not found${_ff_mujoco_reason}: the tests cross-check the dynamics "
+    "against it (tests/model/mujoco_check.cpp). Install the Debian packages libmujoco-dev, "
+    "libqhull-dev and libgl-dev (scripts/deps.sh), or configure with -DFUZZYFORCE_BUILD_TESTS=OFF.")
 endif()
 add_executable(test_mujoco_check ${CMAKE_CURRENT_LIST_DIR}/mujoco_check.cpp)
 target_link_libraries(test_mujoco_check PRIVATE fuzzyforce GTest::gtest_main mujoco::mujoco)
