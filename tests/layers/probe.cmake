@@ -1,6 +1,12 @@
-# cmake -DCXX=... -DINCLUDES=a|b|c -DHEADER=fuzzyforce/x/y.hpp -DEXPECT=compiles|fails -DWORK=dir -P
+# cmake -DCXX=... -DINCLUDES=a|b|c -DHEADERS=fuzzyforce/x/y.hpp|... -DEXPECT=compiles|fails
+#       -DWORK=dir -P probe.cmake
 file(MAKE_DIRECTORY ${WORK})
-file(WRITE ${WORK}/probe.cpp "#include \"${HEADER}\"\nint main() { return 0; }\n")
+string(REPLACE "|" ";" headers "${HEADERS}")
+set(source "")
+foreach(header ${headers})
+  string(APPEND source "#include \"${header}\"\n")
+endforeach()
+file(WRITE ${WORK}/probe.cpp "${source}int main() { return 0; }\n")
 string(REPLACE "|" ";" includes "${INCLUDES}")
 set(flags -std=c++20 -fsyntax-only)
 foreach(dir ${includes})
@@ -9,14 +15,14 @@ endforeach()
 execute_process(COMMAND ${CXX} ${flags} ${WORK}/probe.cpp RESULT_VARIABLE rc
   ERROR_VARIABLE err OUTPUT_QUIET)
 if(EXPECT STREQUAL "compiles" AND NOT rc EQUAL 0)
-  message(FATAL_ERROR "expected ${HEADER} to compile with this layer's includes:\n${err}")
+  message(FATAL_ERROR "expected ${HEADERS} to compile with this layer's includes:\n${err}")
 endif()
 if(EXPECT STREQUAL "fails")
   if(rc EQUAL 0)
-    message(FATAL_ERROR "${HEADER} compiled although its layer is above this one")
+    message(FATAL_ERROR "${HEADERS} compiled although its layer is not below this one")
   endif()
   # it must fail for the right reason: a header the layer cannot see
   if(NOT err MATCHES "No such file or directory")
-    message(FATAL_ERROR "${HEADER} failed to compile for another reason:\n${err}")
+    message(FATAL_ERROR "${HEADERS} failed to compile for another reason:\n${err}")
   endif()
 endif()
