@@ -9,7 +9,7 @@
 #
 # The root is made fresh for every call (about 40 s) in $FRESH_ROOT (default a temporary folder),
 # with this machine's apt sources and local CA certificates (the package registries may be reached
-# through them) and `git archive HEAD` of this repository in /work/repo. Needs root (chroot, bind
+# through them) and `git archive HEAD` (or $FRESH_REF) of this repository in /work/repo. Needs root (chroot, bind
 # mounts) and installs debootstrap on the host when it is missing. Exit status: the command's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -78,7 +78,7 @@ echo force-unsafe-io > "$root/etc/dpkg/dpkg.cfg.d/fresh-root-unsafe-io"
 mkdir -p "$root/usr/local/share/ca-certificates"
 cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/" 2> /dev/null || true
 mkdir -p "$root/work/repo"
-git archive --format=tar HEAD | tar -x -C "$root/work/repo"
+git archive --format=tar "${FRESH_REF:-HEAD}" | tar -x -C "$root/work/repo"
 for m in proc sys dev dev/pts; do
   mount --bind "/$m" "$root/$m"
   mounted+=("$root/$m")
