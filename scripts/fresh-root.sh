@@ -23,7 +23,7 @@ if [ "$cmd" = --check ]; then
   # build of scripts/sanitize.sh), each required to find every optional part it builds in CI
   # (Python module, viewer bundle); then the programs the tests and scripts call at run time.
   cmd='set -e
-scripts/deps.sh
+scripts/deps.sh > /tmp/deps.log 2>&1 || { tail -n 30 /tmp/deps.log; echo "fresh-root: scripts/deps.sh failed"; exit 1; }
 cmake -S . -B /tmp/b-release -G Ninja -DCMAKE_BUILD_TYPE=Release -DFUZZYFORCE_BUILD_TESTS=ON -DFUZZYFORCE_BUILD_BENCH=ON > /tmp/configure.log 2>&1 || { tail -n 30 /tmp/configure.log; exit 1; }
 grep -q "^FUZZYFORCE_PYTHON:BOOL=ON" /tmp/b-release/CMakeCache.txt || { echo "fresh-root: the Python module is off (pybind11 or python3-dev missing)"; grep -i python /tmp/configure.log; exit 1; }
 grep -q "viewer: node/npm not found" /tmp/configure.log && { echo "fresh-root: the viewer bundle is off (node or npm missing)"; exit 1; }

@@ -5,8 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_BUDGET="${1:-60}"
+# the target builds only the scenario layer and the layers below it; line tables only (a crash's
+# stack trace keeps its file and line, the build skips the full debug information)
 BUILD_DIR="${BUILD_DIR:-build-fuzz}"
 CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
   -DFUZZYFORCE_BUILD_FUZZ=ON -DFUZZYFORCE_BUILD_TESTS=OFF > /dev/null
 cmake --build "$BUILD_DIR" --target scenario_fuzz -j "$(nproc)"
 corpus="$(mktemp -d)"
