@@ -1,7 +1,11 @@
 #include "fuzzyforce/contact/contact_model.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace fuzzyforce {
 
@@ -15,7 +19,7 @@ constexpr int kMaxLoopIterations = 30;
 // kelvin_voigt and hunt_crossley: a force law, no constraint
 class CompliantContact final : public ContactModel {
  public:
-  explicit CompliantContact(const ContactSpec& spec) : spec_(spec) {}
+  explicit CompliantContact(const ContactSpec& spec) : ContactModel(spec.friction), spec_(spec) {}
   ContactModelType type() const noexcept override { return spec_.model; }
   bool is_constraint() const noexcept override { return false; }
   double normal_force(double delta, double ddelta) const noexcept override {
@@ -35,7 +39,7 @@ class CompliantContact final : public ContactModel {
 // rigid_bilateral and rigid_unilateral: the constraint, its opening and its impact law
 class RigidContact final : public ContactModel {
  public:
-  explicit RigidContact(const ContactSpec& spec) : spec_(spec) {}
+  explicit RigidContact(const ContactSpec& spec) : ContactModel(spec.friction), spec_(spec) {}
   ContactModelType type() const noexcept override { return spec_.model; }
   bool is_constraint() const noexcept override { return true; }
   double normal_force(double, double) const noexcept override { return 0.0; }
@@ -101,7 +105,88 @@ ImpactOutcome RigidContact::impact(double vn, double inv_meff) const noexcept {
   return out;
 }
 
+// "contact.KEY: expected a [finite ]number BOUNDS, found VALUE" unless ok (the loader's wording
+// for the same key, so that a scenario built in code reads as one read from a file)
+void require(bool ok, const char* key, double value, const char* bounds) {
+  if (ok) return;
+  throw std::invalid_argument(fmt::format("contact.{}: expected a {}number {}, found {}", key,
+                                          std::isfinite(value) ? "" : "finite ", bounds, value));
+}
+
+void require_positive(const char* key, double value, const char* unit) {
+  require(std::isfinite(value) && value > 0.0, key, value, unit);
+}
+
+void require_non_negative(const char* key, double value, const char* bounds) {
+  require(std::isfinite(value) && value >= 0.0, key, value, bounds);
+}
+
+void validate(const ContactSpec& s) {
+  switch (s.model) {
+    case ContactModelType::kKelvinVoigt:
+      require_positive("stiffness", s.stiffness, "> 0 (N/m)");
+      require_non_negative("damping", s.damping, ">= 0 (N s/m)");
+      break;
+    case ContactModelType::kHuntCrossley:
+      require_positive("stiffness", s.stiffness, "> 0 (N/m^p)");
+      require(std::isfinite(s.exponent) && s.exponent >= 1.0, "exponent", s.exponent, ">= 1");
+      require_non_negative("damping", s.damping, ">= 0 (s/m)");
+      break;
+    case ContactModelType::kRigidUnilateral:
+      require(s.restitution >= 0.0 && s.restitution <= 1.0, "restitution", s.restitution,
+              "in [0, 1]");
+      [[fallthrough]];
+    case ContactModelType::kRigidBilateral:
+      require_positive("baumgarte_frequency", s.baumgarte_frequency, "> 0 (rad/s)");
+      break;
+    default:
+      throw std::invalid_argument(fmt::format(
+          "contact.model: expected one of kelvin_voigt, hunt_crossley, rigid_bilateral, "
+          "rigid_unilateral, found {}",
+          static_cast<int>(s.model)));
+  }
+  const FrictionSpec& f = s.friction;
+  require_non_negative("friction.coefficient", f.coefficient, ">= 0");
+  if (f.model != FrictionModel::kRegularized && f.model != FrictionModel::kStickSlip) {
+    throw std::invalid_argument(
+        fmt::format("contact.friction.model: expected one of regularized, stick_slip, found {}",
+                    static_cast<int>(f.model)));
+  }
+  require_positive("friction.velocity_threshold", f.velocity_threshold, "> 0 (m/s)");
+}
+
 }  // namespace
+
+bool ContactModel::slide(double fn, const MatrixXT& T, const VectorX& xdot, FrictionData& fd,
+                         VectorX& force, double& power) const noexcept {
+  const Eigen::Index space = T.rows();
+  fd.v_t.noalias() = T * (T.transpose() * xdot.head(space));
+  const double speed = fd.v_t.norm();
+  power = 0.0;
+  if (friction_.model == FrictionModel::kStickSlip && speed < friction_.velocity_threshold) {
+    fd.f_t.setZero(space);
+    return true;
+  }
+  fd.f_t = (-friction_.coefficient * fn / std::max(speed, friction_.velocity_threshold)) * fd.v_t;
+  force.head(space) += fd.f_t;
+  power = fd.f_t.dot(fd.v_t);
+  return false;
+}
+
+void ContactModel::stick_force(double fn, const MatrixXT& T, const MatrixTT& W,
+                               const VectorX& xddot, double dt, FrictionData& fd, VectorX& force,
+                               double& power) const noexcept {
+  using TangentVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpace - 1, 1>;
+  const Eigen::Index space = T.rows();
+  const TangentVector a_t = T.transpose() * (xddot.head(space) + fd.v_t / dt);
+  const TangentVector f_t = -W.ldlt().solve(a_t);
+  fd.f_t.noalias() = T * f_t;
+  const double limit = friction_.coefficient * fn;
+  if (!(fd.f_t.norm() <= limit)) fd.f_t *= limit / fd.f_t.norm();
+  if (!fd.f_t.allFinite()) fd.f_t.setZero(space);
+  force.head(space) += fd.f_t;
+  power = fd.f_t.dot(fd.v_t);
+}
 
 Status ContactModel::solve(const ConstraintKinematics&, NormalAcceleration, double,
                            ConstraintSolution& out) const noexcept {
@@ -114,6 +199,7 @@ bool ContactModel::opens(double) const noexcept { return false; }
 ImpactOutcome ContactModel::impact(double, double) const noexcept { return {}; }
 
 std::unique_ptr<ContactModel> make_contact_model(const ContactSpec& spec) {
+  validate(spec);
   if (is_rigid(spec.model)) return std::make_unique<RigidContact>(spec);
   return std::make_unique<CompliantContact>(spec);
 }

@@ -48,14 +48,15 @@ std::vector<std::string> rule_names(std::size_t n) {
   return names;
 }
 
-// output 0 is d_m; output 1, when declared, is k_m, else k_m = lambda d_m (eq. 19)
-GainRange rule_base_gains(const fuzzy::RuleBase& rules, double lambda) noexcept {
+// output 0 is d_m; output 1, when declared, is k_m, else k_m = lambda d_m (eq. 19); both act on
+// eq. 7's m_m
+GainRange rule_base_gains(const fuzzy::RuleBase& rules, double lambda, double m_m) noexcept {
   const auto largest = [](const fuzzy::OutputSpec& o) {
     return std::max({o.c_small, o.c_medium, o.c_big});
   };
   const double d_max = largest(rules.outputs()[0]);
   const double k_max = rules.n_outputs() > 1 ? largest(rules.outputs()[1]) : lambda * d_max;
-  return {d_max, k_max};
+  return {d_max, k_max, m_m, m_m};
 }
 
 }  // namespace
@@ -181,15 +182,15 @@ Status FuzzyRuleBaseController::update(const ControlInput& in, ControlOutput& ou
 namespace fuzzyforce {
 
 GainRange FuzzyUnidirectionalController::gain_range() const noexcept {
-  return rule_base_gains(rules_, params_.lambda);
+  return rule_base_gains(rules_, params_.lambda, m_m_);
 }
 
 GainRange FuzzyRuleSet1Controller::gain_range() const noexcept {
-  return rule_base_gains(rules_, params_.lambda);
+  return rule_base_gains(rules_, params_.lambda, m_m_);
 }
 
 GainRange FuzzyRuleBaseController::gain_range() const noexcept {
-  return rule_base_gains(rules_, lambda_);
+  return rule_base_gains(rules_, lambda_, m_m_);
 }
 
 }  // namespace fuzzyforce

@@ -116,7 +116,9 @@ double UnidirectionalController::fit(const VectorQ& tau, const VectorQ& add) con
 }
 
 GainRange UnidirectionalController::gain_range() const noexcept {
-  return {p_.normal_damping * kUnitInertia, p_.tangent_stiffness * kUnitInertia};
+  // gains per unit mass: they act on, and the law imposes along the normal, the unit inertia
+  return {p_.normal_damping * kUnitInertia, p_.tangent_stiffness * kUnitInertia, kUnitInertia,
+          kUnitInertia};
 }
 
 Status UnidirectionalController::update(const ControlInput& in, ControlOutput& out) noexcept {

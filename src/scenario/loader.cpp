@@ -912,7 +912,6 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
   spec.type = static_cast<T>(read_variant(r, f, "type", kSets));
   if (is_classic(spec.type)) detail::read_classic_controller(r, f, spec);
   if (spec.type == T::kUnidirectional) {
-    spec.inertia = 1.0;  // the law's gains are per unit mass (control/unidirectional.hpp)
     spec.unidirectional = read_unidirectional(r, f);
   } else if (!is_classic(spec.type)) {
     spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));

@@ -1,5 +1,6 @@
 #include "fuzzyforce/sim/sensing.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -57,6 +58,19 @@ void Sensors::restore(const State& s, const std::vector<VectorW>& delay_line) no
   st_ = s;  // fixed-size members only: no allocation
   // same size by construction: copy element-wise, no allocation
   std::copy(delay_line.begin(), delay_line.end(), delay_line_.begin());
+}
+
+ToolSensor::ToolSensor(const std::optional<NominalPayload>& payload, int wrench_size)
+    : has_payload_(payload && payload->mass > 0.0), measured_(VectorX::Zero(wrench_size)) {
+  if (has_payload_) payload_ = *payload;
+}
+
+const VectorX& ToolSensor::weigh(const VectorX& contact, const Eigen::Matrix3d& R) noexcept {
+  const Eigen::Vector3d w = payload_.mass * payload_.gravity;
+  measured_ = contact;
+  measured_.head<3>() += w;
+  if (measured_.size() == 6) measured_.tail<3>() += (R * payload_.com).cross(w);
+  return measured_;
 }
 
 }  // namespace fuzzyforce

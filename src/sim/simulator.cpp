@@ -5,12 +5,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "fuzzyforce/core/fixed_size.hpp"
-#include "fuzzyforce/core/small_cholesky.hpp"
 #include "fuzzyforce/sim/disturbance.hpp"
 #include "fuzzyforce/sim/integrator.hpp"
+#include "step_math.hpp"
 
 namespace fuzzyforce {
 
@@ -23,36 +22,7 @@ constexpr int kMaxEventsPerStep = 8;
 // bisection steps locating a transition: 2^-50 of dt
 constexpr int kEventBisections = 50;
 
-// x = M^-1 b for a 2x2 symmetric positive definite M (checked in evaluate): Cramer's rule;
-// x may alias b
-template <class Vec>
-inline void cramer_2x2(const MatrixQ& M, double b0, double b1, Vec& x) noexcept {
-  const double m00 = M(0, 0), m01 = M(0, 1), m11 = M(1, 1);
-  const double det = m00 * m11 - m01 * m01;
-  x[0] = (m11 * b0 - m01 * b1) / det;
-  x[1] = (m00 * b1 - m01 * b0) / det;
-}
-
-// a and b hold the same doubles, bit for bit (so that a model evaluated at one is the model at
-// the other)
-bool same_bits(const VectorQ& a, const VectorQ& b) noexcept {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
-}
-
 }  // namespace
-
-const VectorX& Simulator::measured_wrench(const SimSample& s) noexcept {
-  // the force/torque sensor at the tool: the contact wrench and the weight of the payload it
-  // carries, m g at the payload's centre (its moment about the tool point for a pose task)
-  if (!has_payload_) return s.force;
-  const Eigen::Matrix3d& R = pd_.R;  // the plant at s's state (evaluate computed it)
-  const Eigen::Vector3d w = payload_.mass * payload_.gravity;
-  measured_ = s.force;
-  measured_.head<3>() += w;
-  if (measured_.size() == 6) measured_.tail<3>() += (R * payload_.com).cross(w);
-  return measured_;
-}
 
 // The stage in N joints and M task rows (kAnySize: the run-time sizes; a fixed size is the
 // planar 2-link arm, whose position rows are all of its task rows). The functions below are
@@ -63,7 +33,8 @@ Status Simulator::control_sized(SimSample& s) noexcept {
   cin_.t = s.t;
   assign<N>(cin_.q, s.q);
   assign<N>(cin_.dq, s.dq);
-  assign<M>(cin_.force, measured_wrench(s));
+  // the force/torque sensor at the tool, with the plant at s's state (evaluate computed it)
+  assign<M>(cin_.force, tool_sensor_.measure(s.force, pd_.R));
   assign<M>(cin_.normal, s.normal);
   // the mesh: the controller is given its smooth normal, from the query of this stage (the
   // evaluation that calls control_sized has just made it at s.x); a planar task (the 2x2 path)
@@ -87,7 +58,8 @@ Status Simulator::control_sized(SimSample& s) noexcept {
   if (pose_) cin_.R_d = desired_rotation(cin_.normal);
   // the plant's evaluation at s (evaluate) is the controller's own model at its input when the
   // nominal model is the plant and the controller reads the true state: shared, not recomputed
-  const bool same_state = !sensing_ || (same_bits(cin_.q, s.q) && same_bits(cin_.dq, s.dq));
+  const bool same_state =
+      !sensing_ || (detail::same_bits(cin_.q, s.q) && detail::same_bits(cin_.dq, s.dq));
   cin_.model_data = nominal_ == plant_ && same_state ? &pd_ : nullptr;
   const Status st = controller_->update(cin_, s.ctrl);
   assign<N>(s.tau, s.ctrl.tau);
@@ -105,7 +77,7 @@ void Simulator::accelerations_sized(SimSample& s) noexcept {
   rhs.noalias() += J.transpose() * (sized<M>(s.force) + sized<M>(s.fdist));
   if constexpr (N == 2) {
     s.qdd.resize(2);
-    cramer_2x2(pd_.M, rhs[0], rhs[1], s.qdd);  // inline: the 2-link step's hot path
+    detail::cramer_2x2(pd_.M, rhs[0], rhs[1], s.qdd);  // inline: the 2-link step's hot path
   } else {
     s.qdd = rhs;
     solve_mass(s.qdd);
@@ -116,11 +88,13 @@ void Simulator::accelerations_sized(SimSample& s) noexcept {
 
 template <int N, int M>
 Status Simulator::respond_sized(double fn, bool control_now, SimSample& out) noexcept {
-  // the normal force fn on the tool (and friction), the torque (the controller's at a control
-  // instant, else the held one), then eq. 1
+  // the normal force fn on the tool and the contact's friction, the torque (the controller's at a
+  // control instant, else the held one), then eq. 1; a stick band's friction needs the
+  // accelerations without it: a second pass
   out.fn = fn;
   sized<M>(out.force) = fn * sized<M>(out.normal);
-  const bool sticking = friction_ && fn > 0.0 && slide_friction(fn, out);
+  const bool sticking = friction_ && contact_->tangential_force(fn, out.tangents, out.xdot, fr_,
+                                                                out.force, out.friction_power);
   Status st = Status::kOk;
   if (control_now) {
     st = control_sized<N, M>(out);
@@ -142,47 +116,19 @@ Status Simulator::respond(double fn, bool control_now, SimSample& out) noexcept 
                      : respond_sized<kAnySize, kAnySize>(fn, control_now, out);
 }
 
-bool Simulator::slide_friction(double fn, SimSample& out) noexcept {
-  // Coulomb friction against the tool's tangential velocity v_t; true when the stick-slip
-  // model sticks (stick_friction then finds the force once the accelerations are known)
-  const FrictionSpec& fr = sc_.contact.friction;
-  vt_.noalias() = out.tangents * (out.tangents.transpose() * out.xdot.head(space_));
-  const double speed = vt_.norm();
-  out.friction_power = 0.0;
-  if (fr.model == FrictionModel::kStickSlip && speed < fr.velocity_threshold) {
-    ft_.setZero(space_);
-    return true;
-  }
-  ft_ = (-fr.coefficient * fn / std::max(speed, fr.velocity_threshold)) * vt_;
-  out.force.head(space_) += ft_;
-  out.friction_power = ft_.dot(vt_);
-  return false;
-}
-
 void Simulator::stick_friction(double fn, SimSample& out) noexcept {
-  // Karnopp's stick band: the tangential force that brings the sliding velocity to zero within
-  // one step, a_t = -v_t / dt, from the arm's tangential inverse apparent mass
-  // W = T^T J M^-1 J^T T at the torque of the first pass (the controller's reaction to the
-  // force it is about to measure is left out), limited to mu fn, else sliding at mu fn
-  const FrictionSpec& fr = sc_.contact.friction;
-  const auto T = out.tangents;
+  // the arm's tangential inverse apparent mass W = T^T J M^-1 J^T T at the torque of the first
+  // pass (the controller's reaction to the force it is about to measure is left out)
+  const MatrixXT& T = out.tangents;
   const auto Jp = pd_.J.topRows(space_);
   const Eigen::Index nt = T.cols();
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSpace - 1, kMaxSpace - 1> W(nt, nt);
+  MatrixTT W(nt, nt);
   for (Eigen::Index c = 0; c < nt; ++c) {
     VectorQ u = Jp.transpose() * T.col(c);
     solve_mass(u);
     W.col(c) = T.transpose() * (Jp * u);
   }
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpace - 1, 1> a_t =
-      T.transpose() * (out.xddot.head(space_) + vt_ / dt_);
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpace - 1, 1> f_t = -W.ldlt().solve(a_t);
-  ft_.noalias() = T * f_t;
-  const double limit = fr.coefficient * fn;
-  if (!(ft_.norm() <= limit)) ft_ *= limit / ft_.norm();
-  if (!ft_.allFinite()) ft_.setZero(space_);
-  out.force.head(space_) += ft_;
-  out.friction_power = ft_.dot(vt_);
+  contact_->stick_force(fn, T, W, out.xddot, dt_, fr_, out.force, out.friction_power);
 }
 
 Status Simulator::constraint_force(bool control_now, SimSample& out) noexcept {
@@ -297,12 +243,7 @@ void Simulator::impact(VectorQ& q, VectorQ& dq) noexcept {
 }
 
 void Simulator::solve_mass(VectorQ& b) const noexcept {
-  if (b.size() == 2) {
-    cramer_2x2(pd_.M, b[0], b[1], b);
-    return;
-  }
-  lower_solve_in_place(mass_factor_, b);
-  lower_transpose_solve_in_place(mass_factor_, b);
+  detail::solve_mass(pd_.M, mass_factor_, b);
 }
 
 Status Simulator::step_with_events(bool control_now, VectorQ& q, VectorQ& dq) noexcept {
@@ -405,7 +346,7 @@ Status Simulator::finish_step(double t1) noexcept {
     // runs on what they report
     st = evaluate_mode(t1, end_q_, end_dq_, false, t_dist, st_.now, true);
     if (st == Status::kOk) {
-      sensors_.sample(measured_wrench(st_.now));
+      sensors_.sample(tool_sensor_.measure(st_.now.force, pd_.R));
       if (control_instant(st_.k))
         st = evaluate_mode(t1, end_q_, end_dq_, true, t_dist, st_.now, true);
     }
@@ -432,25 +373,6 @@ Status Simulator::finish_step(double t1) noexcept {
 
 bool Simulator::control_instant(long k) const noexcept {
   return control_every_ == 0 || k % control_every_ == 0;
-}
-
-Simulator::Snapshot Simulator::snapshot() const {
-  Snapshot s{st_, {}, sensors_.state(), sensors_.delay_line()};
-  controller_->save(s.controller);
-  return s;
-}
-
-void Simulator::restore(const Snapshot& s) noexcept {
-  st_ = s.state;  // fixed-size members only: no allocation
-  controller_->load(s.controller);
-  sensors_.restore(s.sensors, s.delay_line);
-  failure_.clear();
-}
-
-bool Simulator::set_disturbance_magnitude(std::size_t index, double magnitude) noexcept {
-  if (index >= sc_.disturbances.size()) return false;
-  sc_.disturbances[index].magnitude = magnitude;
-  return true;
 }
 
 }  // namespace fuzzyforce

@@ -1,5 +1,6 @@
 // building a simulator: the parts from the scenario, the checks before anything runs, the start
-// state, and the messages (load-time warnings, the probable cause of a failure)
+// state, the messages (load-time warnings, the probable cause of a failure), and a run's state
+// saved and restored
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
@@ -89,7 +90,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
       // reuse the plant's evaluation at each stage (Simulator::control)
       nominal_(sc.plant_given ? built(sc.source, [&] { return make_robot(sc.robot); }) : plant_),
       surface_(built(sc.source, [&] { return make_surface(sc.surface); })),
-      contact_(make_contact_model(sc.contact)),
+      contact_(built(sc.source, [&] { return make_contact_model(sc.contact); })),
       // a caller's controller replaces the scenario's controller section
       controller_(user_controller
                       ? std::move(user_controller)
@@ -125,16 +126,11 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
     fixed_R_ = rpy_rotation(a.at(0), a.at(1), a.at(2));
     fixed_orientation_ = true;
   }
-  friction_ = sc.contact.friction.coefficient > 0.0;
+  friction_ = contact_->has_friction();
   smooth_normal_ = surface_->has_smooth_normal();
   // the force/torque sensor at the tool carries the plant's payload: its weight is measured
-  if (const auto p = payload_of(sc.plant_given ? sc.plant : sc.robot); p && p->mass > 0.0) {
-    payload_ = *p;
-    has_payload_ = true;
-  }
-  vt_ = VectorX::Zero(space_);
-  measured_ = VectorX::Zero(m);
-  ft_ = VectorX::Zero(space_);
+  tool_sensor_ = ToolSensor(payload_of(sc.plant_given ? sc.plant : sc.robot), m);
+  fr_ = make_friction_data(space_);
   st_.now = make_sim_sample(n, m);
   stage_ = make_sim_sample(n, m);
   probe_ = make_sim_sample(n, m);
@@ -288,9 +284,8 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
   }
   // the gains the active controller can choose (a rule base: its declared output centres)
   const GainRange g = controller_->gain_range();
-  // the mass the gains act on: m_m (0), or the arm's own apparent mass (+inf)
-  const double m_gain = g.mass > 0.0 ? g.mass : sc_.controller.inertia;
-  const double m_m = std::isinf(m_gain) ? apparent_mass() : m_gain;
+  // the mass the gains act on: the law's own (m_m), or the arm's apparent mass (+inf)
+  const double m_m = std::isinf(g.mass) ? apparent_mass() : g.mass;
   const double rate = std::max(std::sqrt(g.k_max / m_m), g.d_max / m_m);
   if (dt_ * rate > kSafeRatio) {
     warnings_.push_back(fmt::format(
@@ -305,9 +300,9 @@ double Simulator::apparent_mass() const noexcept {
   // m_eff = 1 / (n^T J M^-1 J^T n); the lighter one sets the contact frequency
   RobotData d = pd_;
   plant_->compute(st_.now.q, st_.now.dq, d);
-  const double m_law = controller_->gain_range().normal_inertia;
+  // (the law's normal_inertia, +inf for none)
   return std::min(fuzzyforce::apparent_mass(d, st_.now.normal),
-                  m_law > 0.0 ? m_law : sc_.controller.inertia);
+                  controller_->gain_range().normal_inertia);
 }
 
 double Simulator::stiffness_ratio() const noexcept {
@@ -338,6 +333,25 @@ void Simulator::set_failure(Status st, const char* where) noexcept {
   } catch (...) {
     failure_.clear();
   }
+}
+
+Simulator::Snapshot Simulator::snapshot() const {
+  Snapshot s{st_, {}, sensors_.state(), sensors_.delay_line()};
+  controller_->save(s.controller);
+  return s;
+}
+
+void Simulator::restore(const Snapshot& s) noexcept {
+  st_ = s.state;  // fixed-size members only: no allocation
+  controller_->load(s.controller);
+  sensors_.restore(s.sensors, s.delay_line);
+  failure_.clear();
+}
+
+bool Simulator::set_disturbance_magnitude(std::size_t index, double magnitude) noexcept {
+  if (index >= sc_.disturbances.size()) return false;
+  sc_.disturbances[index].magnitude = magnitude;
+  return true;
 }
 
 }  // namespace fuzzyforce

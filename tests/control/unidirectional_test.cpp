@@ -118,8 +118,7 @@ TEST(UnidirectionalController, TorqueIsTheLawComputedByHand) {
 TEST(UnidirectionalController, FactoryBuildsTheDefaults) {
   ControlFixture fx;
   ControllerSpec spec;
-  spec.type = ControllerType::kUnidirectional;
-  spec.inertia = 1.0;
+  spec.type = ControllerType::kUnidirectional;  // no controller.inertia: the law has none
   const auto c = make_controller(spec, fx.model, fx.targets);
   ASSERT_STREQ(c->type_name(), "unidirectional");
   const auto& u = dynamic_cast<const UnidirectionalController&>(*c);
@@ -131,6 +130,9 @@ TEST(UnidirectionalController, FactoryBuildsTheDefaults) {
   EXPECT_EQ(u.params().floor_gain, 2.0);
   EXPECT_EQ(c->gain_range().d_max, 1200.0);
   EXPECT_EQ(c->gain_range().k_max, 400.0);
+  // its gains are per unit mass: the unit inertia, which it reports itself (the dt checks ask it)
+  EXPECT_EQ(c->gain_range().mass, 1.0);
+  EXPECT_EQ(c->gain_range().normal_inertia, 1.0);
   EXPECT_EQ(c->strength_names(),
             (std::vector<std::string>{"push", "integral", "push_scale", "damping_scale"}));
 }

@@ -48,7 +48,9 @@ TEST(UnidirectionalLoader, TypeAloneGivesTheDefaults) {
   const Scenario sc =
       load_scenario_from_string(with_controller("controller: {type: unidirectional}\n"), kSource);
   EXPECT_EQ(sc.controller.type, ControllerType::kUnidirectional);
-  EXPECT_EQ(sc.controller.inertia, 1.0);  // the law's gains are per unit mass
+  // no inertia key and none invented: the law's gains are per unit mass, and the controller
+  // reports the unit inertia itself (UnidirectionalController::gain_range)
+  EXPECT_EQ(sc.controller.inertia, ControllerSpec{}.inertia);
   const UnidirectionalSpec d;
   const UnidirectionalSpec& u = sc.controller.unidirectional;
   EXPECT_EQ(u.force_gain, d.force_gain);

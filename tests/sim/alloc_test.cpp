@@ -378,9 +378,9 @@ INSTANTIATE_TEST_SUITE_P(EveryControllerAndContact, SimulatorStepAllocation,
                          ::testing::ValuesIn(all_cases()), case_name);
 
 
-// the 3-D scenarios (6- and 7-joint arms, pose tasks, plane, sphere with friction, heightfield,
-// mesh) under every contact model and the paper's controllers: a thousand steps through the
-// first contact transient allocate nothing
+// the 3-D scenarios (6- and 7-joint arms, pose tasks, plane with regularized friction, sphere
+// with stick-slip friction, heightfield, mesh) under every contact model and the paper's
+// controllers: a thousand steps through the first contact transient allocate nothing
 struct SpatialCase {
   const char* scenario;
   const char* contact;
@@ -404,6 +404,9 @@ TEST_P(SpatialStepAllocation, ThousandStepsAllocateNothing) {
   }
   if (std::string(c.scenario) == "ur5e-sphere-polish") {
     o.push_back({"contact.friction", "{coefficient: 0.3, model: stick_slip}"});
+  }
+  if (std::string(c.scenario) == "panda-plane-circle") {
+    o.push_back({"contact.friction", "{coefficient: 0.3, model: regularized}"});
   }
   if (std::string(c.scenario) == "ur5e-mesh-contour" && contact.rfind("rigid", 0) == 0) {
     // a constraint starts on the surface: the planned path projected onto the mesh (the shipped

@@ -7,6 +7,7 @@
 
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
+#include "support/paper_scenario.hpp"
 
 namespace fuzzyforce {
 namespace {
@@ -46,6 +47,22 @@ TEST(DtWarning, ReadsADeclaredStiffnessOutput) {
                    "{if: {s: negative}, then: {d_m: big, k_m: small}}]"},
                   {"controller.rule_base.inputs", "{s: {k_p: 1, k_n: 1}}"}});
   EXPECT_TRUE(has_impedance_warning(Simulator(sc), "1.73e-05"));
+}
+
+// the impedance warning asks the controller for the mass its gains act on, never the scenario:
+// unidirectional's gains are per unit mass (normal damping 1200 1/s by default), so at dt 5e-4 s
+// dt * 1200 = 0.6 > 0.5 and the largest safe dt is 0.5 / 1200 = 0.000417 s whatever
+// controller.inertia holds (the law has no such key: a Scenario built in code leaves it 0)
+TEST(DtWarning, AsksTheControllerForItsInertia) {
+  Scenario sc = testing::paper_scenario();
+  sc.controller = ControllerSpec{};
+  sc.controller.type = ControllerType::kUnidirectional;
+  sc.simulation.dt = 5e-4;
+  EXPECT_EQ(sc.controller.inertia, 0.0);
+  const Simulator unset(sc);
+  EXPECT_TRUE(has_impedance_warning(unset, "0.000417"));
+  sc.controller.inertia = 50.0;
+  EXPECT_EQ(Simulator(sc).warnings(), unset.warnings());
 }
 
 }  // namespace

@@ -18,7 +18,13 @@
 /// force. rigid_bilateral keeps it whatever the sign of lambda; rigid_unilateral opens it when
 /// lambda turns negative (opens(), the one place of that rule) and, at a re-contact, applies a
 /// Newton impact law with restitution e (impact()).
+///
+/// Every model also carries the tangential law, Coulomb friction (contact.friction, off by
+/// default): tangential_force() against the tool's tangential velocity while it pushes, and,
+/// for stick_slip inside its stick band, stick_force() once the caller knows the accelerations
+/// without it (docs/contact.md, "In 3-D").
 
+#include <Eigen/Core>
 #include <cmath>
 #include <memory>
 
@@ -73,10 +79,28 @@ struct ImpactOutcome {
 /// `n_xddot` and returns the status of the evaluation.
 using NormalAcceleration = FunctionRef<Status(double lambda, double& n_xddot)>;
 
+/// A square matrix over the tangent plane: 1 x 1 on a curve, 2 x 2 on a 3-D surface.
+using MatrixTT = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                               kMaxSpace - 1, kMaxSpace - 1>;
+
+/// The friction law's workspace (the model / data split): what tangential_force found, for
+/// stick_force and for the caller, over the position rows of the task. make_friction_data sizes
+/// it before a step.
+struct FrictionData {
+  VectorX v_t;  ///< tangential velocity T T^T x_dot, m/s
+  VectorX f_t;  ///< tangential force on the tool, N
+};
+
+/// A FrictionData for a surface in `space` dimensions (2 or 3).
+inline FrictionData make_friction_data(int space) {
+  return {VectorX::Zero(space), VectorX::Zero(space)};
+}
+
 /// An environment model. Immutable after construction; every call is noexcept and allocates
 /// nothing.
 class ContactModel {
  public:
+  explicit ContactModel(const FrictionSpec& friction) : friction_(friction) {}
   virtual ~ContactModel() = default;
   virtual ContactModelType type() const noexcept = 0;
   /// True for the constraint models: their force comes from solve() while the contact holds.
@@ -99,9 +123,41 @@ class ContactModel {
   /// The impact at a re-contact with normal velocity vn = n^T x_dot (< 0 approaching) and
   /// inverse apparent mass inv_meff = n^T J M^-1 J^T n.
   virtual ImpactOutcome impact(double vn, double inv_meff) const noexcept;
+
+  /// True when the model has a tangential law (contact.friction.coefficient > 0).
+  bool has_friction() const noexcept { return friction_.coefficient > 0.0; }
+  /// Coulomb friction at normal force fn (N) against the tangential velocity
+  /// v_t = T T^T x_dot (T the tangent basis, space x space-1; x_dot the tool's velocity, whose
+  /// first `space` rows are the position's), which it keeps in fd.v_t. Only while the tool
+  /// pushes (fn > 0; otherwise it changes nothing and returns false). Sliding (regularized, or
+  /// stick_slip at |v_t| >= v_s): f_t = -mu fn v_t / max(|v_t|, v_s) is added to the position
+  /// rows of `force` (the contact force on the robot), and `power` = f_t^T v_t (W, <= 0);
+  /// returns false. stick_slip below v_s: `power` = 0, `force` unchanged, and returns true:
+  /// stick_force then gives the force from the accelerations without it.
+  bool tangential_force(double fn, const MatrixXT& T, const VectorX& xdot, FrictionData& fd,
+                        VectorX& force, double& power) const noexcept {
+    if (!(fn > 0.0)) return false;
+    return slide(fn, T, xdot, fd, force, power);
+  }
+  /// Karnopp's stick band, after tangential_force returned true: the tangential force that
+  /// brings the sliding velocity to zero within `dt` (s), a_t = -v_t / dt,
+  /// f_t = -W^-1 T^T (x_ddot + v_t / dt), limited to mu fn (else sliding at mu fn), with
+  /// W = T^T J M^-1 J^T T the arm's tangential inverse apparent mass (1/kg) and x_ddot (m/s^2)
+  /// the tool's acceleration without the friction. Adds f_t to `force` and sets `power`, as
+  /// tangential_force.
+  void stick_force(double fn, const MatrixXT& T, const MatrixTT& W, const VectorX& xddot,
+                   double dt, FrictionData& fd, VectorX& force, double& power) const noexcept;
+
+ private:
+  bool slide(double fn, const MatrixXT& T, const VectorX& xdot, FrictionData& fd, VectorX& force,
+             double& power) const noexcept;
+  FrictionSpec friction_;
 };
 
-/// The contact model of a spec (validated by the loader).
+/// The contact model of a spec. Throws std::invalid_argument naming the key
+/// ("contact.stiffness: expected a number > 0 (N/m), found -5") for a parameter of the model
+/// out of its range: stiffness, damping, exponent, restitution, baumgarte_frequency and the
+/// friction's coefficient and velocity_threshold (the ranges of docs/contact.md).
 std::unique_ptr<ContactModel> make_contact_model(const ContactSpec& spec);
 
 }  // namespace fuzzyforce

@@ -89,7 +89,7 @@ class ImpedanceForceTrackingController final : public ClassicController {
   void load(const ControllerState& s) noexcept override;
   Status update(const ControlInput& in, ControlOutput& out) noexcept override;
   const char* type_name() const noexcept override { return "impedance_force_tracking"; }
-  GainRange gain_range() const noexcept override { return {d_m_, k_m_}; }
+  GainRange gain_range() const noexcept override { return {d_m_, k_m_, m_m_, m_m_}; }
   /// The adapted reference offset delta (m, along -n).
   double offset() const noexcept { return delta_; }
 

@@ -16,6 +16,7 @@
 /// follow an orientation impedance toward R_d (ControlInput::R_d).
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,18 +76,19 @@ struct ControlOutput {
   std::array<double, kMaxRuleStrengths> strengths{};  ///< normalised rule strengths (n_strengths)
 };
 
-/// The largest target damping and stiffness a controller can choose, for load-time checks
-/// (the dt warning).
+/// The largest target damping and stiffness a controller can choose, and the masses they act
+/// on, for load-time checks (the dt warnings). The controller owns these numbers (an eq. 7 law
+/// its target inertia m_m): whoever checks asks it, never the scenario.
 struct GainRange {
   double d_max = 0.0;  ///< N s/m
   double k_max = 0.0;  ///< N/m
-  /// The mass d_max and k_max act on, kg: 0 for controller.inertia (eq. 7's m_m), +inf for the
-  /// arm's own apparent mass along the normal (a law that shapes no inertia there).
-  double mass = 0.0;
+  /// The mass d_max and k_max act on, kg (> 0): eq. 7's m_m, 1 for gains per unit mass, +inf
+  /// for the arm's own apparent mass along the normal (a law that shapes no inertia there).
+  double mass = std::numeric_limits<double>::infinity();
   /// The inertia the law imposes along the normal, which the contact sees (the lighter of it
-  /// and the arm's apparent mass sets the contact frequency), kg: 0 for controller.inertia,
-  /// +inf for none (the arm's own).
-  double normal_inertia = 0.0;
+  /// and the arm's apparent mass sets the contact frequency), kg (> 0): eq. 7's m_m, +inf for
+  /// none (the arm's own).
+  double normal_inertia = std::numeric_limits<double>::infinity();
 };
 
 /// Most internal state values a controller keeps (integrals, filters, an inner loop's
@@ -218,7 +220,7 @@ class ImpedanceController final : public TaskSpaceController {
                       double d_m, double k_m);
   Status update(const ControlInput& in, ControlOutput& out) noexcept override;
   const char* type_name() const noexcept override { return "impedance"; }
-  GainRange gain_range() const noexcept override { return {d_m_, k_m_}; }
+  GainRange gain_range() const noexcept override { return {d_m_, k_m_, m_m_, m_m_}; }
 
  private:
   double d_m_, k_m_;

@@ -10,9 +10,12 @@
 /// throws. Everything that evolves is in State (plus the delay line), so a run can be saved and
 /// continued.
 
+#include <Eigen/Core>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "fuzzyforce/control/factory.hpp"
 #include "fuzzyforce/control/spec.hpp"
 #include "fuzzyforce/core/types.hpp"
 #include "fuzzyforce/sim/spec.hpp"
@@ -65,6 +68,29 @@ class Sensors {
   VectorW bias_;
   std::vector<VectorW> delay_line_;  ///< past true forces, one per step
   State st_;
+};
+
+/// The force/torque sensor at the tool: it measures the wrench on the robot at the tool point,
+/// the contact's and the weight m g of the payload it carries (at the payload's centre: on a
+/// pose task also its moment (R c) x m g about the tool point). Configure sizes it; measure()
+/// allocates nothing.
+class ToolSensor {
+ public:
+  ToolSensor() = default;
+  /// \param[in] payload the payload the tool carries (none, or mass 0: the contact wrench
+  /// alone); \param[in] wrench_size components of the wrench (task_dim).
+  ToolSensor(const std::optional<NominalPayload>& payload, int wrench_size);
+  /// The wrench measured with contact wrench `contact` (wrench_size) and the tool's rotation R
+  /// (base frame). Returns `contact` itself without a payload.
+  const VectorX& measure(const VectorX& contact, const Eigen::Matrix3d& R) noexcept {
+    return has_payload_ ? weigh(contact, R) : contact;
+  }
+
+ private:
+  const VectorX& weigh(const VectorX& contact, const Eigen::Matrix3d& R) noexcept;
+  bool has_payload_ = false;
+  NominalPayload payload_;
+  VectorX measured_;
 };
 
 }  // namespace fuzzyforce

@@ -5,7 +5,8 @@
 /// composed of parts that know nothing of each other (docs/architecture.md):
 ///  - the plant (model/): M, C, G, J at a state;
 ///  - the environment (contact/contact_model.hpp): a compliant force law, or a rigid constraint
-///    whose multiplier is the signed normal force, with its opening test and impact law;
+///    whose multiplier is the signed normal force, with its opening test and impact law, and
+///    the tangential law (Coulomb friction);
 ///  - the controller (control/), fed by the sensors (sim/sensing.hpp) at the control instants
 ///    and held between them (zero-order hold), its torque clipped by the actuators;
 ///  - the disturbance pulses (sim/disturbance.hpp);
@@ -151,7 +152,8 @@ class Simulator {
   Status respond_sized(double fn, bool control_now, SimSample& out) noexcept;
   template <int N, int M>
   Status control_sized(SimSample& s) noexcept;
-  bool slide_friction(double fn, SimSample& out) noexcept;
+  /// The stick band's friction (ContactModel::stick_force) from the accelerations of a first
+  /// pass without it.
   void stick_friction(double fn, SimSample& out) noexcept;
   Status constraint_force(bool control_now, SimSample& out) noexcept;
   template <int N, int M>
@@ -185,13 +187,10 @@ class Simulator {
   bool constraint_ = false; // contact_->is_constraint(), asked once
   int space_ = 0;           // position rows of the task = the surface's dimension
   bool planar_2x2_ = false; // 2 joints and 2 task rows: the fixed-size paths of the step
-  bool friction_ = false;   // contact.friction.coefficient > 0
+  bool friction_ = false;   // contact_->has_friction(), asked once
   bool smooth_normal_ = false;  // the surface has a smooth normal for the controller (the mesh)
-  bool has_payload_ = false;  // the plant holds a payload the force sensor weighs
-  NominalPayload payload_;
-  VectorX measured_;        // the wrench the sensor sees (contact + payload weight)
-  const VectorX& measured_wrench(const SimSample& s) noexcept;
-  VectorX vt_, ft_;         // tangential velocity and friction force (position rows)
+  ToolSensor tool_sensor_;  // the wrench the force/torque sensor sees (contact + payload weight)
+  FrictionData fr_;         // the friction law's workspace (position rows)
   bool pose_ = false;       // a pose task: the controller also gets R_d
   Eigen::Vector3d tool_x_ref_ = Eigen::Vector3d::UnitX();  // the tool x axis R_d keeps near
   bool fixed_orientation_ = false;  // trajectory.orientation.mode fixed
