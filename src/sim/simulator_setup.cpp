@@ -296,11 +296,11 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
 }
 
 double Simulator::apparent_mass() const noexcept {
-  // the mass the contact sees: the controller imposes m_m (eq. 6); the bare arm has
-  // m_eff = 1 / (n^T J M^-1 J^T n); the lighter one sets the contact frequency
+  // the mass the contact sees: the controller imposes its own m_m (eq. 6; GainRange's
+  // normal_inertia, +inf for none); the bare arm has m_eff = 1 / (n^T J M^-1 J^T n); the lighter
+  // one sets the contact frequency
   RobotData d = pd_;
   plant_->compute(st_.now.q, st_.now.dq, d);
-  // (the law's normal_inertia, +inf for none)
   return std::min(fuzzyforce::apparent_mass(d, st_.now.normal),
                   controller_->gain_range().normal_inertia);
 }
