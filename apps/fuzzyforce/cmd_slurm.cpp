@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cmd_sweep.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/sweep/cluster.hpp"
 #include "fuzzyforce/sweep/spec.hpp"

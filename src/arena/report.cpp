@@ -15,8 +15,9 @@
 
 #include "fuzzyforce/arena/arena.hpp"
 #include "fuzzyforce/arena/tune.hpp"
+#include "fuzzyforce/io/json.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/io/recorder.hpp"
-#include "fuzzyforce/sweep/cluster.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
@@ -197,18 +198,6 @@ Ratio ratio(const Table& t, const std::string& arm, const std::string& cond,
   return r;
 }
 
-std::string json_str(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') {
-      o += "\\n";
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
 std::string json_num(double v) {
   if (std::isnan(v)) return "null";
   if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
@@ -491,8 +480,8 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
     j += "    {";
     for (std::size_t c = 0; c < t.header.size(); ++c) {
       const std::string& v = c < t.rows[i].size() ? t.rows[i][c] : std::string();
-      j += fmt::format("{}{}: ", c ? ", " : "", json_str(t.header[c]));
-      j += text.count(t.header[c]) ? json_str(v) : json_num(t.num(t.rows[i], t.header[c]));
+      j += fmt::format("{}{}: ", c ? ", " : "", json_string(t.header[c]));
+      j += text.count(t.header[c]) ? json_string(v) : json_num(t.num(t.rows[i], t.header[c]));
     }
     j += i + 1 < t.rows.size() ? "},\n" : "}\n";
   }
@@ -504,8 +493,8 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
         "    {{\"arm\": {}, \"condition\": {}, \"contact\": {}, \"ours\": {}, \"theirs\": {}, "
         "\"ours_margin_N\": {}, \"theirs_margin_N\": {}, \"theirs_opens_without_pulse\": {}, "
         "\"ours_opens_without_pulse\": {}, \"ratio\": {}}}{}\n",
-        json_str(r.arm), json_str(r.condition), json_str(r.contact), json_str(r.ours),
-        json_str(r.theirs), json_num(r.ours_margin), json_num(r.theirs_margin),
+        json_string(r.arm), json_string(r.condition), json_string(r.contact), json_string(r.ours),
+        json_string(r.theirs), json_num(r.ours_margin), json_num(r.theirs_margin),
         r.theirs_opens ? "true" : "false", r.ours_opens ? "true" : "false", json_num(r.ratio),
         i + 1 < ratios.size() ? "," : "");
   }
@@ -518,7 +507,7 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
         items.push_back(fmt::format(
             "    {{\"arm\": {}, \"condition\": {}, \"rank\": {}, \"controller\": {}, "
             "\"mean_rank\": {}}}",
-            json_str(arm), json_str(cond), i + 1, json_str(rk.ctrls[i]),
+            json_string(arm), json_string(cond), i + 1, json_string(rk.ctrls[i]),
             json_num(rk.mean.at(rk.ctrls[i]))));
       }
     }
@@ -530,16 +519,12 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
 
 // gnuplot: a clustered bar chart of margins and the approach traces
 void plots(const std::string& dir, const Table& t) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    throw std::runtime_error(
-        "gnuplot: not found on PATH; install the Debian package gnuplot-nox "
-        "(apt-get install gnuplot-nox)");
-  }
+  require_gnuplot();
   const fs::path out(dir);
   fs::create_directories(out / "plot");
   std::string gp = "# written by fuzzyforce arena; rerun with: gnuplot arena.gp\n"
-                   "set terminal pngcairo size 1100,520 font ',10'\nset grid ytics\n"
-                   "set key outside right\n";
+                   + gnuplot_terminal("pngcairo", "size 1100,520 font ',10'") +
+                   "set grid ytics\nset key outside right\n";
   for (const auto& arm : t.values("arm")) {
     const auto contacts = t.values("contact", arm);
     const auto ctrls = t.values("controller", arm);
@@ -584,18 +569,14 @@ void plots(const std::string& dir, const Table& t) {
         if (plot_cmd.empty()) continue;
         gp += fmt::format(
             "set output '{}.png'\nset title 'Approach from 5 mm at 0.1 m/s: {}, {}, {}'\n"
-            "set xlabel 't - t_{{contact}} (s)'\nset ylabel 'f_n (N)'\nset xrange [-0.02:0.5]\n"
+            "set xlabel 't - t_contact (s)'\nset ylabel 'f_n (N)'\nset xrange [-0.02:0.5]\n"
             "plot {}\nset xrange [*:*]\nset xlabel ''\n",
             an, arm, cond, contact, plot_cmd);
       }
     }
   }
-  write_file_atomic((out / "arena.gp").string(), gp);
-  const std::string cmd =
-      fmt::format("cd {} && gnuplot arena.gp > arena-plot.log 2>&1", shell_quote(dir));
-  if (std::system(cmd.c_str()) != 0) {
-    throw std::runtime_error(fmt::format("{}/arena.gp: gnuplot failed; see {}/arena-plot.log", dir, dir));
-  }
+  const GnuplotRun run = run_gnuplot(dir, "arena.gp", gp, "arena-plot.log");
+  if (!run.ok) throw std::runtime_error(run.message);
 }
 
 }  // namespace

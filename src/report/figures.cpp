@@ -3,15 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
 
-#include "fuzzyforce/io/recorder.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/report/study.hpp"
 #include "fuzzyforce/sim/timeseries.hpp"
-
-namespace fs = std::filesystem;
 
 namespace fuzzyforce {
 
@@ -29,18 +25,6 @@ const int kT = column("t"), kX = column("x"), kY = column("y"), kXd = column("xd
           kYd = column("yd"), kFn = column("fn"), kTau1 = column("tau1"), kTau2 = column("tau2"),
           kDm = column("dm");
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
 struct Figure {
   std::string name;
   std::string body;  // gnuplot commands after the terminal and output are set
@@ -49,14 +33,6 @@ struct Figure {
 std::string csv(const std::string& run) { return fmt::format("'runs/{}/timeseries.csv'", run); }
 
 }  // namespace
-
-void require_gnuplot() {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    throw std::runtime_error(
-        "gnuplot: not found on PATH; install the Debian package gnuplot-nox "
-        "(apt-get install gnuplot-nox) or pass --no-figures");
-  }
-}
 
 std::string figure_caption(const std::string& name) {
   if (name == "fig4_position_impedance") return "Fig. 4: position response, fixed impedance";
@@ -101,14 +77,14 @@ std::vector<std::string> make_figures(const ReportData& rd) {
     figs.push_back({fmt::format("fig{}_force_{}", imp ? 5 : 8, ctrl),
                     fmt::format("set title 'Force along the outward normal, {}, {}'\n{}"
                                 "set ylabel 'f_n (N)'\n"
-                                "plot {} u {}:{} w l lw 2 t 'f_n', {} w l dt 2 lw 2 t 'f_{{dm}}', "
-                                "{} w l dt 3 lw 2 t 'f_{{max}}', 0 w l lc 'black' t '0'\n",
+                                "plot {} u {}:{} w l lw 2 t 'f_n', {} w l dt 2 lw 2 t 'f_dm', "
+                                "{} w l dt 3 lw 2 t 'f_max', 0 w l lc 'black' t '0'\n",
                                 title, env, common_t, csv(run), kT, kFn, f_dm, f_max)});
     figs.push_back({fmt::format("fig{}_torque_{}", imp ? 6 : 9, ctrl),
                     fmt::format("set title 'Joint torques, {}, {}'\n{}"
                                 "set ylabel 'torque (N m)'\n"
-                                "plot {} u {}:{} w l lw 2 t '{{/Symbol t}}_1', '' u {}:{} w l lw 2 "
-                                "t '{{/Symbol t}}_2'\n",
+                                "plot {} u {}:{} w l lw 2 t 'tau_1', '' u {}:{} w l lw 2 "
+                                "t 'tau_2'\n",
                                 title, env, common_t, csv(run), kT, kTau1, kT, kTau2)});
     std::string all = fmt::format(
         "set title 'Force along the outward normal under every environment, {}'\n{}"
@@ -119,7 +95,7 @@ std::vector<std::string> make_figures(const ReportData& rd) {
       all += fmt::format("{} u {}:{} w l lw 1.5 t '{}', ", csv(st::run_name(ctrl, v.key, dir)), kT,
                          kFn, v.label);
     }
-    all += fmt::format("{} w l dt 2 lc 'gray' t 'f_{{dm}}', 0 w l lc 'black' t '0'\n", f_dm);
+    all += fmt::format("{} w l dt 2 lc 'gray' t 'f_dm', 0 w l lc 'black' t '0'\n", f_dm);
     figs.push_back({fmt::format("force_all_{}", ctrl), all});
   }
   // d_m under the shipped slopes and each slope of the grid (eq. 13-14)
@@ -153,18 +129,14 @@ std::vector<std::string> make_figures(const ReportData& rd) {
       const bool png = std::string(term) == "png";
       script += fmt::format(
           "reset\nset datafile separator ','\nset grid\nset key top right box opaque\n"
-          "set terminal {} size 1000,560 {} font ',11'\nset output '{}.{}'\n{}"
-          "unset output\n",
-          png ? "pngcairo" : "svg", png ? "enhanced" : "dynamic enhanced", f.name, term, f.body);
+          "{}set output '{}.{}'\n{}unset output\n",
+          gnuplot_terminal(png ? "pngcairo" : "svg",
+                           png ? "size 1000,560 font ',11'" : "size 1000,560 dynamic font ',11'"),
+          f.name, term, f.body);
     }
   }
-  write_file_atomic((fs::path(rd.out_dir) / "figures.gp").string(), script);
-  const std::string cmd =
-      fmt::format("cd {} && gnuplot figures.gp > figures.log 2>&1", shell_quote(rd.out_dir));
-  if (std::system(cmd.c_str()) != 0) {
-    throw std::runtime_error(
-        fmt::format("{}/figures.gp: gnuplot failed; see {}/figures.log", rd.out_dir, rd.out_dir));
-  }
+  const GnuplotRun run = run_gnuplot(rd.out_dir, "figures.gp", script, "figures.log");
+  if (!run.ok) throw std::runtime_error(run.message);
   std::vector<std::string> names;
   for (const auto& f : figs) names.push_back(f.name);
   return names;

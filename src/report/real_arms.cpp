@@ -6,7 +6,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,6 +14,7 @@
 
 #include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/core/parallel.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/model/build.hpp"
 #include "fuzzyforce/model/robot_model.hpp"
@@ -72,12 +72,6 @@ int csv_column(const std::string& file, const std::string& name) {
   throw std::runtime_error(fmt::format("{}: no column {}", file, name));
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // the environment of the figures: the scenario's own contact when it is one of the variants
 const ContactVariant& figure_variant_of(const RealArmsData& d, const RealArm& arm) {
   if (const ContactVariant* v = shipped_variant(d.variants, arm.fuzzy.contact)) return *v;
@@ -122,7 +116,7 @@ std::vector<std::string> make_arm_figures(const RealArmsData& d) {
     std::string body = fmt::format(
         "set multiplot layout 3,1 title '{}'\nset xrange [0:{}]\n"
         "set ylabel 'f_n (N)'\nplot '{}' u {}:{} w l lw 1.5 t 'impedance', '{}' u {}:{} w l lw 1.5 "
-        "t 'fuzzy', {} w l dt 2 lc 'gray' t 'f_{{dm}}', 0 w l lc 'black' t '0'\n"
+        "t 'fuzzy', {} w l dt 2 lc 'gray' t 'f_dm', 0 w l lc 'black' t '0'\n"
         "set ylabel 'tangential error (mm)'\nplot '{}' u {}:{} w l lw 1.5 t 'impedance', '{}' u "
         "{}:{} w l lw 1.5 t 'fuzzy'\n",
         title, T, files[0], col[0].t, col[0].fn, files[1], col[1].t, col[1].fn,
@@ -139,18 +133,12 @@ std::vector<std::string> make_arm_figures(const RealArmsData& d) {
     body += "unset multiplot\n";
     script += fmt::format(
         "reset\nset datafile separator ','\nset grid\nset key top right box opaque\n"
-        "set terminal pngcairo size 1000,900 enhanced font ',10'\nset output '{}.png'\n{}"
-        "unset output\n",
-        name, body);
+        "{}set output '{}.png'\n{}unset output\n",
+        gnuplot_terminal("pngcairo", "size 1000,900 font ',10'"), name, body);
     names.push_back(name);
   }
-  write_file_atomic((fs::path(d.out_dir) / "figures_arms.gp").string(), script);
-  const std::string cmd = fmt::format("cd {} && gnuplot figures_arms.gp > figures_arms.log 2>&1",
-                                      shell_quote(d.out_dir));
-  if (std::system(cmd.c_str()) != 0) {
-    throw std::runtime_error(fmt::format(
-        "{}/figures_arms.gp: gnuplot failed; see {}/figures_arms.log", d.out_dir, d.out_dir));
-  }
+  const GnuplotRun run = run_gnuplot(d.out_dir, "figures_arms.gp", script, "figures_arms.log");
+  if (!run.ok) throw std::runtime_error(run.message);
   return names;
 }
 
@@ -178,7 +166,7 @@ const RealArmCell* find_cell(const RealArmsData& d, const std::string& arm,
 
 RealArmsData real_arms_study(const RealArmsOptions& opt) {
   namespace st = huang2003;
-  if (opt.figures) require_gnuplot();
+  if (opt.figures) require_gnuplot("--no-figures");
   const Scenario paper_imp = load_scenario(opt.scenario_dir + "/huang2003-impedance.yaml");
   RealArmsData d;
   d.out_dir = opt.out_dir;

@@ -14,6 +14,7 @@
 
 #include "fuzzyforce/contact/contact_model.hpp"
 #include "fuzzyforce/core/parallel.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/report/figures.hpp"
 #include "fuzzyforce/report/report_html.hpp"
@@ -274,7 +275,7 @@ void tracked_parallel_for(std::size_t n, int jobs, const StudyProgress& progress
 
 std::string reproduce_huang2003(const ReproduceOptions& opt) {
   namespace st = huang2003;
-  if (opt.figures) require_gnuplot();
+  if (opt.figures) require_gnuplot("--no-figures");
   const Scenario imp = load_scenario(opt.scenario_dir + "/huang2003-impedance.yaml");
   const Scenario fz = load_scenario(opt.scenario_dir + "/huang2003-fuzzy.yaml");
   check_out_dir(opt.out_dir);

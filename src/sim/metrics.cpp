@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fuzzyforce/io/json.hpp"
+
 namespace fuzzyforce {
 
 MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
@@ -111,21 +113,6 @@ std::vector<std::pair<std::string, double>> Metrics::numeric() const {
 }
 
 namespace {
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "fuzzyforce/io/json.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/scenario/detail/reader.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
@@ -20,19 +22,6 @@ namespace fs = std::filesystem;
 bool is_file(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec);
-}
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 // a Slurm job name: letters, digits, '-', '_', '.'
@@ -312,12 +301,6 @@ std::string slurm_array_spec(const std::vector<std::size_t>& shards) {
     i = j + 1;
   }
   return out;
-}
-
-std::string shell_quote(std::string_view text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 std::string sbatch_path(std::string_view path) {

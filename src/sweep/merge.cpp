@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/sweep/html.hpp"
 #include "fuzzyforce/sweep/cluster.hpp"

@@ -12,6 +12,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/io/recorder.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
 
@@ -56,31 +57,18 @@ std::string gp_string(const std::string& s) {
   return out + "'";
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string number(double v) { return std::isfinite(v) ? format_number(v) : std::string("NaN"); }
 
 // one output of each terminal: the body after `set output`
 std::string both_terminals(const std::string& base, const std::string& body) {
   return fmt::format(
-      "set terminal pngcairo noenhanced size 900,600\nset output '{0}.png'\n{1}\n"
-      "set terminal svg noenhanced size 900,600\nset output '{0}.svg'\nreplot\nunset output\n",
-      base, body);
+      "{2}set output '{0}.png'\n{1}\n{3}set output '{0}.svg'\nreplot\nunset output\n", base, body,
+      gnuplot_terminal("pngcairo", "size 900,600"), gnuplot_terminal("svg", "size 900,600"));
 }
 
 }  // namespace
 
-void require_sweep_gnuplot() {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    throw std::runtime_error(
-        "gnuplot: not found on PATH; install the Debian package gnuplot-nox "
-        "(apt-get install gnuplot-nox) or pass --no-plot");
-  }
-}
+void require_sweep_gnuplot() { require_gnuplot("--no-plot"); }
 
 std::vector<std::string> plot_sweep(const PlotSpec& plot, const std::string& out_dir) {
   if (plot.kind == PlotSpec::Kind::kNone) return {};
@@ -159,13 +147,8 @@ std::vector<std::string> plot_sweep(const PlotSpec& plot, const std::string& out
                             gp_string(plot.label), gp_string(plot.label + " vs " + plot.x), plots));
     images = {"plot.png", "plot.svg"};
   }
-  write_file_atomic((fs::path(out_dir) / "plot.gp").string(), script);
-  const std::string cmd =
-      fmt::format("cd {} && gnuplot plot.gp > plot.log 2>&1", shell_quote(out_dir));
-  if (std::system(cmd.c_str()) != 0) {
-    throw std::runtime_error(
-        fmt::format("{}/plot.gp: gnuplot failed; see {}/plot.log", out_dir, out_dir));
-  }
+  const GnuplotRun run = run_gnuplot(out_dir, "plot.gp", script, "plot.log");
+  if (!run.ok) throw std::runtime_error(run.message);
   return images;
 }
 

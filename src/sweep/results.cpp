@@ -14,6 +14,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "fuzzyforce/io/json.hpp"
 #include "fuzzyforce/scenario/detail/reader.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
@@ -167,19 +168,6 @@ std::size_t merge_stretches(const std::vector<Stretch>& stretches, const std::st
         fmt::format("{}: cannot rename from {} ({})", out, tmp, std::strerror(errno)));
   }
   return rows;
-}
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string json_list(const std::vector<std::string>& items) {

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sweep/results.hpp"
 #include "fuzzyforce/sweep/runner.hpp"
@@ -177,17 +178,6 @@ TEST(SlurmArraySpec, ListsRangesAndSinglesThatExpandBackToTheTasks) {
       for (long k = lo; k <= hi; ++k) back.push_back(static_cast<std::size_t>(k));
     }
     EXPECT_EQ(back, tasks);
-  }
-}
-
-TEST(SlurmQuoting, ShellQuoteRoundTripsThroughBash) {
-  const std::string root = tmp_dir("quote");
-  for (const std::string s :
-       {std::string("plain"), kOddName, std::string("it's"),
-        std::string("a\\b \"c\" $(echo no) !x"), std::string("new\nline"), std::string("")}) {
-    write(root + "/q.sh", "printf %s " + shell_quote(s) + " > " + shell_quote(root + "/out"));
-    ASSERT_EQ(shell("bash " + shell_quote(root + "/q.sh")), 0) << s;
-    EXPECT_EQ(read(root + "/out"), s);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/sweep/cluster.hpp"
 
 namespace {

@@ -10,9 +10,6 @@
 
 namespace fuzzyforce {
 
-/// Throws std::runtime_error naming the Debian package when gnuplot is not on PATH.
-void require_gnuplot();
-
 /// Writes figures.gp into rd.out_dir, runs gnuplot there and returns the figure base names
 /// (each exists as NAME.png and NAME.svg). Throws std::runtime_error when gnuplot fails.
 std::vector<std::string> make_figures(const ReportData& rd);

@@ -118,9 +118,6 @@ std::string slurm_merge_script(const SlurmJob& job, const std::string& after_job
 /// Slurm's --array list for these task ids (sorted, distinct): "0-3", "1,3,5-7".
 std::string slurm_array_spec(const std::vector<std::size_t>& shards);
 
-/// `text` as one bash word: single quotes, each ' written as '\''.
-std::string shell_quote(std::string_view text);
-
 /// A path as the value of an `#SBATCH --output=` line: double quotes (sbatch reads them), `"`
 /// as `\"` and `%` as `%%` (Slurm's file name patterns). Throws std::invalid_argument for a
 /// newline or a backslash, which no #SBATCH line can carry.

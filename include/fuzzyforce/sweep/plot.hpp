@@ -11,7 +11,8 @@
 
 namespace fuzzyforce {
 
-/// Throws std::runtime_error naming the Debian package gnuplot-nox when gnuplot is not on PATH.
+/// require_gnuplot("--no-plot") (io/process.hpp): throws std::runtime_error naming the Debian
+/// package gnuplot-nox when gnuplot is not on PATH.
 void require_sweep_gnuplot();
 
 /// Reads `out_dir`/results.csv, writes the plotted columns to `out_dir`/plot/*.dat and the

@@ -10,10 +10,14 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzzyforce/io/json.hpp"
+
 namespace fuzzyforce::view {
 
 /// `s` as a JSON string literal (quotes included), safe inside an HTML <script> element.
-std::string json_string(std::string_view s);
+inline std::string json_string(std::string_view s) {
+  return fuzzyforce::json_string(s, JsonTarget::kHtmlScript);
+}
 
 /// A number for display: 7 significant digits (null for NaN and infinities, which JSON lacks).
 std::string json_number(double v);
