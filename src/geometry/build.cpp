@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/geometry/heightfield.hpp"
 #include "fuzzyforce/geometry/mesh.hpp"
 #include "fuzzyforce/geometry/surface3d.hpp"
@@ -35,24 +36,25 @@ Eigen::Vector3d spatial(const std::vector<double>& v, const char* key) {
   return {v[0], v[1], v[2]};
 }
 
-// a factory's own message, or a file's ("PATH:LINE: ..."), as one of surface.file's
-template <class Build>
-std::unique_ptr<Surface> from_file(const SurfaceSpec& spec, Build build) {
-  if (spec.file.empty()) {
-    throw std::invalid_argument("surface.file: expected a file path, got an empty string");
-  }
+// a surface read from spec.file: a reader's message ("PATH[:LINE]: ...", the readers name the
+// file themselves) or a factory's (the file stands in for the factory's name) as surface.file's
+template <class Read, class Build>
+std::unique_ptr<Surface> from_file(const SurfaceSpec& spec, Read read, Build build) {
+  constexpr const char* kKey = "surface.file";
+  if (spec.file.empty()) throw SpecError(kKey, "expected a file path, got an empty string");
+  const auto data = [&] {
+    try {
+      return read(spec.file);
+    } catch (const std::invalid_argument& e) {
+      throw SpecError(kKey, e.what());
+    }
+  }();
   try {
-    return build();
+    return build(data);
+  } catch (const SpecError& e) {
+    throw SpecError(kKey, spec.file + ": " + e.message());
   } catch (const std::invalid_argument& e) {
-    std::string what = e.what();
-    // the readers name the file themselves; the factories name themselves instead
-    if (what.compare(0, spec.file.size(), spec.file) == 0) {
-      throw std::invalid_argument("surface.file: " + what);
-    }
-    for (const char* factory : {"make_mesh: ", "make_heightfield: "}) {
-      if (what.rfind(factory, 0) == 0) what.erase(0, std::string(factory).size());
-    }
-    throw std::invalid_argument("surface.file: " + spec.file + ": " + what);
+    throw SpecError(kKey, spec.file + ": " + e.what());
   }
 }
 
@@ -130,8 +132,8 @@ std::shared_ptr<const Surface> make_surface(const SurfaceSpec& spec) {
     }
     const Eigen::Vector2d spacing(spec.spacing[0], spec.spacing[1]);
     return file_surfaces().get(spec, [&] {
-      return from_file(spec, [&] {
-        return make_heightfield(read_height_csv(spec.file), origin, spacing, spec.solid);
+      return from_file(spec, read_height_csv, [&](const HeightGrid& grid) {
+        return make_heightfield(grid, origin, spacing, spec.solid);
       });
     });
   }
@@ -146,8 +148,8 @@ std::shared_ptr<const Surface> make_surface(const SurfaceSpec& spec) {
                                   std::to_string(spec.crease_angle));
     }
     return file_surfaces().get(spec, [&] {
-      return from_file(spec, [&] {
-        return make_mesh(read_stl(spec.file), spec.solid, spec.scale, origin,
+      return from_file(spec, read_stl, [&](const TriangleSoup& soup) {
+        return make_mesh(soup, spec.solid, spec.scale, origin,
                          spec.crease_angle * std::numbers::pi / 180.0);
       });
     });

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <string_view>
 
+#include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/geometry/surface.hpp"
 
 namespace fuzzyforce::geometry_detail {

@@ -185,21 +185,23 @@ Heightfield::Heightfield(const HeightGrid& grid, const Eigen::Vector3d& origin,
   constexpr std::string_view kWhere = "make_heightfield";
   if (grid.columns < 2 || grid.rows < 2 ||
       static_cast<long>(grid.columns) * grid.rows > kMaxHeightNodes) {
-    throw std::invalid_argument(fmt::format(
-        "{}: grid must have at least 2 columns and 2 rows and at most {} nodes (got {} x {})",
-        kWhere, kMaxHeightNodes, grid.columns, grid.rows));
+    throw SpecError(std::string(kWhere),
+                    fmt::format("grid must have at least 2 columns and 2 rows and at most {} "
+                                "nodes (got {} x {})",
+                                kMaxHeightNodes, grid.columns, grid.rows));
   }
   const std::size_t nodes = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   if (grid.heights.size() != nodes) {
-    throw std::invalid_argument(
-        fmt::format("{}: heights must have columns x rows = {} values (got {})", kWhere, nodes,
-                    grid.heights.size()));
+    throw SpecError(std::string(kWhere),
+                    fmt::format("heights must have columns x rows = {} values (got {})", nodes,
+                                grid.heights.size()));
   }
   for (std::size_t k = 0; k < nodes; ++k) {
     if (!std::isfinite(grid.heights[k])) {
-      throw std::invalid_argument(fmt::format(
-          "{}: heights must be finite (got {} at column {}, row {})", kWhere, grid.heights[k],
-          k % static_cast<std::size_t>(nx_), k / static_cast<std::size_t>(nx_)));
+      throw SpecError(std::string(kWhere),
+                      fmt::format("heights must be finite (got {} at column {}, row {})",
+                                  grid.heights[k], k % static_cast<std::size_t>(nx_),
+                                  k / static_cast<std::size_t>(nx_)));
     }
   }
   geometry_detail::require_finite3(kWhere, "origin", origin);

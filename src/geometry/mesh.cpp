@@ -127,7 +127,7 @@ struct EdgeUse {
 };
 
 [[noreturn]] void refuse(const std::string& message) {
-  throw std::invalid_argument("make_mesh: " + message);
+  throw SpecError("make_mesh", message);
 }
 
 }  // namespace

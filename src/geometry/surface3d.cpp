@@ -87,16 +87,17 @@ void fill_invalid3(SurfaceQuery& out) noexcept {
 
 void require_finite3(std::string_view where, std::string_view what, const Eigen::Vector3d& v) {
   if (!v.allFinite()) {
-    throw std::invalid_argument(
-        fmt::format("{}: {} must be finite (expected finite components, got ({}, {}, {}))", where,
-                    what, v.x(), v.y(), v.z()));
+    throw SpecError(std::string(where),
+                    fmt::format("{} must be finite (expected finite components, got ({}, {}, {}))",
+                                what, v.x(), v.y(), v.z()));
   }
 }
 
 void require_positive3(std::string_view where, std::string_view what, double value) {
   if (!std::isfinite(value) || !(value > 0.0)) {
-    throw std::invalid_argument(fmt::format(
-        "{}: {} must be > 0 (expected a positive finite number, got {})", where, what, value));
+    throw SpecError(std::string(where),
+                    fmt::format("{} must be > 0 (expected a positive finite number, got {})", what,
+                                value));
   }
 }
 
@@ -105,18 +106,19 @@ Eigen::Vector3d require_direction3(std::string_view where, std::string_view what
   require_finite3(where, what, v);
   const double length = std::hypot(v.x(), v.y(), v.z());
   if (!(length > 0.0) || !std::isfinite(length)) {
-    throw std::invalid_argument(
-        fmt::format("{}: {} must be nonzero (expected a nonzero finite vector, got ({}, {}, {}))",
-                    where, what, v.x(), v.y(), v.z()));
+    throw SpecError(
+        std::string(where),
+        fmt::format("{} must be nonzero (expected a nonzero finite vector, got ({}, {}, {}))",
+                    what, v.x(), v.y(), v.z()));
   }
   return v / length;
 }
 
 void require_solid3(std::string_view where, Solid solid) {
   if (solid != Solid::kInside && solid != Solid::kOutside) {
-    throw std::invalid_argument(
-        fmt::format("{}: solid must be Solid::kInside or Solid::kOutside (got enum value {})",
-                    where, static_cast<int>(solid)));
+    throw SpecError(std::string(where),
+                    fmt::format("solid must be Solid::kInside or Solid::kOutside (got enum value {})",
+                                static_cast<int>(solid)));
   }
 }
 

@@ -9,7 +9,10 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
+
+#include "fuzzyforce/core/error.hpp"
 
 namespace fuzzyforce {
 
@@ -39,8 +42,17 @@ std::string link_list(const urdf::ModelInterface& model) {
   return out;
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& what) {
-  throw std::invalid_argument(source + ": " + what);
+// "SOURCE: KEY: expected EXPECTED, found FOUND" (or "SOURCE: KEY: DETAIL" without expected), in
+// parts for the scenario reader
+[[noreturn]] void fail(const std::string& source, std::string key, std::string expected,
+                       std::string found, std::string detail = {}) {
+  ErrorParts parts;
+  parts.source = source;
+  parts.path = std::move(key);
+  parts.expected = std::move(expected);
+  parts.found = std::move(found);
+  parts.detail = std::move(detail);
+  throw SpecError(std::move(parts));
 }
 
 }  // namespace
@@ -59,12 +71,11 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   static std::once_flag quiet;
   std::call_once(quiet, [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) fail(source, "expected a URDF robot description, found text urdfdom cannot parse");
+  if (!model) fail(source, "", "a URDF robot description", "text urdfdom cannot parse");
   for (const auto* key : {&opt.base, &opt.tip}) {
     if (!model->getLink(*key)) {
-      fail(source, std::string(key == &opt.base ? "robot.base" : "robot.tip") +
-                       ": expected one of the URDF's links (" + link_list(*model) + "), found '" +
-                       *key + "'");
+      fail(source, key == &opt.base ? "robot.base" : "robot.tip",
+           "one of the URDF's links (" + link_list(*model) + ")", "'" + *key + "'");
     }
   }
   // the joints from the tip up to the base
@@ -72,8 +83,8 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   for (urdf::LinkConstSharedPtr link = model->getLink(opt.tip); link->name != opt.base;) {
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     if (!joint) {
-      fail(source, "robot.base: expected an ancestor of robot.tip '" + opt.tip + "', found '" +
-                       opt.base + "' (the tip's root is '" + link->name + "')");
+      fail(source, "robot.base", "an ancestor of robot.tip '" + opt.tip + "'",
+           "'" + opt.base + "' (the tip's root is '" + link->name + "')");
     }
     path.push_back(joint);
     link = model->getLink(joint->parent_link_name);
@@ -97,8 +108,8 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
       case urdf::Joint::CONTINUOUS:
       case urdf::Joint::PRISMATIC: {
         if (static_cast<int>(d.joints.size()) == kMaxDof) {
-          fail(source, "robot.tip: expected at most " + std::to_string(kMaxDof) +
-                           " moving joints from base to tip, found more");
+          fail(source, "robot.tip",
+               "at most " + std::to_string(kMaxDof) + " moving joints from base to tip", "more");
         }
         ChainJoint j;
         j.name = joint->name;
@@ -120,14 +131,15 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
         break;
       }
       default:
-        fail(source, "robot: joint '" + joint->name +
-                         "' on the path from base to tip: expected revolute, continuous, "
-                         "prismatic or fixed, found a floating or planar joint");
+        fail(source, "robot", "", "",
+             "joint '" + joint->name +
+                 "' on the path from base to tip: expected revolute, continuous, prismatic or "
+                 "fixed, found a floating or planar joint");
     }
   }
   if (d.joints.empty()) {
-    fail(source, "robot.tip: expected at least one moving joint between '" + opt.base + "' and '" +
-                     opt.tip + "', found none");
+    fail(source, "robot.tip",
+         "at least one moving joint between '" + opt.base + "' and '" + opt.tip + "'", "none");
   }
   // the tool centre point and the payload, in the last body's frame
   d.tool = X * opt.tool;
@@ -137,7 +149,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
 
 ChainDescription read_urdf_chain(const std::string& file, const UrdfChainOptions& options) {
   std::ifstream in(file);
-  if (!in) fail(file, "robot.file: expected a readable URDF file, found none");
+  if (!in) fail(file, "robot.file", "a readable URDF file", "none");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_urdf_chain(ss.str(), file, options);

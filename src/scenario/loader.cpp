@@ -13,363 +13,42 @@
 #include <stdexcept>
 
 #include "fuzzyforce/geometry/build.hpp"
-#include "fuzzyforce/model/build.hpp"
-#include "fuzzyforce/model/serial_chain.hpp"
-#include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/scenario/detail/reader.hpp"
 #include "fuzzyforce/scenario/detail/classic.hpp"
+#include "fuzzyforce/scenario/detail/robot.hpp"
 #include "fuzzyforce/scenario/detail/rule_base.hpp"
+#include "fuzzyforce/scenario/detail/trajectory.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
-#include "fuzzyforce/trajectory/trajectory.hpp"
 
 namespace fuzzyforce {
 
 namespace {
 
 namespace fs = std::filesystem;
+using detail::between;
 using detail::Field;
 using detail::KeySet;
 using detail::non_negative;
 using detail::positive;
 using detail::Range;
+using detail::read_plant;
+using detail::read_robot;
+using detail::read_trajectory;
+using detail::read_variant;
 using detail::Reader;
+using detail::resolve_path;
 using detail::show;
 
 constexpr double kMultipleTolerance = 1e-9;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// the variants of a section, keyed by its selector (`type` or `model`)
-std::size_t read_variant(const Reader& r, const Field& map, std::string_view selector,
-                         const std::vector<KeySet>& sets) {
-  std::vector<std::string_view> names;
-  std::vector<std::string_view> all_keys;
-  for (const KeySet& set : sets) {
-    names.push_back(set.name);
-    for (std::string_view key : set.keys) {
-      if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
-        all_keys.push_back(key);
-      }
-    }
-  }
-  const Field chosen = r.child(map, selector);
-  if (chosen.node == nullptr) {
-    r.check_keys(map, all_keys);
-    r.expected(chosen, "one of " + detail::join(names));
-  }
-  const std::size_t index = r.choice(chosen, names);
-  r.check_keys(map, sets[index].keys, selector, sets[index].name, sets);
-  return index;
-}
-
-Range between(double lo, bool lo_open, double hi, bool hi_open, std::string unit,
-              std::string bounds) {
-  Range out;
-  out.lo = lo;
-  out.lo_open = lo_open;
-  out.hi = hi;
-  out.hi_open = hi_open;
-  out.unit = std::move(unit);
-  out.bounds = std::move(bounds);
-  return out;
-}
 
 bool is_multiple(double value, double step) {
   const double k = std::round(value / step);
   return k >= 1.0 && std::abs(value - k * step) <= kMultipleTolerance * value;
 }
 
-constexpr std::size_t kLinks = 2;  // planar_2link
 // dimension of the task space the points, directions and forces of the scenario live in
-constexpr std::size_t kTaskDim = 2;
-
-// the lists and gravity of an arm; `partial` (plant): every key optional, `spec` (a copy of robot)
-// keeps what is not given
-void read_arm(const Reader& r, const Field& f, bool partial, RobotSpec& spec) {
-  const auto read_list = [&](std::string_view key, const Range& range, std::vector<double>& out) {
-    const Field field = r.child(f, key);
-    if (!partial || field.node) out = r.numbers(field, kLinks, range);
-    return field;
-  };
-  const Field lengths = read_list("link_lengths", positive("m"), spec.link_lengths);
-  read_list("masses", positive("kg"), spec.masses);
-  const Field com = read_list("com", non_negative("m"), spec.com);
-  // the lengths the centres of mass must fit in, named by the section that set them
-  const std::string lengths_from = lengths.node ? f.path : std::string("robot");
-  if (com.node) {
-    const std::vector<Field> com_items = r.items(com, "a list");
-    for (std::size_t i = 0; i < kLinks; ++i) {
-      const double length = spec.link_lengths[i];
-      r.number(com_items[i], between(0.0, false, length, false, "m",
-                                     fmt::format("in [0, {}.link_lengths[{}]] = [0, {}]",
-                                                 lengths_from, i, show(length))));
-    }
-  } else if (lengths.node) {
-    // plant: new lengths, robot's centres of mass
-    const std::vector<Field> length_items = r.items(lengths, "a list");
-    for (std::size_t i = 0; i < kLinks; ++i) {
-      if (spec.link_lengths[i] < spec.com[i]) {
-        r.expected(length_items[i],
-                   fmt::format("a number >= robot.com[{}] = {} (m), the centre of mass {} takes "
-                               "from robot (or set {}.com too)",
-                               i, show(spec.com[i]), f.path, f.path),
-                   detail::describe(*length_items[i].node));
-      }
-    }
-  }
-  read_list("inertias", non_negative("kg m^2"), spec.inertias);
-  const Field gravity = r.child(f, "gravity");
-  if (gravity.node) spec.gravity = r.numbers(gravity, kTaskDim, detail::any_number("m/s^2"));
-}
-
-// ---- robot type urdf -----------------------------------------------------------------------------
-
-const KeySet kPlanarKeys{"planar_2link",
-                         {"type", "link_lengths", "masses", "com", "inertias", "gravity"}};
-const KeySet kUrdfKeys{"urdf", {"type", "file", "base", "tip", "task", "tool", "payload", "gravity"}};
-const std::vector<std::string_view> kUrdfPlantKeys{"file", "tool", "payload", "gravity"};
-const std::vector<std::string_view> kTasks{"planar", "position", "pose"};
-// largest URDF read (the shipped ones are below 30 kB; a URDF refers to its meshes by name)
-constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{16} << 20;
-
-bool has_key(const KeySet& set, std::string_view key) {
-  return std::find(set.keys.begin(), set.keys.end(), key) != set.keys.end();
-}
-
-// a URDF path as written, resolved against the folder of the scenario file (`source`)
-std::string resolve_urdf(const std::string& source, const std::string& file) {
-  const fs::path p(file);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::path(source).parent_path() / p).lexically_normal().string();
-}
-
-// robot.file (or plant.file): the path, resolved, and a file that exists
-std::string read_urdf_file(const Reader& r, const Field& f) {
-  const std::string written =
-      r.text(f, "a URDF file path (relative to the scenario file's folder)");
-  const std::string path = resolve_urdf(r.source(), written);
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    r.expected(f, "a URDF file", fmt::format("no such file '{}'", path));
-  }
-  if (status.type() == fs::file_type::directory) {
-    r.expected(f, "a URDF file", fmt::format("a directory '{}'", path));
-  }
-  if (ec) r.expected(f, "a readable URDF file", fmt::format("'{}' ({})", path, ec.message()));
-  // not a device or a pipe (which could be read forever), nor a file of unreasonable size
-  if (status.type() != fs::file_type::regular) {
-    r.expected(f, "a URDF file", fmt::format("'{}', which is not a regular file", path));
-  }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxUrdfBytes) {
-    r.expected(f, fmt::format("a URDF file of at most {} bytes", kMaxUrdfBytes),
-               fmt::format("'{}' of {} bytes", path, size));
-  }
-  return path;
-}
-
-// tool: {xyz, rpy}; `partial` (plant): keys left out keep spec's values, else their defaults
-void read_tool(const Reader& r, const Field& f, bool partial, RobotSpec& spec) {
-  r.require_map(f, "a map with xyz (m) and rpy (rad), the tool frame in the tip link's frame");
-  r.check_keys(f, {"xyz", "rpy"});
-  if (!partial) spec.tool_xyz = spec.tool_rpy = {0.0, 0.0, 0.0};
-  const Field xyz = r.child(f, "xyz");
-  if (xyz.node) spec.tool_xyz = r.numbers(xyz, 3, detail::any_number("m"));
-  const Field rpy = r.child(f, "rpy");
-  if (rpy.node) spec.tool_rpy = r.numbers(rpy, 3, detail::any_number("rad"));
-}
-
-// payload: {mass, com, inertia}; a plant's payload keeps robot's values for the keys it leaves out
-void read_payload(const Reader& r, const Field& f, RobotSpec& spec) {
-  r.require_map(f,
-                "a map with mass (kg) and optionally com (m) and inertia [ixx, iyy, izz, ixy, "
-                "ixz, iyz] (kg m^2), in the tool frame");
-  r.check_keys(f, {"mass", "com", "inertia"});
-  const bool inherited = spec.payload.has_value();
-  PayloadSpec p = spec.payload.value_or(PayloadSpec{});
-  const Field mass = r.child(f, "mass");
-  p.mass = inherited ? r.number_or(mass, positive("kg"), p.mass) : r.number(mass, positive("kg"));
-  const Field com = r.child(f, "com");
-  if (com.node) p.com = r.numbers(com, 3, detail::any_number("m"));
-  const Field inertia = r.child(f, "inertia");
-  if (inertia.node) {
-    p.inertia = r.numbers(inertia, 6, detail::any_number("kg m^2"));
-    const std::string problem = payload_inertia_problem(p.inertia, false);
-    if (!problem.empty()) {
-      r.expected(inertia,
-                 "a rigid body's inertia tensor [ixx, iyy, izz, ixy, ixz, iyz] about the payload's "
-                 "centre of mass (kg m^2): positive definite, each principal moment at most the "
-                 "sum of the other two (leave the key out for a point mass)",
-                 problem);
-    }
-  }
-  spec.payload = p;
-}
-
-// where read_urdf_chain's message points: "FILE: robot.base: expected ..." -> (base, "expected ...")
-struct ChainProblem {
-  enum class Key { kFile, kBase, kTip } key = Key::kFile;
-  std::string message;
-};
-
-ChainProblem chain_problem(const std::string& file, const std::string& what) {
-  std::string_view m(what);
-  const std::string prefix = file + ": ";
-  if (m.substr(0, prefix.size()) == prefix) m.remove_prefix(prefix.size());
-  static const std::pair<std::string_view, ChainProblem::Key> kKeys[] = {
-      {"robot.file: ", ChainProblem::Key::kFile},
-      {"robot.base: ", ChainProblem::Key::kBase},
-      {"robot.tip: ", ChainProblem::Key::kTip},
-      {"robot: ", ChainProblem::Key::kFile}};
-  for (const auto& [key, which] : kKeys) {
-    if (m.substr(0, key.size()) == key) return {which, std::string(m.substr(key.size()))};
-  }
-  return {ChainProblem::Key::kFile, std::string(m)};
-}
-
-// the fields of a robot or plant section a chain problem can point at
-struct UrdfFields {
-  Field file, base, tip;
-  bool plant = false;  // base and tip come from robot: a problem with them is plant.file's
-};
-
-// reads the chain as make_robot will and builds it: every problem of the file, the links and the
-// chain becomes this scenario's error at its key. Returns the number of moving joints.
-std::size_t check_urdf(const Reader& r, const UrdfFields& f, const RobotSpec& spec) {
-  ChainDescription chain;
-  try {
-    chain = read_urdf_chain(spec.file, urdf_chain_options(spec));
-  } catch (const std::invalid_argument& e) {
-    const ChainProblem p = chain_problem(spec.file, e.what());
-    if (f.plant && p.key != ChainProblem::Key::kFile) {
-      r.fail(f.file, fmt::format("{} (the plant's, taken from robot): {}",
-                                 p.key == ChainProblem::Key::kBase ? "robot.base" : "robot.tip",
-                                 p.message));
-    }
-    if (p.key == ChainProblem::Key::kBase) r.fail(f.base, p.message);
-    if (p.key == ChainProblem::Key::kTip) r.fail(f.tip, p.message);
-    r.fail(f.file, fmt::format("{} in '{}'", p.message, spec.file));
-  }
-  try {
-    const SerialChain arm(chain);
-    return static_cast<std::size_t>(arm.dof());
-  } catch (const std::invalid_argument& e) {
-    r.fail(f.file, fmt::format("{} in '{}'", chain_problem(spec.file, e.what()).message, spec.file));
-  }
-}
-
-RobotSpec read_urdf_robot(const Reader& r, const Field& f, std::size_t& dof) {
-  RobotSpec spec;
-  spec.type = "urdf";
-  UrdfFields fields{r.child(f, "file"), r.child(f, "base"), r.child(f, "tip")};
-  spec.file = read_urdf_file(r, fields.file);
-  spec.base = r.text(fields.base, "the name of the URDF link the chain starts from");
-  spec.tip = r.text(fields.tip, "the name of the URDF link the tool is attached to");
-  spec.task = static_cast<TaskKind>(r.choice(r.child(f, "task"), kTasks));
-  const Field tool = r.child(f, "tool");
-  if (tool.node) read_tool(r, tool, false, spec);
-  const Field payload = r.child(f, "payload");
-  if (payload.node) read_payload(r, payload, spec);
-  const Field gravity = r.child(f, "gravity");
-  spec.gravity = gravity.node ? r.numbers(gravity, 3, detail::any_number("m/s^2"))
-                              : urdf_default_gravity();
-  dof = check_urdf(r, fields, spec);
-  return spec;
-}
-
-// ---- robot and plant -----------------------------------------------------------------------------
-
-RobotSpec read_robot(const Reader& r, const Field& f, std::size_t& dof) {
-  r.require_map(f,
-                "a map with type, link_lengths, masses, com, inertias and optionally gravity "
-                "(planar_2link), or type, file, base, tip, task and optionally tool, payload, "
-                "gravity (urdf)");
-  const Field type = r.child(f, "type");
-  if (type.node == nullptr) {
-    // the unknown-key message lists the keys of the type the others belong to
-    bool planar = false, urdf = false;
-    for (const auto& e : f.node->entries) {
-      planar = planar || (has_key(kPlanarKeys, e.key) && !has_key(kUrdfKeys, e.key));
-      urdf = urdf || (has_key(kUrdfKeys, e.key) && !has_key(kPlanarKeys, e.key));
-    }
-    if (planar != urdf) {
-      r.check_keys(f, planar ? kPlanarKeys.keys : kUrdfKeys.keys);
-    } else {
-      std::vector<std::string_view> all = kPlanarKeys.keys;
-      for (std::string_view k : kUrdfKeys.keys) {
-        if (!has_key(kPlanarKeys, k)) all.push_back(k);
-      }
-      r.check_keys(f, all);
-    }
-    r.expected(type, "one of planar_2link, urdf");
-  }
-  const std::vector<KeySet> sets{kPlanarKeys, kUrdfKeys};
-  const std::size_t index = r.choice(type, {kPlanarKeys.name, kUrdfKeys.name});
-  r.check_keys(f, sets[index].keys, "type", sets[index].name, sets);
-  if (index == 1) return read_urdf_robot(r, f, dof);
-  RobotSpec spec;
-  spec.type = "planar_2link";
-  read_arm(r, f, false, spec);
-  dof = kLinks;
-  return spec;
-}
-
-// plant of a urdf robot: another file (the same links), tool, payload or gravity
-RobotSpec read_urdf_plant(const Reader& r, const Field& f, const RobotSpec& robot,
-                          std::size_t dof) {
-  r.require_map(f, "a map with any of " + detail::join(kUrdfPlantKeys));
-  for (const auto& e : f.node->entries) {
-    if (e.key == "type" || e.key == "base" || e.key == "tip" || e.key == "task") {
-      r.fail(Field{&e.value, f.path + "." + e.key, e.where},
-             "unknown key, expected one of " + detail::join(kUrdfPlantKeys) +
-                 " (the plant always has robot.type, robot.base, robot.tip and robot.task)");
-    }
-  }
-  r.check_keys(f, kUrdfPlantKeys);
-  if (f.node->entries.empty()) {
-    r.expected(f, "at least one of " + detail::join(kUrdfPlantKeys) + " (the robot keys to change)");
-  }
-  RobotSpec spec = robot;
-  UrdfFields fields{r.child(f, "file"), r.child(f, "file"), r.child(f, "file"), true};
-  if (fields.file.node) spec.file = read_urdf_file(r, fields.file);
-  const Field tool = r.child(f, "tool");
-  if (tool.node) read_tool(r, tool, true, spec);
-  const Field payload = r.child(f, "payload");
-  if (payload.node) read_payload(r, payload, spec);
-  const Field gravity = r.child(f, "gravity");
-  if (gravity.node) spec.gravity = r.numbers(gravity, 3, detail::any_number("m/s^2"));
-  const std::size_t n = check_urdf(r, fields, spec);
-  if (n != dof) {
-    r.expected(fields.file,
-               fmt::format("a URDF whose chain robot.base -> robot.tip ('{}' -> '{}') has {} "
-                           "moving joints like robot.file's",
-                           spec.base, spec.tip, dof),
-               fmt::format("{} in '{}'", n, spec.file));
-  }
-  return spec;
-}
-
-// plant: the true arm (paper Remark 3), robot with the given keys replaced
-RobotSpec read_plant(const Reader& r, const Field& f, const RobotSpec& robot, std::size_t dof) {
-  if (robot.type == "urdf") return read_urdf_plant(r, f, robot, dof);
-  static const std::vector<std::string_view> kKeys{"link_lengths", "masses", "com", "inertias",
-                                                   "gravity"};
-  r.require_map(f, "a map with any of link_lengths, masses, com, inertias, gravity");
-  for (const auto& e : f.node->entries) {
-    if (e.key == "type") {
-      r.fail(Field{&e.value, f.path + ".type", e.where}, "unknown key, expected one of " +
-                                                             detail::join(kKeys) +
-                                                             " (the plant always has robot.type)");
-    }
-  }
-  r.check_keys(f, kKeys);
-  if (f.node->entries.empty()) {
-    r.expected(f, "at least one of " + detail::join(kKeys) + " (the robot keys to change)");
-  }
-  RobotSpec spec = robot;
-  read_arm(r, f, true, spec);
-  return spec;
-}
+constexpr std::size_t kTaskDim = detail::kPlanarTaskDim;
 
 ActuatorSpec read_actuators(const Reader& r, const Field& f, std::size_t joints) {
   r.require_map(f, "a map with torque_limits");
@@ -397,7 +76,7 @@ constexpr std::uintmax_t kMaxWorkpieceBytes = std::uintmax_t{128} << 20;
 std::string read_workpiece_file(const Reader& r, const Field& f, std::string_view what) {
   const std::string written =
       r.text(f, fmt::format("the path of {} (relative to the scenario file's folder)", what));
-  const std::string path = resolve_urdf(r.source(), written);
+  const std::string path = resolve_path(r.source(), written);
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (status.type() == fs::file_type::not_found) {
@@ -486,11 +165,11 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
     // key's error, "FILE:LINE: surface.file: PATH[:LINE]: expected ..., found ..."
     try {
       make_surface(spec);
+    } catch (const SpecError& e) {
+      if (e.subject() == "surface.file") r.fail(r.child(f, "file"), e.message());
+      r.fail(f, e.what());
     } catch (const std::invalid_argument& e) {
-      std::string what = e.what();
-      const std::string prefix = "surface.file: ";
-      if (what.rfind(prefix, 0) != 0) r.fail(f, what);
-      r.fail(r.child(f, "file"), what.substr(prefix.size()));
+      r.fail(f, e.what());
     }
   }
   return spec;
@@ -552,195 +231,6 @@ ContactSpec read_contact(const Reader& r, const Field& f) {
 // the dimension of the space a surface lives in: the planar curves 2, every other surface 3
 std::size_t surface_space(const SurfaceSpec& s) {
   return s.type == "circle" || s.type == "line" || s.type == "ellipse" ? 2 : 3;
-}
-
-bool read_flag(const Reader& r, const Field& f, bool fallback) {
-  return f.node ? r.choice(f, {"true", "false"}) == 0 : fallback;
-}
-
-// trajectory.orientation: read by a pose task's orientation controller only
-OrientationSpec read_orientation(const Reader& r, const Field& f, const RobotSpec& robot) {
-  r.require_map(f, "a map with mode (normal or fixed) and, for fixed, rpy (rad)");
-  r.check_keys(f, {"mode", "rpy"});
-  if (robot.type != "urdf" || robot.task != TaskKind::kPose) {
-    r.fail(f,
-           fmt::format("expected orientation only with robot.task: pose (no other task holds "
-                       "the tool's orientation), found it with {}",
-                       robot.type != "urdf"
-                           ? fmt::format("robot.type: {}", robot.type)
-                           : fmt::format("robot.task: {}",
-                                         robot.task == TaskKind::kPlanar ? "planar" : "position")));
-  }
-  OrientationSpec spec;
-  const Field mode = r.child(f, "mode");
-  spec.mode =
-      r.choice(mode, {"normal", "fixed"}) == 0 ? OrientationMode::kNormal : OrientationMode::kFixed;
-  const Field rpy = r.child(f, "rpy");
-  if (spec.mode == OrientationMode::kFixed) {
-    spec.rpy = r.numbers(rpy, 3, detail::any_number("rad"));
-  } else if (rpy.node) {
-    r.fail(rpy, fmt::format("expected rpy only with mode fixed (set {}: fixed), found it with "
-                            "mode normal",
-                            mode.path));
-  }
-  return spec;
-}
-
-// raster: the rectangle, the lanes and the speed
-void read_raster(const Reader& r, const Field& f, std::size_t space, TrajectorySpec& spec) {
-  spec.origin = r.numbers(r.child(f, "origin"), space, detail::any_number("m"));
-  const Field u = r.child(f, "u"), v = r.child(f, "v");
-  spec.u = r.nonzero_vector(u, space, "");
-  spec.v = r.nonzero_vector(v, space, "");
-  // the sine of the angle between u and v: |v - (v.u) u| / |v| for a unit u
-  double uu = 0.0, uv = 0.0, vv = 0.0;
-  for (std::size_t i = 0; i < space; ++i) {
-    uu += spec.u[i] * spec.u[i];
-    uv += spec.u[i] * spec.v[i];
-    vv += spec.v[i] * spec.v[i];
-  }
-  const double sine2 = 1.0 - uv * uv / (uu * vv);
-  if (!(sine2 >= Trajectory::kParallelSine * Trajectory::kParallelSine)) {
-    r.expected(
-        v, fmt::format("a direction not parallel to {} (the lanes step across it)", u.path),
-        fmt::format("[{}], parallel to [{}]", fmt::join(spec.v, ", "), fmt::join(spec.u, ", ")));
-  }
-  spec.length = r.number(r.child(f, "length"), positive("m"));
-  spec.width = r.number(r.child(f, "width"), non_negative("m"));
-  const Field spacing = r.child(f, "lane_spacing");
-  spec.lane_spacing = r.number(spacing, positive("m"));
-  const double lanes = Trajectory::raster_lanes(spec.width, spec.lane_spacing);
-  if (!(lanes <= Trajectory::kMaxLanes)) {
-    r.expected(spacing,
-               fmt::format("a spacing that gives at most {} lanes over width {} (m)",
-                           Trajectory::kMaxLanes, show(spec.width)),
-               fmt::format("{} ({} lanes)", show(spec.lane_spacing), show(lanes)));
-  }
-  spec.speed = r.number(r.child(f, "speed"), positive("m/s"));
-  const double lane_time = spec.length / spec.speed;
-  spec.ramp_time =
-      r.number_or(r.child(f, "ramp_time"),
-                  between(0.0, false, lane_time, false, "s",
-                          fmt::format("in [0, length / speed] = [0, {}]", show(lane_time))),
-                  spec.ramp_time);
-}
-
-// waypoints: the points and their time law
-void read_waypoints(const Reader& r, const Field& f, std::size_t space, TrajectorySpec& spec) {
-  const Field points = r.child(f, "points");
-  const std::string what =
-      fmt::format("a list of at least 2 points (each a list of {} numbers, m)", space);
-  const std::vector<Field> items = r.items(points, what);
-  if (items.size() < 2) r.expected(points, what);
-  for (const Field& item : items) {
-    spec.points.push_back(r.numbers(item, space, detail::any_number("m")));
-  }
-  const std::size_t n = items.size();
-  const Field law = r.child(f, "time_law");
-  if (law.node) {
-    spec.time_law =
-        r.choice(law, {"quintic", "trapezoidal"}) == 0 ? TimeLaw::kQuintic : TimeLaw::kTrapezoidal;
-  }
-  const Field durations = r.child(f, "durations"), times = r.child(f, "times");
-  const Field vmax = r.child(f, "max_velocity"), amax = r.child(f, "max_acceleration");
-  if (spec.time_law == TimeLaw::kTrapezoidal) {
-    for (const Field* other : {&durations, &times}) {
-      if (other->node) {
-        r.expected(*other, fmt::format("no {} with time_law trapezoidal (its segments take the "
-                                       "least time within max_velocity and max_acceleration)",
-                                       other == &durations ? "durations" : "times"));
-      }
-    }
-    spec.max_velocity = r.number(vmax, positive("m/s"));
-    spec.max_acceleration = r.number(amax, positive("m/s^2"));
-    return;
-  }
-  for (const Field* other : {&vmax, &amax}) {
-    if (other->node) {
-      r.fail(*other, fmt::format("expected {} only with time_law trapezoidal (set {}: "
-                                 "trapezoidal), found it with time_law quintic",
-                                 other == &vmax ? "max_velocity" : "max_acceleration", law.path));
-    }
-  }
-  if (durations.node && times.node) {
-    r.fail(times, "expected either durations or times, found both");
-  }
-  if (durations.node) {
-    spec.durations = r.numbers(durations, n - 1, positive("s"));
-    return;
-  }
-  if (!times.node) {
-    r.expected(durations,
-               fmt::format("durations (a list of {} numbers > 0, s, one per segment) or times "
-                           "(a list of {} increasing numbers >= 0, s, one per point) with time_law "
-                           "quintic",
-                           n - 1, n));
-  }
-  spec.times = r.numbers(times, n, non_negative("s"));
-  const std::vector<Field> time_items = r.items(times, "a list");
-  for (std::size_t i = 1; i < n; ++i) {
-    if (!(spec.times[i] > spec.times[i - 1])) {
-      r.expected(time_items[i], fmt::format("a number > {} = {} (s, the points in order)",
-                                            time_items[i - 1].path, show(spec.times[i - 1])));
-    }
-  }
-}
-
-// trajectory: its points and directions live in the surface's space (`space` axes)
-TrajectorySpec read_trajectory(const Reader& r, const Field& f, std::size_t space,
-                               const RobotSpec& robot) {
-  static const std::vector<KeySet> kSets{
-      {"circle",
-       {"type", "center", "radius", "angular_velocity", "phase", "normal", "project",
-        "orientation"}},
-      {"line", {"type", "start", "velocity", "project", "orientation"}},
-      {"hold", {"type", "point", "project", "orientation"}},
-      {"raster",
-       {"type", "origin", "u", "v", "length", "width", "lane_spacing", "speed", "ramp_time",
-        "project", "orientation"}},
-      {"waypoints",
-       {"type", "points", "time_law", "durations", "times", "max_velocity", "max_acceleration",
-        "project", "orientation"}}};
-  r.require_map(f, "a map with type (circle, line, hold, raster or waypoints) and its keys");
-  TrajectorySpec spec;
-  switch (read_variant(r, f, "type", kSets)) {
-    case 0: {
-      spec.type = TrajectoryType::kCircle;
-      spec.center = r.numbers(r.child(f, "center"), space, detail::any_number("m"));
-      spec.radius = r.number(r.child(f, "radius"), positive("m"));
-      spec.angular_velocity = r.number(r.child(f, "angular_velocity"), detail::any_number("rad/s"));
-      spec.phase = r.number_or(r.child(f, "phase"), detail::any_number("rad"), spec.phase);
-      const Field normal = r.child(f, "normal");
-      if (normal.node && space != 3) {
-        r.expected(normal, fmt::format("no normal with a {}-D surface (a planar circle lies in "
-                                       "the task's plane)",
-                                       space));
-      }
-      if (normal.node) spec.normal = r.nonzero_vector(normal, space, "");
-      break;
-    }
-    case 1:
-      spec.type = TrajectoryType::kLine;
-      spec.start = r.numbers(r.child(f, "start"), space, detail::any_number("m"));
-      spec.velocity = r.numbers(r.child(f, "velocity"), space, detail::any_number("m/s"));
-      break;
-    case 2:
-      spec.type = TrajectoryType::kHold;
-      spec.point = r.numbers(r.child(f, "point"), space, detail::any_number("m"));
-      break;
-    case 3:
-      spec.type = TrajectoryType::kRaster;
-      read_raster(r, f, space, spec);
-      break;
-    default:
-      spec.type = TrajectoryType::kWaypoints;
-      read_waypoints(r, f, space, spec);
-      break;
-  }
-  spec.project = read_flag(r, r.child(f, "project"), spec.project);
-  const Field orientation = r.child(f, "orientation");
-  if (orientation.node) spec.orientation = read_orientation(r, orientation, robot);
-  return spec;
 }
 
 ForceSpec read_force(const Reader& r, const Field& f) {
@@ -964,9 +454,9 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
     for (std::string_view key : {"at", "elbow", "velocity", "q_rest"}) {
       const Field other = r.child(f, key);
       if (other.node) {
-        r.fail(other, fmt::format("expected either at: reference (with elbow, velocity) or an "
-                                  "explicit q (with dq), found {} together with q",
-                                  key));
+        r.expected(other,
+                   "either at: reference (with elbow, velocity) or an explicit q (with dq)",
+                   fmt::format("{} together with q", key));
       }
     }
     spec.at_reference = false;
@@ -975,7 +465,7 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
         dq.node ? r.numbers(dq, dof, detail::any_number("rad/s")) : std::vector<double>(dof, 0.0);
     return spec;
   }
-  if (dq.node) r.fail(dq, "expected dq only together with an explicit q, found dq without q");
+  if (dq.node) r.expected(dq, "dq only together with an explicit q", "dq without q");
   const Field at = r.child(f, "at");
   if (at.node) r.choice(at, {"reference"});
   const Field elbow = r.child(f, "elbow");
@@ -1119,8 +609,7 @@ Scenario build(const Reader& r, const detail::TreeNode& root_node) {
 }
 
 [[noreturn]] void internal_error(const std::string& source, std::string_view what) {
-  throw ScenarioError(detail::format_error(
-      source, {}, "", fmt::format("could not load the scenario (internal error: {})", what)));
+  detail::fail(source, {}, "", fmt::format("could not load the scenario (internal error: {})", what));
 }
 
 }  // namespace
@@ -1129,9 +618,9 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& s
                                    const std::vector<Override>& overrides) {
   try {
     if (text.size() > detail::kMaxFileBytes) {
-      detail::fail(source, {}, "",
-                   fmt::format("expected a scenario of at most {} bytes, found {} bytes",
-                               detail::kMaxFileBytes, text.size()));
+      detail::fail_expected(source, {}, "",
+                            fmt::format("a scenario of at most {} bytes", detail::kMaxFileBytes),
+                            fmt::format("{} bytes", text.size()));
     }
     detail::TreeNode root = detail::parse_document(text, source);
     for (const Override& o : overrides) detail::apply_override(root, o, source);

@@ -70,9 +70,9 @@ void apply_override(TreeNode& root, const Override& override_value, const std::s
   const Where here{0, true};
   std::vector<Segment> segments;
   if (!split_path(override_value.path, segments)) {
-    fail(source, here, override_value.path,
-         "expected a key path like contact.stiffness or disturbances[0].magnitude, found a "
-         "malformed path");
+    fail_expected(source, here, override_value.path,
+                  "a key path like contact.stiffness or disturbances[0].magnitude",
+                  "a malformed path");
   }
   TreeNode value = parse_override_value(override_value.value, source, override_value.path);
 
@@ -81,15 +81,15 @@ void apply_override(TreeNode& root, const Override& override_value, const std::s
   for (const Segment& s : segments) {
     if (s.is_index) {
       if (node->kind != TreeNode::Kind::kList) {
-        fail(source, here, walked,
-             fmt::format("expected a list to take item [{}] of, found {}", s.index,
-                         describe(*node)));
+        fail_expected(source, here, walked, fmt::format("a list to take item [{}] of", s.index),
+                      describe(*node));
       }
       if (s.index >= node->items.size()) {
-        fail(source, here, fmt::format("{}[{}]", walked, s.index),
-             fmt::format("expected an index below {} (the list has {} item{}), found {}",
-                         node->items.size(), node->items.size(), node->items.size() == 1 ? "" : "s",
-                         s.index));
+        fail_expected(source, here, fmt::format("{}[{}]", walked, s.index),
+                      fmt::format("an index below {} (the list has {} item{})",
+                                  node->items.size(), node->items.size(),
+                                  node->items.size() == 1 ? "" : "s"),
+                      std::to_string(s.index));
       }
       node = &node->items[s.index];
       walked += fmt::format("[{}]", s.index);
@@ -100,8 +100,8 @@ void apply_override(TreeNode& root, const Override& override_value, const std::s
       node->where = here;
     }
     if (node->kind != TreeNode::Kind::kMap) {
-      fail(source, here, walked.empty() ? std::string("(top level)") : walked,
-           fmt::format("expected a map to set '{}' in, found {}", s.key, describe(*node)));
+      fail_expected(source, here, walked.empty() ? std::string("(top level)") : walked,
+                    fmt::format("a map to set '{}' in", s.key), describe(*node));
     }
     walked += walked.empty() ? s.key : "." + s.key;
     TreeNode* child = node->find(s.key);

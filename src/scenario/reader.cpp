@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 namespace fuzzyforce::detail {
 
@@ -86,6 +87,18 @@ Range non_negative(std::string unit) {
   return r;
 }
 
+Range between(double lo, bool lo_open, double hi, bool hi_open, std::string unit,
+              std::string bounds) {
+  Range out;
+  out.lo = lo;
+  out.lo_open = lo_open;
+  out.hi = hi;
+  out.hi_open = hi_open;
+  out.unit = std::move(unit);
+  out.bounds = std::move(bounds);
+  return out;
+}
+
 std::string_view closest_match(std::string_view word,
                                const std::vector<std::string_view>& options) {
   const std::string w = lower(word);
@@ -119,8 +132,8 @@ std::string join(const std::vector<std::string_view>& words) {
 
 std::string show(double v) { return fmt::format("{}", v); }
 
-void Reader::fail(const Field& field, std::string_view message) const {
-  detail::fail(source_, field.where, field.path, message);
+void Reader::fail(const Field& field, std::string_view message, ErrorKind kind) const {
+  detail::fail(source_, field.where, field.path, message, kind);
 }
 
 void Reader::expected(const Field& field, std::string_view what) const {
@@ -128,7 +141,7 @@ void Reader::expected(const Field& field, std::string_view what) const {
 }
 
 void Reader::expected(const Field& field, std::string_view what, std::string_view found) const {
-  fail(field, fmt::format("expected {}, found {}", what, found));
+  detail::fail_expected(source_, field.where, field.path, what, found);
 }
 
 void Reader::require_map(const Field& field, std::string_view what) const {
@@ -180,7 +193,7 @@ void Reader::check_keys(const Field& map, const std::vector<std::string_view>& a
     } else {
       message += did_you_mean(e.key, allowed);
     }
-    fail(key, message);
+    fail(key, message, users.empty() ? ErrorKind::kUnknownKey : ErrorKind::kOtherVariantKey);
   }
 }
 
@@ -261,6 +274,34 @@ std::string Reader::text(const Field& field, std::string_view what) const {
     }
   }
   return field.node->text;
+}
+
+std::size_t read_variant(const Reader& r, const Field& map, std::string_view selector,
+                         const std::vector<KeySet>& sets) {
+  std::vector<std::string_view> names;
+  std::vector<std::string_view> all_keys;
+  for (const KeySet& set : sets) {
+    names.push_back(set.name);
+    for (std::string_view key : set.keys) {
+      if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
+        all_keys.push_back(key);
+      }
+    }
+  }
+  const Field chosen = r.child(map, selector);
+  if (chosen.node == nullptr) {
+    r.check_keys(map, all_keys);
+    r.expected(chosen, "one of " + join(names));
+  }
+  const std::size_t index = r.choice(chosen, names);
+  r.check_keys(map, sets[index].keys, selector, sets[index].name, sets);
+  return index;
+}
+
+std::string resolve_path(const std::string& source, const std::string& file) {
+  const std::filesystem::path p(file);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(source).parent_path() / p).lexically_normal().string();
 }
 
 }  // namespace fuzzyforce::detail

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace fuzzyforce::detail {
 
@@ -19,27 +20,6 @@ namespace {
 constexpr int kMaxDepth = 64;
 constexpr std::size_t kMaxNodes = 100000;
 constexpr std::size_t kMaxShown = 40;
-
-// printable, single-line copy of arbitrary bytes
-std::string one_line(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (u < 0x20 || u == 0x7f) {
-      out += fmt::format("\\x{:02x}", u);
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
 
 int line_of(const YAML::Mark& mark, int fallback) {
   return (mark.is_null() || mark.line < 0) ? fallback : mark.line + 1;
@@ -86,16 +66,16 @@ void check_text(std::string_view text, const std::string& source) {
     const auto u = static_cast<unsigned char>(text[i]);
     if (u < 0x80) {
       if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f) {
-        fail(source, {line_at_offset(text, i), false}, "",
-             fmt::format("expected a YAML text file, found binary data (byte 0x{:02x})", u));
+        fail_expected(source, {line_at_offset(text, i), false}, "", "a YAML text file",
+                      fmt::format("binary data (byte 0x{:02x})", u));
       }
       ++i;
       continue;
     }
     const std::size_t n = utf8_length(text, i);
     if (n == 0) {
-      fail(source, {line_at_offset(text, i), false}, "",
-           fmt::format("expected a UTF-8 text file, found binary data (byte 0x{:02x})", u));
+      fail_expected(source, {line_at_offset(text, i), false}, "", "a UTF-8 text file",
+                    fmt::format("binary data (byte 0x{:02x})", u));
     }
     i += n;
   }
@@ -131,8 +111,8 @@ class TreeBuilder : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto it = anchors_.find(anchor);
     if (it == anchors_.end()) {
-      fail(source_, at(mark), next_path(),
-           "expected an alias to a complete node, found a recursive alias");
+      fail_expected(source_, at(mark), next_path(), "an alias to a complete node",
+                    "a recursive alias");
     }
     count(count_nodes(it->second), at(mark));
     finish(TreeNode(it->second), 0);
@@ -192,9 +172,8 @@ class TreeBuilder : public YAML::EventHandler {
   void count(std::size_t n, Where where) {
     nodes_ += n;
     if (nodes_ > kMaxNodes) {
-      fail(source_, where, next_path(),
-           fmt::format("expected at most {} YAML nodes, found more (aliases expanding?)",
-                       kMaxNodes));
+      fail_expected(source_, where, next_path(), fmt::format("at most {} YAML nodes", kMaxNodes),
+                    "more (aliases expanding?)");
     }
   }
 
@@ -206,8 +185,8 @@ class TreeBuilder : public YAML::EventHandler {
     frame.path = next_path();
     count(1, frame.node.where);
     if (stack_.size() >= static_cast<std::size_t>(kMaxDepth)) {
-      fail(source_, frame.node.where, frame.path,
-           fmt::format("expected at most {} nested levels, found more", kMaxDepth));
+      fail_expected(source_, frame.node.where, frame.path,
+                    fmt::format("at most {} nested levels", kMaxDepth), "more");
     }
     stack_.push_back(std::move(frame));
   }
@@ -231,8 +210,8 @@ class TreeBuilder : public YAML::EventHandler {
     }
     if (!top.has_key) {
       if (node.kind != TreeNode::Kind::kScalar) {
-        fail(source_, node.where, top.path,
-             fmt::format("expected a key name, found {} as a key", describe(node)));
+        fail_expected(source_, node.where, top.path, "a key name",
+                      fmt::format("{} as a key", describe(node)));
       }
       for (const auto& seen : top.node.entries) {
         if (seen.key == node.text) {
@@ -274,12 +253,12 @@ std::optional<TreeNode> parse_yaml(std::string_view text, const std::string& sou
     TreeBuilder second(source, from_override, path);
     if (parser.HandleNextDocument(second) && second.root() &&
         second.root()->kind != TreeNode::Kind::kNull) {
-      fail(source, second.root()->where, path, "expected one YAML document, found a second one");
+      fail_expected(source, second.root()->where, path, "one YAML document", "a second one");
     }
     return std::move(first.root());
   } catch (const YAML::Exception& e) {
     const Where where = from_override ? Where{0, true} : Where{line_of(e.mark, 1), false};
-    fail(source, where, path, fmt::format("expected valid YAML, found a syntax error ({})", e.msg));
+    fail_expected(source, where, path, "valid YAML", fmt::format("a syntax error ({})", e.msg));
   }
 }
 
@@ -299,37 +278,43 @@ TreeNode* TreeNode::find(std::string_view key) {
   return nullptr;
 }
 
-std::string format_error(const std::string& source, Where where, std::string_view path,
-                         std::string_view message) {
-  std::string out = one_line(source);
-  if (where.from_override) {
-    out += ": " + one_line(path) + " (from --set)";
-  } else {
-    if (where.line > 0) out += fmt::format(":{}", where.line);
-    if (!path.empty()) out += ": " + one_line(path);
-  }
-  out += ": ";
-  out += one_line(message);
-  return out;
+ErrorParts error_at(const std::string& source, Where where, std::string_view path) {
+  ErrorParts parts;
+  parts.source = source;
+  parts.from_set = where.from_override;
+  parts.line = where.from_override ? 0 : where.line;
+  parts.path = std::string(path);
+  return parts;
 }
 
-void fail(const std::string& source, Where where, std::string_view path, std::string_view message) {
-  throw ScenarioError(format_error(source, where, path, message));
+void fail(const std::string& source, Where where, std::string_view path, std::string_view message,
+          ErrorKind kind) {
+  ErrorParts parts = error_at(source, where, path);
+  parts.detail = std::string(message);
+  parts.kind = kind;
+  throw ScenarioError(std::move(parts));
+}
+
+void fail_expected(const std::string& source, Where where, std::string_view path,
+                   std::string_view expected, std::string_view found) {
+  ErrorParts parts = error_at(source, where, path);
+  parts.expected = std::string(expected);
+  parts.found = std::string(found);
+  throw ScenarioError(std::move(parts));
 }
 
 TreeNode parse_document(std::string_view text, const std::string& source) {
   check_text(text, source);
   std::optional<TreeNode> parsed = parse_yaml(text, source, false, "");
   if (!parsed || parsed->kind == TreeNode::Kind::kNull) {
-    fail(source, {1, false}, "",
-         "expected a map of scenario keys (name, robot, surface, ...), found an empty document");
+    fail_expected(source, {1, false}, "", "a map of scenario keys (name, robot, surface, ...)",
+                  "an empty document");
   }
   TreeNode root = std::move(*parsed);
   if (root.kind != TreeNode::Kind::kMap) {
-    fail(source, root.where, "",
-         fmt::format("expected a map of scenario keys (name, robot, surface, ...) at the top "
-                     "level, found {}",
-                     describe(root)));
+    fail_expected(source, root.where, "",
+                  "a map of scenario keys (name, robot, surface, ...) at the top level",
+                  describe(root));
   }
   return root;
 }

@@ -120,56 +120,36 @@ std::string to_flow(const TreeNode& node) {
   return "null";
 }
 
-LoaderMessage split_loader_message(std::string_view message, std::string_view source) {
-  LoaderMessage m;
-  if (message.substr(0, source.size()) != source) {
-    m.rest = std::string(message);
-    return m;
+ErrorParts rejection_parts(const ScenarioError& error, std::string_view base) {
+  const ErrorParts& parts = error.parts();
+  ErrorParts out;
+  if (!error.structured() || parts.source != base) {
+    out.detail = error.what();
+    return out;
   }
-  std::string_view s = message.substr(source.size());
-  if (s.size() > 1 && s[0] == ':' && std::isdigit(static_cast<unsigned char>(s[1]))) {
-    std::size_t i = 1;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      m.line = m.line * 10 + (s[i] - '0');
-      ++i;
-    }
-    s.remove_prefix(i);
-  }
-  if (s.substr(0, 2) == ": ") s.remove_prefix(2);
-  const std::size_t colon = s.find(": ");
-  if (colon != std::string_view::npos) {
-    std::string_view path = s.substr(0, colon);
-    constexpr std::string_view kSet = " (from --set)";
-    if (path.size() > kSet.size() && path.substr(path.size() - kSet.size()) == kSet) {
-      m.from_set = true;
-      path.remove_suffix(kSet.size());
-    }
-    if (!path.empty() && std::all_of(path.begin(), path.end(), is_path_char)) {
-      m.path = std::string(path);
-      s.remove_prefix(colon + 2);
-    } else {
-      m.from_set = false;
-    }
-  }
-  m.rest = std::string(s);
-  return m;
+  if (std::all_of(parts.path.begin(), parts.path.end(), is_path_char)) return parts;
+  // a key no override can name (e.g. with a space): its path is part of the message
+  out.source = parts.source;
+  out.line = parts.line;
+  out.kind = parts.kind;
+  out.detail = fmt::format("{}{}: {}", one_line(parts.path), parts.from_set ? " (from --set)" : "",
+                           parts.message());
+  return out;
 }
 
-std::string reword_rejection(std::string_view message, std::string_view base,
+std::string reword_rejection(const ErrorParts& rejection, std::string_view base,
                              const Override& cause) {
-  const LoaderMessage m = split_loader_message(message, base);
+  const ErrorParts& m = rejection;
   std::string where;
   if (!m.path.empty() && m.path != cause.path) {
     const std::string at =
         m.from_set || m.line == 0 ? std::string() : fmt::format("{}:{}, ", base, m.line);
     where = fmt::format(" ({}with {} = {})", at, cause.path, detail::shorten(cause.value));
   }
-  constexpr std::string_view kFound = ", found ";
-  const std::size_t found = m.rest.find(kFound);
-  if (!m.path.empty() && m.rest.rfind("expected ", 0) == 0 && found != std::string::npos) {
-    return m.rest.substr(0, found) + " for " + m.path + where + m.rest.substr(found);
+  if (!m.path.empty() && !m.expected.empty()) {
+    return fmt::format("expected {} for {}{}, found {}", m.expected, m.path, where, m.found);
   }
-  return (m.path.empty() ? std::string() : m.path + ": ") + m.rest + where;
+  return (m.path.empty() ? std::string() : m.path + ": ") + m.message() + where;
 }
 
 PlotColumns plot_columns(const SweepSpec& spec) {

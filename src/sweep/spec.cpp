@@ -211,8 +211,7 @@ class SweepReader {
     try {
       load_scenario_from_string(spec_.bases[base].text, spec_.bases[base].path, values_of(blame));
     } catch (const ScenarioError& e) {
-      const sweep_detail::LoaderMessage m =
-          sweep_detail::split_loader_message(e.what(), spec_.bases[base].path);
+      const ErrorParts m = sweep_detail::rejection_parts(e, spec_.bases[base].path);
       const auto names = [&](const Entry& b) {
         const std::string& k = b.value.path;
         return m.path == k || (m.path.size() > k.size() && m.path.compare(0, k.size(), k) == 0 &&
@@ -224,10 +223,9 @@ class SweepReader {
       }
       if (names(own) || at == nullptr) at = &own;
       // an unknown key is the key path's fault, not the value's
-      const bool key_fault = m.path == at->value.path && m.rest.rfind("unknown key", 0) == 0;
-      std::string message =
-          sweep_detail::reword_rejection(e.what(), spec_.bases[base].path, at->value);
-      if (m.rest.find("' applies to ") != std::string::npos) {
+      const bool key_fault = m.path == at->value.path && m.kind != ErrorKind::kValue;
+      std::string message = sweep_detail::reword_rejection(m, spec_.bases[base].path, at->value);
+      if (m.kind == ErrorKind::kOtherVariantKey) {
         message += "; give the values their own keys or base with with: (docs/sweeps.md)";
       }
       r_.fail(key_fault && at->key.node ? at->key : at->field, message);

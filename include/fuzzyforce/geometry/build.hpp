@@ -1,6 +1,7 @@
 #pragma once
 /// \file build.hpp
-/// surface spec to Surface: throws std::invalid_argument with an expected/got message.
+/// surface spec to Surface: throws std::invalid_argument with an expected/got message (for a
+/// file's surface, a SpecError whose subject is surface.file).
 
 #include <memory>
 

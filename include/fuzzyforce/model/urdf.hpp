@@ -26,7 +26,8 @@ struct UrdfChainOptions {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
 };
 
-/// Read `file`. Throws std::invalid_argument with one line `FILE: what: expected ..., found ...`
+/// Read `file`. Throws a SpecError (core/error.hpp; source FILE, subject the key, e.g.
+/// robot.tip) with one line `FILE: key: expected ..., found ...`
 /// for a missing or unparsable file, an unknown link, a base that is not an ancestor of the tip,
 /// an unsupported joint type (floating, planar) on the path, or a chain of more than kMaxDof
 /// moving joints.

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
@@ -21,18 +22,14 @@ std::vector<double> range_values(double start, double stop, std::size_t count, b
 /// (`[1, 0]`, `{type: hold, point: [0.8, -0.1]}`, a quoted string stays quoted).
 std::string to_flow(const detail::TreeNode& node);
 
-/// A loader message `SOURCE[:LINE][: PATH[ (from --set)]]: REST`, split.
-struct LoaderMessage {
-  int line = 0;
-  bool from_set = false;
-  std::string path;
-  std::string rest;
-};
-LoaderMessage split_loader_message(std::string_view message, std::string_view source);
+/// The loader's rejection of `base` as the sweep reads it: the error's parts when it is about
+/// `base` and its key path is a plain one (letters, digits, _ - . [ ]: what an override can
+/// name); else no line, no path and the whole message as detail.
+ErrorParts rejection_parts(const ScenarioError& error, std::string_view base);
 
 /// The message for the sweep file when the loader rejects `base` with override `cause`:
 /// `expected X for PATH, found Y` (with where in the base and which override, when they differ).
-std::string reword_rejection(std::string_view message, std::string_view base,
+std::string reword_rejection(const ErrorParts& rejection, std::string_view base,
                              const Override& cause);
 
 /// The columns a figure can use: numeric grid axes of more than one value, draws, categorical

@@ -40,6 +40,9 @@ struct Range {
 Range any_number(std::string unit = {});
 Range positive(std::string unit = {});
 Range non_negative(std::string unit = {});
+/// [lo, hi], each end open or closed, with its unit and (when not empty) its bounds text.
+Range between(double lo, bool lo_open, double hi, bool hi_open, std::string unit,
+              std::string bounds);
 
 /// The allowed keys of one variant of a section (e.g. surface type `line`).
 struct KeySet {
@@ -60,7 +63,8 @@ class Reader {
 
   const std::string& source() const { return source_; }
 
-  [[noreturn]] void fail(const Field& field, std::string_view message) const;
+  [[noreturn]] void fail(const Field& field, std::string_view message,
+                         ErrorKind kind = ErrorKind::kValue) const;
   /// `path: expected <what>, found <describe(node)>` ("found nothing (missing key)" if missing).
   [[noreturn]] void expected(const Field& field, std::string_view what) const;
   [[noreturn]] void expected(const Field& field, std::string_view what,
@@ -102,6 +106,15 @@ class Reader {
  private:
   std::string source_;
 };
+
+/// The variant of the section `map` its selector key (`type` or `model`) names, as an index into
+/// `sets`, after checking the map's keys against the variant's (suggesting another variant's).
+std::size_t read_variant(const Reader& r, const Field& map, std::string_view selector,
+                         const std::vector<KeySet>& sets);
+
+/// A file's path as written in the scenario (a URDF, a workpiece), resolved against the folder
+/// of the scenario file `source` (an absolute path as it is), lexically normal.
+std::string resolve_path(const std::string& source, const std::string& file);
 
 /// "a, b, c"
 std::string join(const std::vector<std::string_view>& words);

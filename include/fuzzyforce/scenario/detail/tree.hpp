@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 
 namespace fuzzyforce::detail {
@@ -47,13 +48,16 @@ struct TreeEntry {
 /// Largest scenario file accepted, bytes.
 inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 20;
 
-/// `SOURCE:LINE: PATH: MESSAGE` (or `SOURCE: PATH (from --set): MESSAGE`), made one line.
-std::string format_error(const std::string& source, Where where, std::string_view path,
-                         std::string_view message);
+/// The parts of an error at `where` (a line, or --set) of `source`, about key `path`.
+ErrorParts error_at(const std::string& source, Where where, std::string_view path);
 
-/// Throws ScenarioError with format_error(...).
+/// Throws the ScenarioError `SOURCE:LINE: PATH: MESSAGE` (or `SOURCE: PATH (from --set):
+/// MESSAGE`; see format_error), of `kind`.
 [[noreturn]] void fail(const std::string& source, Where where, std::string_view path,
-                       std::string_view message);
+                       std::string_view message, ErrorKind kind = ErrorKind::kValue);
+/// Throws the ScenarioError `SOURCE:LINE: PATH: expected EXPECTED, found FOUND`.
+[[noreturn]] void fail_expected(const std::string& source, Where where, std::string_view path,
+                                std::string_view expected, std::string_view found);
 
 /// Reads a scenario file (size-capped); throws ScenarioError for a missing, unreadable,
 /// directory or oversized file.
