@@ -480,8 +480,8 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
     j += "    {";
     for (std::size_t c = 0; c < t.header.size(); ++c) {
       const std::string& v = c < t.rows[i].size() ? t.rows[i][c] : std::string();
-      j += fmt::format("{}{}: ", c ? ", " : "", json_string(t.header[c]));
-      j += text.count(t.header[c]) ? json_string(v) : json_num(t.num(t.rows[i], t.header[c]));
+      j += fmt::format("{}{}: ", c ? ", " : "", json_literal(t.header[c]));
+      j += text.count(t.header[c]) ? json_literal(v) : json_num(t.num(t.rows[i], t.header[c]));
     }
     j += i + 1 < t.rows.size() ? "},\n" : "}\n";
   }
@@ -493,8 +493,8 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
         "    {{\"arm\": {}, \"condition\": {}, \"contact\": {}, \"ours\": {}, \"theirs\": {}, "
         "\"ours_margin_N\": {}, \"theirs_margin_N\": {}, \"theirs_opens_without_pulse\": {}, "
         "\"ours_opens_without_pulse\": {}, \"ratio\": {}}}{}\n",
-        json_string(r.arm), json_string(r.condition), json_string(r.contact), json_string(r.ours),
-        json_string(r.theirs), json_num(r.ours_margin), json_num(r.theirs_margin),
+        json_literal(r.arm), json_literal(r.condition), json_literal(r.contact), json_literal(r.ours),
+        json_literal(r.theirs), json_num(r.ours_margin), json_num(r.theirs_margin),
         r.theirs_opens ? "true" : "false", r.ours_opens ? "true" : "false", json_num(r.ratio),
         i + 1 < ratios.size() ? "," : "");
   }
@@ -507,7 +507,7 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
         items.push_back(fmt::format(
             "    {{\"arm\": {}, \"condition\": {}, \"rank\": {}, \"controller\": {}, "
             "\"mean_rank\": {}}}",
-            json_string(arm), json_string(cond), i + 1, json_string(rk.ctrls[i]),
+            json_literal(arm), json_literal(cond), i + 1, json_literal(rk.ctrls[i]),
             json_num(rk.mean.at(rk.ctrls[i]))));
       }
     }

@@ -2,7 +2,7 @@
 
 namespace fuzzyforce {
 
-void append_json_string(std::string& out, std::string_view s, JsonTarget target) {
+void append_json_literal(std::string& out, std::string_view s, JsonTarget target) {
   constexpr char kHex[] = "0123456789abcdef";
   const bool script = target == JsonTarget::kHtmlScript;
   out.reserve(out.size() + s.size() + 2);
@@ -30,9 +30,9 @@ void append_json_string(std::string& out, std::string_view s, JsonTarget target)
   out += '"';
 }
 
-std::string json_string(std::string_view s, JsonTarget target) {
+std::string json_literal(std::string_view s, JsonTarget target) {
   std::string out;
-  append_json_string(out, s, target);
+  append_json_literal(out, s, target);
   return out;
 }
 

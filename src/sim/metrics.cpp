@@ -130,8 +130,8 @@ std::string Metrics::to_json() const {
       out += fmt::format("  \"{}\": {},\n", k, json_number(v));
     }
   }
-  out += fmt::format("  \"status\": {},\n", json_string(status));
-  out += fmt::format("  \"failure\": {}\n}}\n", json_string(failure));
+  out += fmt::format("  \"status\": {},\n", json_literal(status));
+  out += fmt::format("  \"failure\": {}\n}}\n", json_literal(failure));
   return out;
 }
 

@@ -232,8 +232,8 @@ std::string slurm_record_json(const SlurmRecord& r) {
   return fmt::format(
       "{{\n  \"sweep\": {},\n  \"fingerprint\": {},\n  \"runs\": {},\n  \"shards\": {},\n"
       "  \"array_job\": {},\n  \"merge_job\": {}\n}}\n",
-      json_string(r.sweep), json_string(r.fingerprint), r.runs, r.shards, json_string(r.array_job),
-      json_string(r.merge_job));
+      json_literal(r.sweep), json_literal(r.fingerprint), r.runs, r.shards, json_literal(r.array_job),
+      json_literal(r.merge_job));
 }
 
 SlurmRecord read_slurm_record(const std::string& path) {

@@ -172,7 +172,7 @@ std::size_t merge_stretches(const std::vector<Stretch>& stretches, const std::st
 
 std::string json_list(const std::vector<std::string>& items) {
   std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_string(items[i]);
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_literal(items[i]);
   return out + "]";
 }
 
@@ -325,9 +325,9 @@ std::string sweep_info_json(const SweepInfo& i) {
       "  \"shards\": {},\n  \"header\": {},\n  \"plot\": {{\"kind\": {}, \"metric\": {}, "
       "\"label\": {}, \"x\": {}, \"y\": {}, \"log_x\": {}, \"log_y\": {}, \"series\": {}}}\n"
       "}}\n",
-      json_string(i.sweep), json_string(i.fingerprint), i.runs, i.shard, i.shards,
-      json_string(i.header), json_string(kPlotKinds[static_cast<int>(p.kind)]),
-      json_string(p.metric), json_string(p.label), json_string(p.x), json_string(p.y), p.log_x,
+      json_literal(i.sweep), json_literal(i.fingerprint), i.runs, i.shard, i.shards,
+      json_literal(i.header), json_literal(kPlotKinds[static_cast<int>(p.kind)]),
+      json_literal(p.metric), json_literal(p.label), json_literal(p.x), json_literal(p.y), p.log_x,
       p.log_y, json_list(p.series));
 }
 

@@ -31,17 +31,17 @@ TEST(JsonString, EscapesQuotesBackslashesAndEveryControlCharacter) {
       {"fuzzy_unidirectional", R"("fuzzy_unidirectional")"},
   };
   for (const auto& [in, out] : cases) {
-    EXPECT_EQ(json_string(in), out) << in;
+    EXPECT_EQ(json_literal(in), out) << in;
     std::string appended = "x:";
-    append_json_string(appended, in);
+    append_json_literal(appended, in);
     EXPECT_EQ(appended, "x:" + out) << in;
   }
 }
 
 TEST(JsonString, ScriptTargetAlsoEscapesTheHtmlCharacters) {
-  EXPECT_EQ(json_string("</script> & <b>", JsonTarget::kHtmlScript),
+  EXPECT_EQ(json_literal("</script> & <b>", JsonTarget::kHtmlScript),
             R"("\u003c/script\u003e \u0026 \u003cb\u003e")");
-  EXPECT_EQ(json_string("a\n\"\\\x02", JsonTarget::kHtmlScript), R"("a\n\"\\\u0002")");
+  EXPECT_EQ(json_literal("a\n\"\\\x02", JsonTarget::kHtmlScript), R"("a\n\"\\\u0002")");
   EXPECT_EQ(view::json_string("<"), R"("\u003c")");
 }
 
@@ -49,7 +49,7 @@ TEST(JsonString, EveryByteRoundTripsThroughTheParser) {
   std::string all;
   for (int c = 0; c < 256; ++c) all += static_cast<char>(c);
   for (const JsonTarget target : {JsonTarget::kFile, JsonTarget::kHtmlScript}) {
-    const std::string lit = json_string(all, target);
+    const std::string lit = json_literal(all, target);
     for (const char c : lit) EXPECT_GE(static_cast<unsigned char>(c), 0x20);
     const view::JsonValue v = view::parse_json(lit, "test");
     ASSERT_EQ(v.kind, view::JsonValue::Kind::kString);

@@ -15,10 +15,10 @@ enum class JsonTarget { kFile, kHtmlScript };
 /// Appends `s` to `out` as a JSON string literal, quotes included: '"' and '\' are escaped, every
 /// control character below 0x20 is written as \b, \f, \n, \r, \t or \u00xx (lowercase hex), and
 /// every other byte (UTF-8 sequences, DEL) is copied unchanged.
-void append_json_string(std::string& out, std::string_view s,
+void append_json_literal(std::string& out, std::string_view s,
                         JsonTarget target = JsonTarget::kFile);
 
-/// `s` as a JSON string literal (see append_json_string).
-std::string json_string(std::string_view s, JsonTarget target = JsonTarget::kFile);
+/// `s` as a JSON string literal (see append_json_literal).
+std::string json_literal(std::string_view s, JsonTarget target = JsonTarget::kFile);
 
 }  // namespace fuzzyforce

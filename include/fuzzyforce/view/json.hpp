@@ -16,7 +16,7 @@ namespace fuzzyforce::view {
 
 /// `s` as a JSON string literal (quotes included), safe inside an HTML <script> element.
 inline std::string json_string(std::string_view s) {
-  return fuzzyforce::json_string(s, JsonTarget::kHtmlScript);
+  return json_literal(s, JsonTarget::kHtmlScript);
 }
 
 /// A number for display: 7 significant digits (null for NaN and infinities, which JSON lacks).
