@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "fuzzyforce/io/json.hpp"
+#include "fuzzyforce/io/process.hpp"
 #include "fuzzyforce/scenario/detail/reader.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
@@ -20,19 +22,6 @@ namespace fs = std::filesystem;
 bool is_file(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec);
-}
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 // a Slurm job name: letters, digits, '-', '_', '.'
@@ -243,8 +232,8 @@ std::string slurm_record_json(const SlurmRecord& r) {
   return fmt::format(
       "{{\n  \"sweep\": {},\n  \"fingerprint\": {},\n  \"runs\": {},\n  \"shards\": {},\n"
       "  \"array_job\": {},\n  \"merge_job\": {}\n}}\n",
-      json_string(r.sweep), json_string(r.fingerprint), r.runs, r.shards, json_string(r.array_job),
-      json_string(r.merge_job));
+      json_literal(r.sweep), json_literal(r.fingerprint), r.runs, r.shards, json_literal(r.array_job),
+      json_literal(r.merge_job));
 }
 
 SlurmRecord read_slurm_record(const std::string& path) {
@@ -312,12 +301,6 @@ std::string slurm_array_spec(const std::vector<std::size_t>& shards) {
     i = j + 1;
   }
   return out;
-}
-
-std::string shell_quote(std::string_view text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 std::string sbatch_path(std::string_view path) {

@@ -14,6 +14,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "fuzzyforce/io/json.hpp"
 #include "fuzzyforce/scenario/detail/reader.hpp"
 #include "fuzzyforce/scenario/detail/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
@@ -169,22 +170,9 @@ std::size_t merge_stretches(const std::vector<Stretch>& stretches, const std::st
   return rows;
 }
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string json_list(const std::vector<std::string>& items) {
   std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_string(items[i]);
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_literal(items[i]);
   return out + "]";
 }
 
@@ -337,9 +325,9 @@ std::string sweep_info_json(const SweepInfo& i) {
       "  \"shards\": {},\n  \"header\": {},\n  \"plot\": {{\"kind\": {}, \"metric\": {}, "
       "\"label\": {}, \"x\": {}, \"y\": {}, \"log_x\": {}, \"log_y\": {}, \"series\": {}}}\n"
       "}}\n",
-      json_string(i.sweep), json_string(i.fingerprint), i.runs, i.shard, i.shards,
-      json_string(i.header), json_string(kPlotKinds[static_cast<int>(p.kind)]),
-      json_string(p.metric), json_string(p.label), json_string(p.x), json_string(p.y), p.log_x,
+      json_literal(i.sweep), json_literal(i.fingerprint), i.runs, i.shard, i.shards,
+      json_literal(i.header), json_literal(kPlotKinds[static_cast<int>(p.kind)]),
+      json_literal(p.metric), json_literal(p.label), json_literal(p.x), json_literal(p.y), p.log_x,
       p.log_y, json_list(p.series));
 }
 
