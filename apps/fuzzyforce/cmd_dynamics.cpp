@@ -7,8 +7,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -63,46 +63,10 @@ TaskKind parse_task(const std::string& text) {
                   detail::did_you_mean(text, names)));
 }
 
-// a URDF starts with '<' (after an optional byte order mark and blanks); anything else is read
-// as a scenario
-bool looks_like_urdf(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    bad(fmt::format("{}: expected a URDF or scenario file, found no readable file", path));
-  }
-  char c = 0;
-  int n = 0;
-  while (in.get(c) && n++ < 4096) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u == 0xEF || u == 0xBB || u == 0xBF || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-      continue;
-    }
-    return c == '<';
-  }
-  return false;
-}
-
-void replace_all(std::string& s, std::string_view from, std::string_view to) {
-  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size())) {
-    s.replace(pos, from.size(), to);
-  }
-}
-
-// the URDF reader names the scenario's keys (robot.base, robot.tip); here they are options
+// the URDF reader names the scenario's keys (robot.base, robot.tip); here they are options, and
+// the file, which every message starts with, needs no key
 std::shared_ptr<const RobotModel> build(const RobotSpec& spec) {
-  try {
-    return make_robot(spec);
-  } catch (const std::invalid_argument& e) {
-    std::string m = e.what();
-    const std::string file = spec.file + ": ";
-    if (m.rfind(file, 0) == 0) m.erase(0, file.size());
-    for (std::string_view key : {"robot.file: ", "robot: "}) {
-      if (m.rfind(key, 0) == 0) m.erase(0, key.size());
-    }
-    replace_all(m, "robot.base", "--base");
-    replace_all(m, "robot.tip", "--tip");
-    bad(file + m);
-  }
+  return make_robot(spec, RobotKeys{.robot = "", .file = "", .base = "--base", .tip = "--tip"});
 }
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
@@ -142,9 +106,8 @@ void add_dynamics_command(CLI::App& app, DynamicsCommand& o) {
 
 int run_dynamics(const DynamicsCommand& o) {
   RobotSpec spec;
-  if (looks_like_urdf(o.file)) {
-    spec.type = "urdf";
-    spec.file = o.file;
+  if (const std::optional<RobotSpec> urdf = urdf_file_spec(o.file)) {
+    spec = *urdf;
     if (o.base.empty()) {
       bad(o.file + ": --base: expected the link the chain starts from (required with a URDF "
                    "file), found nothing");
@@ -153,8 +116,6 @@ int run_dynamics(const DynamicsCommand& o) {
       bad(o.file + ": --tip: expected the link the tool is attached to (required with a URDF "
                    "file), found nothing");
     }
-    spec.task = TaskKind::kPose;
-    spec.gravity = urdf_default_gravity();
   } else {
     spec = load_scenario(o.file).robot;
     if (spec.type != "urdf") {

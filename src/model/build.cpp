@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -99,6 +100,49 @@ std::shared_ptr<const RobotModel> make_robot(const RobotSpec& spec) {
     return std::make_shared<const SerialChain>(read_urdf_chain(spec.file, urdf_chain_options(spec)));
   }
   throw std::invalid_argument("robot.type: expected planar_2link or urdf, got " + spec.type);
+}
+
+std::shared_ptr<const RobotModel> make_robot(const RobotSpec& spec, const RobotKeys& keys) {
+  // read_urdf_chain's messages start with the file; the others get it here
+  const auto in_file = [&](auto&& build) {
+    try {
+      return build();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(spec.file + ": " + e.what());
+    }
+  };
+  if (spec.type != "urdf") return in_file([&] { return make_robot(spec); });
+  UrdfChainOptions options = in_file([&] { return urdf_chain_options(spec); });
+  options.keys = keys;
+  ChainDescription chain = read_urdf_chain(spec.file, options);
+  return in_file([&]() -> std::shared_ptr<const RobotModel> {
+    return std::make_shared<const SerialChain>(std::move(chain), keys);
+  });
+}
+
+std::optional<RobotSpec> urdf_file_spec(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw std::invalid_argument(path + ": expected a URDF or scenario file, found no readable file");
+  }
+  char c = 0;
+  int n = 0;
+  bool urdf = false;
+  while (in.get(c) && n++ < 4096) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == 0xEF || u == 0xBB || u == 0xBF || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      continue;
+    }
+    urdf = c == '<';
+    break;
+  }
+  if (!urdf) return std::nullopt;
+  RobotSpec spec;
+  spec.type = "urdf";
+  spec.file = path;
+  spec.task = TaskKind::kPose;
+  spec.gravity = urdf_default_gravity();
+  return spec;
 }
 
 }  // namespace fuzzyforce

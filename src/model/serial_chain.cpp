@@ -102,24 +102,26 @@ BodyInertia BodyInertia::operator+(const BodyInertia& o) const {
   return {m, c, I};
 }
 
-SerialChain::SerialChain(ChainDescription d) : d_(std::move(d)) {
+SerialChain::SerialChain(ChainDescription d, const RobotKeys& keys) : d_(std::move(d)) {
+  const auto robot = [&](const std::string& what) { return RobotKeys::named(keys.robot, what); };
   const int n = static_cast<int>(d_.joints.size());
-  require(n >= 1 && n <= kMaxDof, "robot: expected a chain of 1 to " + std::to_string(kMaxDof) +
-                                      " moving joints, found " + std::to_string(n));
+  require(n >= 1 && n <= kMaxDof, robot("expected a chain of 1 to " + std::to_string(kMaxDof) +
+                                        " moving joints, found " + std::to_string(n)));
   require(d_.gravity.allFinite(), "robot.gravity: expected finite numbers");
   for (auto& j : d_.joints) {
     const double len = j.axis.norm();
     require(std::isfinite(len) && len > 1e-12,
-            "robot: joint " + j.name + ": expected a nonzero axis, found a zero one");
+            robot("joint " + j.name + ": expected a nonzero axis, found a zero one"));
     j.axis /= len;
     const BodyInertia& b = j.body;
     require(std::isfinite(b.mass) && b.mass >= 0.0,
-            "robot: joint " + j.name + ": expected a body mass >= 0, found " + std::to_string(b.mass));
+            robot("joint " + j.name + ": expected a body mass >= 0, found " +
+                  std::to_string(b.mass)));
     require(b.I_com.allFinite() && (b.I_com - b.I_com.transpose()).norm() <= 1e-12 * (1.0 + b.I_com.norm()),
-            "robot: joint " + j.name + ": expected a symmetric inertia tensor");
+            robot("joint " + j.name + ": expected a symmetric inertia tensor"));
     const Eigen::SelfAdjointEigenSolver<Mat3> es(b.I_com);
     require(es.eigenvalues().minCoeff() >= -1e-12 * (1.0 + b.I_com.norm()),
-            "robot: joint " + j.name + ": expected a positive semidefinite inertia tensor");
+            robot("joint " + j.name + ": expected a positive semidefinite inertia tensor"));
   }
   // turn joint frame i about its origin by Q_i (Q_i e_z = axis_i): the turned frame is the
   // old one times Q_i, so the tree transform becomes Q_{i-1}^T X_tree Q_i and what is given in

@@ -60,11 +60,12 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   std::call_once(quiet, [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) fail(source, "expected a URDF robot description, found text urdfdom cannot parse");
+  const RobotKeys& keys = opt.keys;
   for (const auto* key : {&opt.base, &opt.tip}) {
     if (!model->getLink(*key)) {
-      fail(source, std::string(key == &opt.base ? "robot.base" : "robot.tip") +
-                       ": expected one of the URDF's links (" + link_list(*model) + "), found '" +
-                       *key + "'");
+      fail(source, RobotKeys::named(key == &opt.base ? keys.base : keys.tip,
+                                    "expected one of the URDF's links (" + link_list(*model) +
+                                        "), found '" + *key + "'"));
     }
   }
   // the joints from the tip up to the base
@@ -72,8 +73,9 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   for (urdf::LinkConstSharedPtr link = model->getLink(opt.tip); link->name != opt.base;) {
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     if (!joint) {
-      fail(source, "robot.base: expected an ancestor of robot.tip '" + opt.tip + "', found '" +
-                       opt.base + "' (the tip's root is '" + link->name + "')");
+      fail(source, RobotKeys::named(keys.base, "expected an ancestor of " + keys.tip + " '" +
+                                                   opt.tip + "', found '" + opt.base +
+                                                   "' (the tip's root is '" + link->name + "')"));
     }
     path.push_back(joint);
     link = model->getLink(joint->parent_link_name);
@@ -97,8 +99,8 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
       case urdf::Joint::CONTINUOUS:
       case urdf::Joint::PRISMATIC: {
         if (static_cast<int>(d.joints.size()) == kMaxDof) {
-          fail(source, "robot.tip: expected at most " + std::to_string(kMaxDof) +
-                           " moving joints from base to tip, found more");
+          fail(source, RobotKeys::named(keys.tip, "expected at most " + std::to_string(kMaxDof) +
+                                                      " moving joints from base to tip, found more"));
         }
         ChainJoint j;
         j.name = joint->name;
@@ -120,14 +122,16 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
         break;
       }
       default:
-        fail(source, "robot: joint '" + joint->name +
-                         "' on the path from base to tip: expected revolute, continuous, "
-                         "prismatic or fixed, found a floating or planar joint");
+        fail(source, RobotKeys::named(keys.robot,
+                                      "joint '" + joint->name +
+                                          "' on the path from base to tip: expected revolute, "
+                                          "continuous, prismatic or fixed, found a floating or "
+                                          "planar joint"));
     }
   }
   if (d.joints.empty()) {
-    fail(source, "robot.tip: expected at least one moving joint between '" + opt.base + "' and '" +
-                     opt.tip + "', found none");
+    fail(source, RobotKeys::named(keys.tip, "expected at least one moving joint between '" +
+                                                opt.base + "' and '" + opt.tip + "', found none"));
   }
   // the tool centre point and the payload, in the last body's frame
   d.tool = X * opt.tool;
@@ -137,7 +141,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
 
 ChainDescription read_urdf_chain(const std::string& file, const UrdfChainOptions& options) {
   std::ifstream in(file);
-  if (!in) fail(file, "robot.file: expected a readable URDF file, found none");
+  if (!in) fail(file, RobotKeys::named(options.keys.file, "expected a readable URDF file, found none"));
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_urdf_chain(ss.str(), file, options);

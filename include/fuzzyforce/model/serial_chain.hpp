@@ -86,11 +86,26 @@ struct ChainDescription {
   std::string name = "serial_chain";
 };
 
+/// How messages name the settings of a chain's robot. The defaults are the scenario's keys; a
+/// front end with options of its own passes their names (`fuzzyforce dynamics`: --base, --tip,
+/// and no name for the robot and its file, which its messages begin with anyway).
+struct RobotKeys {
+  std::string robot = "robot";       ///< the robot as a whole (its joints, their number)
+  std::string file = "robot.file";   ///< the URDF file
+  std::string base = "robot.base";   ///< the link the chain starts from
+  std::string tip = "robot.tip";     ///< the link the tool is attached to
+  /// `KEY: what`, or `what` alone when the key's name is empty.
+  static std::string named(const std::string& key, const std::string& what) {
+    return key.empty() ? what : key + ": " + what;
+  }
+};
+
 class SerialChain final : public RobotModel {
  public:
   /// Throws std::invalid_argument for an empty or too long chain, a zero axis, a negative mass
-  /// or an inertia that is not symmetric positive semidefinite.
-  explicit SerialChain(ChainDescription d);
+  /// or an inertia that is not symmetric positive semidefinite; `keys` name the robot in the
+  /// message (`robot: joint j1: expected a nonzero axis, found a zero one`).
+  explicit SerialChain(ChainDescription d, const RobotKeys& keys = {});
 
   int dof() const noexcept override { return static_cast<int>(d_.joints.size()); }
   int task_dim() const noexcept override { return task_rows(d_.task); }

@@ -24,12 +24,13 @@ struct UrdfChainOptions {
   Transform tool;                       ///< the tool centre point in the tip link's frame
   std::optional<BodyInertia> payload;   ///< in the tool frame
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  RobotKeys keys;  ///< how the messages name the file, the links and the robot
 };
 
-/// Read `file`. Throws std::invalid_argument with one line `FILE: what: expected ..., found ...`
+/// Read `file`. Throws std::invalid_argument with one line `FILE: KEY: expected ..., found ...`
 /// for a missing or unparsable file, an unknown link, a base that is not an ancestor of the tip,
 /// an unsupported joint type (floating, planar) on the path, or a chain of more than kMaxDof
-/// moving joints.
+/// moving joints; KEY is the name options.keys give the setting (robot.base, ...).
 ChainDescription read_urdf_chain(const std::string& file, const UrdfChainOptions& options);
 /// The same from the text of a URDF; `source` names it in messages.
 ChainDescription parse_urdf_chain(const std::string& xml, const std::string& source,
