@@ -43,6 +43,14 @@ enum class OutputTerm : std::uint8_t {
   kBig,     ///< centre d_b (eq. 15)
 };
 
+/// Every antecedent term, in enum order (their names: to_string), for a front end that reads
+/// terms by name.
+inline constexpr std::array<InputTerm, 3> kInputTerms{InputTerm::kAny, InputTerm::kPositive,
+                                                      InputTerm::kNegative};
+/// Every consequent term, in enum order (their names: to_string).
+inline constexpr std::array<OutputTerm, 3> kOutputTerms{OutputTerm::kSmall, OutputTerm::kMedium,
+                                                        OutputTerm::kBig};
+
 /// Lowercase name of a term ("any", "positive", "negative").
 [[nodiscard]] std::string_view to_string(InputTerm t) noexcept;
 /// Lowercase name of a term ("small", "medium", "big").
