@@ -18,7 +18,9 @@ struct Outcome {
   std::optional<Metrics> metrics;
   std::string status;
   std::string message;
-  std::string value, below, runs;  // bisect: found value, largest value without the turn, runs
+  // bisect: found value, largest value without the turn, runs
+  std::optional<double> value, below;
+  std::optional<std::uint64_t> runs;
 };
 
 Metrics run_one(const SweepBase& base, const std::vector<Override>& overrides,
@@ -61,7 +63,7 @@ std::optional<Outcome> bisect_row(const SweepBase& base, const RunDefinition& de
   double shown = hi;
   if (!b.until.holds(at_hi)) {
     out.status = "not_bracketed";
-    out.below = format_number(hi);
+    out.below = hi;
   } else {
     if (stopped()) return std::nullopt;
     Metrics at_lo = trial(lo);
@@ -81,16 +83,16 @@ std::optional<Outcome> bisect_row(const SweepBase& base, const RunDefinition& de
       lo = r.lo;
       hi = r.hi;
       out.status = "ok";
-      out.below = format_number(lo);
+      out.below = lo;
       shown = hi;
     }
-    out.value = format_number(hi);
+    out.value = hi;
   }
   if (failed) {
     out.status = "failed";
     out.message = failure;
   }
-  out.runs = fmt::format("{}", runs);
+  out.runs = static_cast<std::uint64_t>(runs);
   out.metrics = std::move(at_hi);
   if (!dir.empty()) {
     std::vector<Override> o = def.overrides;
@@ -125,31 +127,34 @@ std::optional<SweepRow> sweep_row(const SweepSpec& spec, std::size_t index,
     out.message = e.what();
   }
 
-  std::vector<std::string> fields{fmt::format("{}", index), fmt::format("{}", def.seed)};
+  // a value the row lacks is an empty cell
+  const auto cell = [](const auto& v) { return v ? SweepCell{*v} : SweepCell{}; };
+  SweepRow row;
+  std::vector<SweepCell>& cells = row.cells;
+  cells = {std::uint64_t{index}, std::uint64_t{def.seed}};
   std::size_t label = 0;
   for (std::size_t k = 0; k < spec.axes.size(); ++k) {
-    fields.push_back(k == b ? out.value : def.labels[label++]);
+    cells.push_back(k == b ? cell(out.value) : SweepCell{def.labels[label++]});
   }
-  while (label < def.labels.size()) fields.push_back(def.labels[label++]);
+  while (label < def.labels.size()) cells.emplace_back(def.labels[label++]);
   if (b < spec.axes.size()) {
-    fields.push_back(out.below);
-    fields.push_back(out.runs);
+    cells.push_back(cell(out.below));
+    cells.push_back(cell(out.runs));
   }
   if (out.metrics) {
     const auto values = out.metrics->numeric();
     for (const std::string& key : sweep_metric_keys()) {
       for (const auto& [k, v] : values) {
-        if (k == key) fields.push_back(format_number(v));
+        if (k == key) cells.emplace_back(v);
       }
     }
   } else {
-    fields.resize(fields.size() + sweep_metric_keys().size());
+    cells.resize(cells.size() + sweep_metric_keys().size());
   }
-  fields.push_back(out.status);
-  SweepRow row;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
+  cells.emplace_back(out.status);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0) row.line += ',';
-    row.line += sweep_detail::csv_field(fields[i]);
+    row.line += sweep_detail::csv_field(cell_text(cells[i]));
   }
   row.line += '\n';
   row.status = std::move(out.status);

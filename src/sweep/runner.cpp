@@ -190,14 +190,26 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& opt) {
   if (plotting) require_sweep_gnuplot();
   RowJob job;
   job.info = sweep_info(spec, opt.shard, opt.shards);
-  job.row = [&spec, &opt](std::size_t index, const std::atomic<bool>* stop) {
+  // the rows' cells by run index, for a caller that takes them (options.rows)
+  std::mutex cells_mutex;
+  std::map<std::size_t, std::vector<SweepCell>> cells;
+  job.row = [&](std::size_t index, const std::atomic<bool>* stop) {
     const std::string dir =
         opt.keep_timeseries
             ? (fs::path(opt.out_dir) / "runs" / fmt::format("{}", index)).string()
             : std::string();
-    return sweep_row(spec, index, dir, stop);
+    std::optional<SweepRow> row = sweep_row(spec, index, dir, stop);
+    if (row && opt.rows != nullptr) {
+      std::lock_guard<std::mutex> lock(cells_mutex);
+      cells.emplace(index, row->cells);
+    }
+    return row;
   };
   SweepSummary summary = run_rows(job, opt);
+  if (opt.rows != nullptr) {
+    opt.rows->clear();
+    for (auto& [index, row] : cells) opt.rows->push_back(std::move(row));
+  }
   if (plotting && !summary.interrupted) summary.images = plot_sweep(spec.plot, opt.out_dir);
   // the page of the results (sortable table, interactive figure) when the viewer is built
   if (!summary.interrupted &&

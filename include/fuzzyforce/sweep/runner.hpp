@@ -15,6 +15,7 @@
 
 #include "fuzzyforce/sweep/results.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
+#include "fuzzyforce/sweep/table.hpp"
 
 namespace fuzzyforce {
 
@@ -41,6 +42,9 @@ struct SweepOptions {
   ProgressStyle progress = ProgressStyle::kAuto;
   std::FILE* progress_stream = stderr;
   double flush_interval_s = 1.0;  ///< rows are appended and fsync'ed at least this often
+  /// run_sweep: when set, also every row this call ran, as its cells (the columns of
+  /// results.csv), in run-index order (for a caller that takes them without reading the file).
+  std::vector<std::vector<SweepCell>>* rows = nullptr;
 };
 
 struct SweepSummary {
@@ -66,6 +70,7 @@ struct SweepRow {
   std::string line;     ///< with '\n'
   std::string status;   ///< ok | failed | not_bracketed | true_at_low | invalid
   std::string message;  ///< invalid: the loader's message; failed: the failure
+  std::vector<SweepCell> cells;  ///< the values `line` writes, one per results.csv column
 };
 
 /// The row of run `index`, or nullopt when `stop` turned true before it was complete.
