@@ -4,7 +4,10 @@
 # CMAKE_INSTALL_PREFIX (Debian: /usr/local/lib/python3.X/dist-packages, on python3's path).
 
 # NO_EXTRAS: no LTO (a slow link, and GCC 12 false -Wstringop-overflow warnings under it)
-pybind11_add_module(fuzzyforce_python MODULE NO_EXTRAS fuzzyforce_module.cpp)
+# one module file and its parts (python/bindings.hpp): each bind_X.cpp exposes one area
+pybind11_add_module(fuzzyforce_python MODULE NO_EXTRAS
+  fuzzyforce_module.cpp convert.cpp python_controller.cpp
+  bind_scenario.cpp bind_run.cpp bind_simulator.cpp bind_robot.cpp bind_fuzzy.cpp bind_sweep.cpp)
 set_target_properties(fuzzyforce_python PROPERTIES OUTPUT_NAME fuzzyforce
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(fuzzyforce_python PRIVATE fuzzyforce fmt::fmt)

@@ -1,0 +1,122 @@
+// A Controller whose update calls a Python callable f(ControlInput) -> tau: what run(...,
+// controller=f) and Simulator(..., controller=f) put where the scenario's controller would be.
+#include <exception>
+#include <limits>
+#include <string>
+
+#include "bindings.hpp"
+#include "fuzzyforce/model/build.hpp"
+
+namespace fuzzyforce::python {
+
+namespace {
+
+/// A Controller whose update() calls a Python callable f(ControlInput) -> tau with the GIL
+/// re-taken. An exception in Python is kept in the slot (and re-raised by whoever ran the
+/// simulation) and the update returns kNonFinite, which stops the run. Unlike the built-in
+/// controllers its update allocates (the Python call does).
+class PythonController final : public Controller {
+ public:
+  PythonController(py::object f, int dof, std::shared_ptr<PythonControllerSlot> slot)
+      : f_(std::move(f)), dof_(dof), slot_(std::move(slot)) {
+    if (py::hasattr(f_, "advance")) advance_ = f_.attr("advance");
+    if (py::hasattr(f_, "reset")) reset_ = f_.attr("reset");
+  }
+  ~PythonController() override {
+    py::gil_scoped_acquire gil;
+    f_ = py::object();
+    advance_ = py::object();
+    reset_ = py::object();
+  }
+
+  void activate() noexcept override {
+    if (!reset_ || slot_->error) return;
+    py::gil_scoped_acquire gil;
+    try {
+      reset_();
+    } catch (py::error_already_set& e) {
+      keep(e);
+    }
+  }
+  void advance(double dt) noexcept override {
+    if (!advance_ || slot_->error) return;
+    py::gil_scoped_acquire gil;
+    try {
+      advance_(dt);
+    } catch (py::error_already_set& e) {
+      keep(e);
+    }
+  }
+  Status update(const ControlInput& in, ControlOutput& out) noexcept override {
+    out.tau.setZero();
+    if (slot_->error) return Status::kNonFinite;
+    py::gil_scoped_acquire gil;
+    try {
+      ++slot_->calls;
+      const py::object r = f_(PyControlInput{in});
+      const Array a = Array::ensure(r);
+      if (!a || a.ndim() != 1 || a.shape(0) != dof_) {
+        PyErr_Clear();  // Array::ensure's own conversion error, if any
+        const std::string message =
+            fmt::format("controller: expected it to return {} joint torques (N m), found {}", dof_,
+                        py::str(py::repr(r)).cast<std::string>());
+        PyErr_SetString(PyExc_ValueError, message.c_str());
+        throw py::error_already_set();
+      }
+      const auto v = a.unchecked<1>();
+      for (int i = 0; i < dof_; ++i) out.tau[i] = v(i);
+      out.d_m = out.k_m = out.s = 0.0;
+      out.f_m = in.force.size() == in.normal.size() ? in.normal.dot(in.force) : 0.0;
+      if (!out.tau.allFinite()) {
+        out.tau.setZero();
+        return Status::kNonFinite;
+      }
+      return Status::kOk;
+    } catch (py::error_already_set& e) {
+      keep(e);
+    } catch (const std::exception& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+      py::error_already_set kept;
+      keep(kept);
+    }
+    out.tau.setZero();
+    return Status::kNonFinite;
+  }
+  const char* type_name() const noexcept override { return "python"; }
+  GainRange gain_range() const noexcept override {
+    // nothing known about the law: no impedance warning; the contact sees the arm's own mass
+    const double inf = std::numeric_limits<double>::infinity();
+    return {0.0, 0.0, inf, inf};
+  }
+
+ private:
+  void keep(py::error_already_set& e) noexcept {
+    if (!slot_->error) slot_->error.emplace(std::move(e));
+  }
+  py::object f_, advance_, reset_;
+  int dof_;
+  std::shared_ptr<PythonControllerSlot> slot_;
+};
+
+}  // namespace
+
+void PythonControllerSlot::rethrow() {
+  if (!error) return;
+  py::error_already_set e = std::move(*error);
+  error.reset();
+  throw e;
+}
+
+std::unique_ptr<Controller> controller_of(const py::object& controller, const Scenario& sc,
+                                          std::shared_ptr<PythonControllerSlot>& slot) {
+  slot.reset();
+  if (controller.is_none()) return nullptr;
+  if (!PyCallable_Check(controller.ptr())) {
+    throw py::type_error("controller: expected None or a callable f(ControlInput) -> tau");
+  }
+  const int dof = make_robot(sc.robot)->dof();
+  slot = std::make_shared<PythonControllerSlot>();
+  return std::make_unique<PythonController>(controller, dof, slot);
+}
+
+}  // namespace fuzzyforce::python
