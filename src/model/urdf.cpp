@@ -72,9 +72,10 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   std::call_once(quiet, [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) fail(source, "", "a URDF robot description", "text urdfdom cannot parse");
+  const RobotKeys& keys = opt.keys;
   for (const auto* key : {&opt.base, &opt.tip}) {
     if (!model->getLink(*key)) {
-      fail(source, key == &opt.base ? "robot.base" : "robot.tip",
+      fail(source, key == &opt.base ? keys.base : keys.tip,
            "one of the URDF's links (" + link_list(*model) + ")", "'" + *key + "'");
     }
   }
@@ -83,7 +84,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   for (urdf::LinkConstSharedPtr link = model->getLink(opt.tip); link->name != opt.base;) {
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     if (!joint) {
-      fail(source, "robot.base", "an ancestor of robot.tip '" + opt.tip + "'",
+      fail(source, keys.base, "an ancestor of " + keys.tip + " '" + opt.tip + "'",
            "'" + opt.base + "' (the tip's root is '" + link->name + "')");
     }
     path.push_back(joint);
@@ -108,7 +109,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
       case urdf::Joint::CONTINUOUS:
       case urdf::Joint::PRISMATIC: {
         if (static_cast<int>(d.joints.size()) == kMaxDof) {
-          fail(source, "robot.tip",
+          fail(source, keys.tip,
                "at most " + std::to_string(kMaxDof) + " moving joints from base to tip", "more");
         }
         ChainJoint j;
@@ -131,14 +132,14 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
         break;
       }
       default:
-        fail(source, "robot", "", "",
+        fail(source, keys.robot, "", "",
              "joint '" + joint->name +
                  "' on the path from base to tip: expected revolute, continuous, prismatic or "
                  "fixed, found a floating or planar joint");
     }
   }
   if (d.joints.empty()) {
-    fail(source, "robot.tip",
+    fail(source, keys.tip,
          "at least one moving joint between '" + opt.base + "' and '" + opt.tip + "'", "none");
   }
   // the tool centre point and the payload, in the last body's frame
@@ -149,7 +150,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
 
 ChainDescription read_urdf_chain(const std::string& file, const UrdfChainOptions& options) {
   std::ifstream in(file);
-  if (!in) fail(file, "robot.file", "a readable URDF file", "none");
+  if (!in) fail(file, options.keys.file, "a readable URDF file", "none");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_urdf_chain(ss.str(), file, options);
