@@ -142,7 +142,12 @@ install(TARGETS ${FF_LAYERS} fuzzyforce EXPORT fuzzyforceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fuzzyforce_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# the public headers only: not the layers' private ones (detail/, sweep/detail.hpp) nor the
+# paper study's grid (report/study.hpp); tests/install checks it
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "detail" EXCLUDE
+  PATTERN "detail.hpp" EXCLUDE
+  REGEX "report/study\\.hpp$" EXCLUDE)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyforce/scenarios)
 install(EXPORT fuzzyforceTargets NAMESPACE fuzzyforce::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)

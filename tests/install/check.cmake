@@ -1,0 +1,31 @@
+# cmake -DBUILD=build -DCXX=c++ -DEIGEN=dir -DWORK=dir -P check.cmake
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix
+  --component Unspecified RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed:\n${err}")
+endif()
+set(root ${WORK}/prefix/include)
+file(GLOB_RECURSE headers RELATIVE ${root} ${root}/fuzzyforce/*.hpp)
+if(NOT headers)
+  message(FATAL_ERROR "no header installed under ${root}/fuzzyforce")
+endif()
+foreach(h ${headers})
+  if(h MATCHES "/detail/|/detail\\.hpp$|^fuzzyforce/report/study\\.hpp$")
+    message(FATAL_ERROR "a private header is installed: ${h}")
+  endif()
+endforeach()
+# one translation unit including every installed header: a public header that includes a
+# private (not installed) one fails here
+set(source "")
+foreach(h ${headers})
+  string(APPEND source "#include \"${h}\"\n")
+endforeach()
+file(WRITE ${WORK}/all_headers.cpp "${source}")
+execute_process(COMMAND ${CXX} -std=c++20 -fsyntax-only -I${root} -I${EIGEN} ${WORK}/all_headers.cpp
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the installed headers do not compile against the installed tree:\n${err}")
+endif()
+list(LENGTH headers n)
+message(STATUS "${n} public headers installed, none private, all compile against the installed tree")
