@@ -26,7 +26,7 @@ sensing=(
   "controller.normal=measured_force"
   "simulation.integrator=semi_implicit_euler"
 )
-runs=0 differ=0
+runs=0 differ=0 refused=0
 for sc in ${COMPARE_SCENARIOS:-scenarios/*.yaml}; do
   for c in "${contacts[@]}"; do
     for s in "${sensing[@]}"; do
@@ -37,9 +37,22 @@ for sc in ${COMPARE_SCENARIOS:-scenarios/*.yaml}; do
       for side in old new; do
         bin=$old; [ $side = new ] && bin=$new
         rm -rf "$work/$side"
-        "$bin" run "$sc" "${args[@]}" --out "$work/$side" > /dev/null 2>&1 || true
+        rc=0
+        "$bin" run "$sc" "${args[@]}" --out "$work/$side" > /dev/null 2> "$work/$side.err" || rc=$?
+        echo "$rc" > "$work/$side.rc"
         [ -f "$work/$side/metrics.json" ] && grep -v wall_time_s "$work/$side/metrics.json" > "$work/$side.metrics" || echo missing > "$work/$side.metrics"
       done
+      # a run both binaries refuse before it starts (no timeseries.csv on either side) is the same
+      # when the exit code and the error line are
+      if [ ! -e "$work/old/timeseries.csv" ] && [ ! -e "$work/new/timeseries.csv" ]; then
+        if cmp -s "$work/old.rc" "$work/new.rc" && cmp -s "$work/old.err" "$work/new.err"; then
+          refused=$((refused + 1))
+          continue
+        fi
+        differ=$((differ + 1))
+        echo "differs (refused): $sc ${args[*]}"
+        continue
+      fi
       # keys the new binary added are not compared (every key of the old one is, exactly)
       if ! cmp -s "$work/old/timeseries.csv" "$work/new/timeseries.csv" ||
          ! python3 -c 'import json,sys
@@ -55,5 +68,5 @@ sys.exit(0 if all(k in n and n[k] == o[k] for k in o if k != "wall_time_s") else
     done
   done
 done
-echo "compare-runs: $runs runs, $differ differ"
+echo "compare-runs: $runs runs, $differ differ ($refused refused alike by both binaries)"
 [ "$differ" = 0 ]
