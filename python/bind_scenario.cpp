@@ -119,7 +119,7 @@ Attributes give the most used settings; to_dict() the whole file with the overri
           "force.desired f_dm, N")
       .def_property_readonly(
           "inertia", [](const PyScenario& p) { return p.sc.controller.inertia; },
-          "controller.inertia m_m, kg")
+          "controller.inertia m_m, kg (0 for unidirectional, which has no m_m)")
       .def("__repr__", [](const PyScenario& p) {
         return fmt::format("<fuzzyforce.Scenario '{}' from {}: {} controller, {} contact>",
                            p.sc.name, p.sc.source, to_string(p.sc.controller.type),

@@ -182,7 +182,7 @@ struct UnidirectionalSpec {
 /// controller: paper eq. 7 with fixed (impedance) or fuzzy-tuned (eq. 18-20) d_m, k_m.
 struct ControllerSpec {
   ControllerType type = ControllerType::kImpedance;
-  double inertia = 0.0;    ///< m_m, kg, > 0
+  double inertia = 0.0;    ///< m_m, kg, > 0 (0 for unidirectional: per-unit-mass gains, no m_m)
   double damping = 0.0;    ///< d_m, N s/m (impedance)
   double stiffness = 0.0;  ///< k_m, N/m (impedance)
   FuzzySpec fuzzy;         ///< fuzzy_unidirectional, fuzzy_rule_set_1
