@@ -69,17 +69,18 @@ include(GNUInstallDirs)
 # build. `fuzzyforce` (fuzzyforce::fuzzyforce) gathers every layer.
 include(cmake/layers.cmake)
 ff_layer(ff_core      AREA core)
+ff_layer(ff_schema    AREA schema     DEPS ff_core PRIVATE_DEPS yaml-cpp fmt::fmt)
 ff_layer(ff_fuzzy     AREA fuzzy      DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_model     AREA model      DEPS ff_core
          PRIVATE_DEPS urdfdom::urdfdom_model console_bridge::console_bridge)
 ff_layer(ff_geometry  AREA geometry   DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_contact   AREA contact    DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_trajectory AREA trajectory DEPS ff_geometry PRIVATE_DEPS fmt::fmt)
-ff_layer(ff_control   AREA control    DEPS ff_model ff_fuzzy PRIVATE_DEPS fmt::fmt)
+ff_layer(ff_control   AREA control    DEPS ff_model ff_fuzzy ff_schema PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_io        AREA io         DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_sim       AREA sim
          DEPS ff_control ff_contact ff_geometry ff_trajectory ff_io PRIVATE_DEPS fmt::fmt)
-ff_layer(ff_scenario  AREA scenario   DEPS ff_sim PRIVATE_DEPS yaml-cpp fmt::fmt)
+ff_layer(ff_scenario  AREA scenario   DEPS ff_sim PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_view      AREA view       DEPS ff_scenario
          PRIVATE_DEPS fmt::fmt urdfdom::urdfdom_model console_bridge::console_bridge)
 ff_layer(ff_report    AREA report     DEPS ff_scenario ff_view PRIVATE_DEPS fmt::fmt TBB::tbb)

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "bindings.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 
 namespace fuzzyforce::python {
 
@@ -11,8 +11,8 @@ namespace {
 
 // a YAML node as Python: maps as dicts (file order), lists, plain scalars as bool / int /
 // float / None when they read as one, everything else as str
-py::object tree_object(const detail::TreeNode& n) {
-  using K = detail::TreeNode::Kind;
+py::object tree_object(const schema::TreeNode& n) {
+  using K = schema::TreeNode::Kind;
   switch (n.kind) {
     case K::kNull:
       return py::none();
@@ -38,7 +38,7 @@ py::object tree_object(const detail::TreeNode& n) {
     const char* b = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
     const auto [end, ec] = std::from_chars(b, t.data() + t.size(), i);
     if (!t.empty() && ec == std::errc() && end == t.data() + t.size()) return py::int_(i);
-    if (const auto v = detail::parse_number(n)) return py::float_(*v);
+    if (const auto v = schema::parse_number(n)) return py::float_(*v);
   }
   return py::str(n.text);
 }
@@ -47,7 +47,7 @@ PyScenario load_py(const std::string& path, const py::object& set) {
   PyScenario p;
   p.overrides = overrides_of(set);
   p.sc = load_scenario(path, p.overrides);
-  p.text = detail::read_scenario_file(path);
+  p.text = schema::read_scenario_file(path);
   return p;
 }
 
@@ -60,8 +60,8 @@ PyScenario loads_py(const std::string& text, const std::string& source, const py
 }
 
 py::dict scenario_dict(const PyScenario& p) {
-  detail::TreeNode root = detail::parse_document(p.text, p.sc.source);
-  for (const Override& o : p.overrides) detail::apply_override(root, o, p.sc.source);
+  schema::TreeNode root = schema::parse_document(p.text, p.sc.source);
+  for (const Override& o : p.overrides) schema::apply_override(root, o, p.sc.source);
   return tree_object(root).cast<py::dict>();
 }
 
@@ -110,7 +110,7 @@ Attributes give the most used settings; to_dict() the whole file with the overri
           "output.sample_period, s: rows of the timeseries")
       .def_property_readonly(
           "controller_type",
-          [](const PyScenario& p) { return std::string(to_string(p.sc.controller.type)); })
+          [](const PyScenario& p) { return std::string(controller_name(p.sc.controller)); })
       .def_property_readonly(
           "contact_model",
           [](const PyScenario& p) { return std::string(to_string(p.sc.contact.model)); })
@@ -122,7 +122,7 @@ Attributes give the most used settings; to_dict() the whole file with the overri
           "controller.inertia m_m, kg (0 for unidirectional, which has no m_m)")
       .def("__repr__", [](const PyScenario& p) {
         return fmt::format("<fuzzyforce.Scenario '{}' from {}: {} controller, {} contact>",
-                           p.sc.name, p.sc.source, to_string(p.sc.controller.type),
+                           p.sc.name, p.sc.source, controller_name(p.sc.controller),
                            to_string(p.sc.contact.model));
       });
 

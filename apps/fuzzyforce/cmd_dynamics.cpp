@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "fuzzyforce/model/build.hpp"
-#include "fuzzyforce/scenario/detail/reader.hpp"  // did_you_mean
+#include "fuzzyforce/schema/reader.hpp"  // did_you_mean
 #include "fuzzyforce/scenario/loader.hpp"
 
 using namespace fuzzyforce;
@@ -60,7 +60,7 @@ TaskKind parse_task(const std::string& text) {
     if (text == names[i]) return static_cast<TaskKind>(i);
   }
   bad(fmt::format("--task: expected one of planar, position, pose, found '{}'{}", text,
-                  detail::did_you_mean(text, names)));
+                  schema::did_you_mean(text, names)));
 }
 
 // the URDF reader names the scenario's keys (robot.base, robot.tip); here they are options, and

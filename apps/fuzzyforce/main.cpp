@@ -36,7 +36,7 @@ namespace {
 void print_summary(const Scenario& sc, const Metrics& m) {
   fmt::print(
       "{}: {} controller, {} contact, {} steps in {:.3f} s ({:.1f}x real time)\n", sc.name,
-      to_string(sc.controller.type), to_string(sc.contact.model), m.steps, m.wall_time_s,
+      controller_name(sc.controller), to_string(sc.contact.model), m.steps, m.wall_time_s,
       m.wall_time_s > 0 ? static_cast<double>(m.steps) * sc.simulation.dt / m.wall_time_s : 0.0);
   for (const auto& [k, v] : m.numeric()) {
     if (k == "steps" || k == "wall_time_s") continue;

@@ -15,7 +15,7 @@
 #include "fuzzyforce/arena/tune.hpp"
 #include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/io/recorder.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 #include "fuzzyforce/sim/margin.hpp"
 #include "fuzzyforce/sim/metrics.hpp"
 #include "fuzzyforce/sim/run.hpp"
@@ -318,7 +318,7 @@ std::string run_arena(const ArenaOptions& opt) {
   std::uint64_t h = fnv(1469598103934665603ULL, "fuzzyforce arena 1");
   for (const CellDef& c : cells) {
     load_scenario(c.scenario, c.overrides);
-    h = fnv(h, detail::read_scenario_file(c.scenario));
+    h = fnv(h, schema::read_scenario_file(c.scenario));
     for (const Override& o : c.overrides) h = fnv(h, o.path + "=" + o.value + "\n");
   }
   const fs::path out(opt.out_dir);

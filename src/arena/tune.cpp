@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "fuzzyforce/core/error.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 #include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
 #include "fuzzyforce/sweep/random.hpp"
@@ -146,105 +146,46 @@ double tuning_cost(const Metrics& m) noexcept {
          50.0 * m.contact_lost_s + 20.0 * m.over_max_s;
 }
 
-const std::vector<std::string>& arena_controller_types() {
-  static const std::vector<std::string> types{
-      "impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1", "force_pi",
-      "impedance_force_tracking", "admittance", "hybrid", "parallel", "unidirectional"};
-  return types;
+std::vector<std::string> arena_controller_types() {
+  std::vector<std::string> out;
+  for (const ControllerKind& k : controller_kinds()) {
+    if (!k.tunables.empty()) out.push_back(k.name);
+  }
+  return out;
 }
-
-namespace {
-
-// a gain whose box is [start / 4, 4 start] on a log scale
-TuneParameter around(const std::string& key, double start) {
-  return {key, {key}, {1.0}, start / 4.0, start * 4.0, start, true};
-}
-TuneParameter linear(const std::string& key, double lo, double hi, double start) {
-  return {key, {key}, {1.0}, lo, hi, start, false};
-}
-// the fuzzy rule sets' three d_m levels scaled together (keeps d_s < d_med < d_b)
-TuneParameter fuzzy_scale() {
-  return {"fuzzy.d_scale",
-          {"fuzzy.d_small", "fuzzy.d_medium", "fuzzy.d_big"},
-          {5.0, 15.0, 25.0},
-          0.25,
-          4.0,
-          1.0,
-          true};
-}
-
-}  // namespace
 
 std::vector<TuneParameter> tune_parameters(const std::string& type) {
-  // the defaults: the paper's m_m = 1.2, d_m = 15, k_m = 60, Rule Set 2's d levels 5/15/25 and
-  // lambda = 5, and every other type's documented defaults (docs/controllers.md)
-  if (type == "impedance") {
-    return {around("inertia", 1.2), around("damping", 15.0), around("stiffness", 60.0)};
-  }
-  if (type == "fuzzy_unidirectional" || type == "fuzzy_rule_set_1") {
-    return {around("inertia", 1.2), fuzzy_scale(), around("fuzzy.lambda", 5.0)};
-  }
-  if (type == "force_pi") {
-    return {linear("force_gains.kp", 0.0, 1.0, 0.0), around("force_gains.ki", 10.0),
-            around("force_gains.damping", 100.0)};
-  }
-  if (type == "impedance_force_tracking") {
-    return {around("inertia", 1.2), around("damping", 15.0), around("stiffness", 60.0),
-            around("adaptation.rate", 0.03)};
-  }
-  if (type == "admittance") {
-    return {around("admittance.normal.mass", 1.0), around("admittance.normal.damping", 300.0),
-            around("inner_loop.bandwidth", 20.0)};
-  }
-  if (type == "hybrid") {
-    return {linear("force_gains.kp", 0.0, 1.0, 0.0), around("force_gains.ki", 20.0),
-            around("force_gains.damping", 100.0)};
-  }
-  if (type == "parallel") {
-    return {around("force_gains.kp", 0.001), around("force_gains.ki", 0.01),
-            around("position.damping", 40.0)};
-  }
-  if (type == "unidirectional") {
-    return {linear("force_gain", 0.0, 0.9, 0.0), around("integral_rate", 20.0),
-            around("normal_damping", 1200.0), linear("floor_gain", 0.0, 8.0, 2.0)};
-  }
+  const ControllerKind* kind = find_controller_kind(type);
+  if (kind != nullptr && !kind->tunables.empty()) return kind->tunables;
   std::string known;
   for (const auto& t : arena_controller_types()) known += (known.empty() ? "" : ", ") + t;
   throw std::invalid_argument(fmt::format(
       "--controller: expected a controller type the arena tunes ({}), found '{}'{}", known, type,
-      type == "fuzzy_rule_base" ? " (its rules are the scenario's own: nothing fixed to tune)"
-                                : ""));
+      kind != nullptr && !kind->not_tuned_because.empty() ? " (" + kind->not_tuned_because + ")"
+                                                          : std::string()));
 }
 
 std::string default_controller(const std::string& type) {
   tune_parameters(type);  // the check
-  if (type == "impedance" || type == "impedance_force_tracking") {
-    return fmt::format("{{type: {}, inertia: 1.2, damping: 15, stiffness: 60}}", type);
-  }
-  if (type == "fuzzy_unidirectional" || type == "fuzzy_rule_set_1") {
-    return fmt::format(
-        "{{type: {}, inertia: 1.2, fuzzy: {{d_small: 5, d_medium: 15, d_big: 25, lambda: 5, "
-        "k_p: 1, k_n: 1}}}}",
-        type);
-  }
-  return fmt::format("{{type: {}}}", type);
+  const ControllerKind* kind = find_controller_kind(type);
+  return kind->tune_start.empty() ? fmt::format("{{type: {}}}", type) : kind->tune_start;
 }
 
 namespace {
 
 // the controller block as a tree: the defaults, then every tuned key
-detail::TreeNode controller_tree(const std::string& type, const std::vector<double>& values) {
+schema::TreeNode controller_tree(const std::string& type, const std::vector<double>& values) {
   const std::vector<TuneParameter> params = tune_parameters(type);
   if (values.size() != params.size()) {
     throw std::invalid_argument(fmt::format("tune: {} expects {} gains, found {}", type,
                                             params.size(), values.size()));
   }
-  detail::TreeNode root;
-  root.kind = detail::TreeNode::Kind::kMap;
-  detail::apply_override(root, {"controller", default_controller(type)}, "tune");
+  schema::TreeNode root;
+  root.kind = schema::TreeNode::Kind::kMap;
+  schema::apply_override(root, {"controller", default_controller(type)}, "tune");
   for (std::size_t k = 0; k < params.size(); ++k) {
     for (std::size_t j = 0; j < params[k].keys.size(); ++j) {
-      detail::apply_override(
+      schema::apply_override(
           root,
           {"controller." + params[k].keys[j],
            format_number(params[k].factors[j] * values[k])},
@@ -254,10 +195,10 @@ detail::TreeNode controller_tree(const std::string& type, const std::vector<doub
   return *root.find("controller");
 }
 
-void block_yaml(const detail::TreeNode& node, int indent, std::string& out) {
+void block_yaml(const schema::TreeNode& node, int indent, std::string& out) {
   for (const auto& e : node.entries) {
     out += fmt::format("{:{}}{}:", "", indent, e.key);
-    if (e.value.kind == detail::TreeNode::Kind::kMap) {
+    if (e.value.kind == schema::TreeNode::Kind::kMap) {
       out += "\n";
       block_yaml(e.value, indent + 2, out);
     } else {
@@ -296,7 +237,7 @@ TuneResult tune(const TuneOptions& opt) {
   TuneResult r;
   r.type = opt.type;
   r.params = tune_parameters(opt.type);
-  const std::string text = detail::read_scenario_file(opt.scenario);
+  const std::string text = schema::read_scenario_file(opt.scenario);
   const Scenario base = load_scenario_from_string(text, opt.scenario, opt.sets);
   if (base.disturbances.empty()) {
     throw ScenarioError(fmt::format("{}: disturbances: the tuning runs need the scenario's pulse "
@@ -333,9 +274,9 @@ TuneResult tune(const TuneOptions& opt) {
   r.default_cost = r.search.costs.empty() ? kInf : r.search.costs.front();
   r.controller = controller_at(opt.type, r.search.best);
 
-  detail::TreeNode root;
-  root.kind = detail::TreeNode::Kind::kMap;
-  detail::apply_override(root, {"controller", r.controller}, "tune");
+  schema::TreeNode root;
+  root.kind = schema::TreeNode::Kind::kMap;
+  schema::apply_override(root, {"controller", r.controller}, "tune");
   std::string frag = fmt::format(
       "# Tuned by `fuzzyforce tune {} --controller {} --budget {}` (seed {}): {} evaluations,\n"
       "# cost {} (the defaults: {}); the cost and the tuning runs: docs/arena/README.md.\n",
@@ -354,9 +295,9 @@ TuneResult tune(const TuneOptions& opt) {
 }
 
 std::string read_fragment_controller(const std::string& path) {
-  const detail::TreeNode root = detail::parse_document(detail::read_scenario_file(path), path);
-  const detail::TreeNode* c = root.find("controller");
-  if (c == nullptr || c->kind != detail::TreeNode::Kind::kMap) {
+  const schema::TreeNode root = schema::parse_document(schema::read_scenario_file(path), path);
+  const schema::TreeNode* c = root.find("controller");
+  if (c == nullptr || c->kind != schema::TreeNode::Kind::kMap) {
     throw ScenarioError(fmt::format(
         "{}: controller: expected a tuned fragment with a controller map, found none", path));
   }

@@ -1,10 +1,11 @@
 #include "fuzzyforce/control/factory.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <string>
 
-#include "fuzzyforce/control/classic.hpp"
-#include "fuzzyforce/control/fuzzy.hpp"
+#include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/control/unidirectional.hpp"
 
 namespace fuzzyforce {
@@ -47,62 +48,14 @@ fuzzy::RuleBase make_rule_base(const ControllerSpec& spec) {
     case ControllerType::kHybrid:
     case ControllerType::kParallel:
     case ControllerType::kUnidirectional:
+    case ControllerType::kRegistered:
       break;
   }
   throw std::invalid_argument(
       "controller.type: expected fuzzy_unidirectional, fuzzy_rule_set_1 or fuzzy_rule_base (a "
       "controller with a rule base), found " +
-      std::string(to_string(spec.type)));
+      std::string(controller_name(spec)));
 }
-
-namespace {
-
-std::unique_ptr<TaskSpaceController> make_task_space_controller(
-    const ControllerSpec& spec, std::shared_ptr<const RobotModel> nominal,
-    const ForceTargets& targets) {
-  switch (spec.type) {
-    case ControllerType::kImpedance:
-      return std::make_unique<ImpedanceController>(std::move(nominal), targets, spec.inertia,
-                                                   spec.damping, spec.stiffness);
-    case ControllerType::kFuzzyUnidirectional:
-      return std::make_unique<FuzzyUnidirectionalController>(
-          std::move(nominal), targets, spec.inertia, make_rule_set_params(spec.fuzzy));
-    case ControllerType::kFuzzyRuleSet1:
-      return std::make_unique<FuzzyRuleSet1Controller>(std::move(nominal), targets, spec.inertia,
-                                                       make_rule_set_params(spec.fuzzy));
-    case ControllerType::kFuzzyRuleBase:
-      return std::make_unique<FuzzyRuleBaseController>(
-          std::move(nominal), targets, spec.inertia, make_rule_base(spec), spec.rule_base.signals,
-          spec.rule_base.lambda);
-    case ControllerType::kForcePi:
-      return std::make_unique<ForcePiController>(std::move(nominal), targets, spec.classic.force_pi,
-                                                 spec.classic.force_pi_motion);
-    case ControllerType::kImpedanceForceTracking:
-      return std::make_unique<ImpedanceForceTrackingController>(
-          std::move(nominal), targets, spec.inertia, spec.damping, spec.stiffness,
-          spec.classic.adaptation_rate, spec.classic.adaptation_max_offset);
-    case ControllerType::kAdmittance:
-      return std::make_unique<AdmittanceController>(
-          std::move(nominal), targets, spec.classic.admittance_normal,
-          spec.classic.admittance_tangent, spec.classic.admittance_max_offset,
-          spec.classic.inner_bandwidth, spec.classic.inner_damping_ratio);
-    case ControllerType::kHybrid:
-      return std::make_unique<HybridController>(std::move(nominal), targets, spec.classic.hybrid,
-                                                spec.classic.hybrid_position);
-    case ControllerType::kParallel:
-      return std::make_unique<ParallelController>(std::move(nominal), targets,
-                                                  spec.classic.parallel,
-                                                  spec.classic.parallel_position);
-    case ControllerType::kUnidirectional:
-      return std::make_unique<UnidirectionalController>(std::move(nominal), targets,
-                                                        spec.unidirectional);
-  }
-  throw std::invalid_argument("controller.type: expected one of impedance, fuzzy_unidirectional, "
-                              "fuzzy_rule_set_1, fuzzy_rule_base, force_pi, impedance_force_tracking, "
-                              "admittance, hybrid, parallel, unidirectional");
-}
-
-}  // namespace
 
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             std::shared_ptr<const RobotModel> nominal,
@@ -110,7 +63,16 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             const std::vector<double>& q_rest,
                                             const std::optional<NominalPayload>& payload,
                                             const std::vector<double>& torque_limits) {
-  auto c = make_task_space_controller(spec, std::move(nominal), targets);
+  const ControllerKind* kind = controller_kind_of(spec);
+  if (kind == nullptr) {
+    throw std::invalid_argument(fmt::format("controller.type: expected one of {}, found '{}'",
+                                            controller_kind_list(", "), controller_name(spec)));
+  }
+  auto c = kind->build(spec, std::move(nominal), targets);
+  if (!c) {
+    throw std::invalid_argument(fmt::format(
+        "controller.type: the builder of {} returned no controller", kind->name));
+  }
   if (auto* u = dynamic_cast<UnidirectionalController*>(c.get())) {
     u->set_torque_limits(torque_limits);
   }

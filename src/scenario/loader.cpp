@@ -7,37 +7,37 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
 
+#include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/geometry/build.hpp"
-#include "fuzzyforce/scenario/detail/reader.hpp"
-#include "fuzzyforce/scenario/detail/classic.hpp"
 #include "fuzzyforce/scenario/detail/robot.hpp"
-#include "fuzzyforce/scenario/detail/rule_base.hpp"
 #include "fuzzyforce/scenario/detail/trajectory.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/reader.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 
 namespace fuzzyforce {
 
 namespace {
 
 namespace fs = std::filesystem;
-using detail::between;
-using detail::Field;
-using detail::KeySet;
-using detail::non_negative;
-using detail::positive;
-using detail::Range;
+using schema::between;
+using schema::Field;
+using schema::KeySet;
+using schema::non_negative;
+using schema::positive;
+using schema::Range;
 using detail::read_plant;
 using detail::read_robot;
 using detail::read_trajectory;
-using detail::read_variant;
-using detail::Reader;
-using detail::resolve_path;
-using detail::show;
+using schema::read_variant;
+using schema::Reader;
+using schema::resolve_path;
+using schema::show;
 
 constexpr double kMultipleTolerance = 1e-9;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -115,7 +115,7 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
   const std::size_t type = read_variant(r, f, "type", kSets);
   spec.type = std::string(kSets[type].name);
   const auto point = [&](std::string_view key, std::size_t dim) {
-    return r.numbers(r.child(f, key), dim, detail::any_number("m"));
+    return r.numbers(r.child(f, key), dim, schema::any_number("m"));
   };
   switch (type) {
     case 0:  // circle
@@ -129,7 +129,7 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
     case 2:  // ellipse
       spec.center = point("center", kTaskDim);
       spec.semi_axes = r.numbers(r.child(f, "semi_axes"), kTaskDim, positive("m"));
-      spec.angle = r.number(r.child(f, "angle"), detail::any_number("rad"));
+      spec.angle = r.number(r.child(f, "angle"), schema::any_number("rad"));
       break;
     case 3:  // plane
       spec.point = point("point", kSpaceDim);
@@ -260,7 +260,7 @@ std::vector<DisturbanceSpec> read_disturbances(const Reader& r, const Field& f) 
     spec.duration = r.number(r.child(item, "duration"), positive("s"));
     spec.magnitude = r.number(r.child(item, "magnitude"), non_negative("N"));
     const Field direction = r.child(item, "direction");
-    if (direction.node && direction.node->kind == detail::TreeNode::Kind::kList) {
+    if (direction.node && direction.node->kind == schema::TreeNode::Kind::kList) {
       std::vector<double> v = r.nonzero_vector(direction, kTaskDim, "");
       // hypot folded over the components: no overflow for large finite values
       double norm = 0.0;
@@ -283,7 +283,7 @@ std::vector<DisturbanceSpec> read_disturbances(const Reader& r, const Field& f) 
     // setting an angle alone (e.g. by --set) cannot be silently ignored
     const Field angle = r.child(item, "angle");
     if (spec.direction == DisturbanceDirection::kNormalAngle) {
-      spec.angle = r.number(angle, detail::any_number("degrees"));
+      spec.angle = r.number(angle, schema::any_number("degrees"));
     } else if (angle.node) {
       r.expected(angle,
                  fmt::format("angle only with direction normal_angle (set {}=normal_angle too)",
@@ -297,124 +297,32 @@ std::vector<DisturbanceSpec> read_disturbances(const Reader& r, const Field& f) 
   return out;
 }
 
-FuzzySpec read_fuzzy(const Reader& r, const Field& f, bool rule_set_1) {
-  static const std::vector<std::string_view> kCommon{
-      "d_small", "d_medium", "d_big", "lambda", "k_p", "k_n", "k_small", "k_medium", "k_big"};
-  static const std::vector<std::string_view> kAll{"d_small", "d_medium", "d_big",     "lambda",
-                                                  "k_p",     "k_n",      "k_small",   "k_medium",
-                                                  "k_big",   "km_small", "km_medium", "km_big"};
-  r.require_map(f, "a map of fuzzy parameters (d_small, d_medium, d_big, lambda, k_p, k_n, ...)");
-  if (rule_set_1) {
-    r.check_keys(f, kAll);
-  } else {
-    r.check_keys(f, kCommon, "controller type", "fuzzy_unidirectional",
-                 {{"fuzzy_rule_set_1", kAll}});
-  }
-  FuzzySpec spec;
-  const auto read = [&](std::string_view key, double& value, const char* unit) {
-    value = r.number_or(r.child(f, key), positive(unit), value);
-  };
-  read("d_small", spec.d_small, "N s/m");
-  read("d_medium", spec.d_medium, "N s/m");
-  read("d_big", spec.d_big, "N s/m");
-  read("lambda", spec.lambda, "1/s");
-  read("k_p", spec.k_p, "");
-  read("k_n", spec.k_n, "");
-  read("k_small", spec.k_small, "");
-  read("k_medium", spec.k_medium, "");
-  read("k_big", spec.k_big, "");
-  if (rule_set_1) {
-    read("km_small", spec.km_small, "N/m");
-    read("km_medium", spec.km_medium, "N/m");
-    read("km_big", spec.km_big, "N/m");
-  }
-  return spec;
-}
-
-// controller (type unidirectional): the keys of our law, all optional (control/spec.hpp)
-UnidirectionalSpec read_unidirectional(const Reader& r, const Field& f) {
-  UnidirectionalSpec spec;
-  const auto read = [&](std::string_view key, double& value, const Range& range) {
-    value = r.number_or(r.child(f, key), range, value);
-  };
-  read("force_gain", spec.force_gain, non_negative(""));
-  read("integral_rate", spec.integral_rate, non_negative("1/s"));
-  read("integral_limit", spec.integral_limit, non_negative("N"));
-  read("normal_damping", spec.normal_damping, non_negative("1/s"));
-  read("approach_damping", spec.approach_damping, non_negative("1/s"));
-  read("push_min", spec.push_min, detail::any_number("N"));
-  read("push_max", spec.push_max,
-       between(spec.push_min, true, kInf, true, "N",
-               fmt::format("> controller.push_min = {}", show(spec.push_min))));
-  read("floor_force", spec.floor_force, non_negative("N"));
-  read("floor_gain", spec.floor_gain, non_negative(""));
-  read("tangent_stiffness", spec.tangent_stiffness, non_negative("1/s^2"));
-  read("tangent_damping", spec.tangent_damping, non_negative("1/s"));
-  return spec;
-}
-
 ControllerSpec read_controller(const Reader& r, const Field& f) {
-  // normal, normal_min_force, singular_threshold and singular_damping apply to every type
-  // one key set per ControllerType, in enum order, named by the one name table
-  using T = ControllerType;
-  const auto name = [](T t) { return to_string(t); };
-  // keys of every type: the normal source, singularity handling, the null space of a redundant
-  // arm and the orientation of a pose task
-  const auto with_common = [](std::vector<std::string_view> own) {
-    std::vector<std::string_view> keys{"type", "inertia"};
-    keys.insert(keys.end(), own.begin(), own.end());
-    for (std::string_view k : {"normal", "normal_min_force", "singular_threshold",
+  // one key set per registered controller kind (control/registry.hpp), in the registry's order:
+  // `type`, inertia when the kind reads it, the kind's own keys, then the keys of every kind
+  // (the normal source, singularity handling, the null space of a redundant arm, the
+  // orientation of a pose task, payload compensation)
+  const std::deque<ControllerKind>& kinds = controller_kinds();
+  std::vector<KeySet> sets;  // views of the rows' texts (which live as long as the process)
+  for (const ControllerKind& k : kinds) {
+    std::vector<std::string_view> keys{"type"};
+    if (k.inertia) keys.push_back("inertia");
+    keys.insert(keys.end(), k.keys.begin(), k.keys.end());
+    for (std::string_view c : {"normal", "normal_min_force", "singular_threshold",
                                "singular_damping", "null_space", "orientation",
                                "payload_compensation"}) {
-      keys.push_back(k);
+      keys.push_back(c);
     }
-    return keys;
-  };
-  // a classic type's own keys and the common ones but inertia (impedance_force_tracking lists it)
-  const auto classic = [&](T t) {
-    std::vector<std::string_view> keys = with_common(detail::classic_controller_keys(t));
-    keys.erase(std::find(keys.begin() + 1, keys.end(), "inertia"));
-    return keys;
-  };
-  const auto without_inertia = [](std::vector<std::string_view> keys) {
-    keys.erase(std::find(keys.begin(), keys.end(), std::string_view("inertia")));
-    return keys;
-  };
-  static const std::vector<KeySet> kSets{
-      {name(T::kImpedance), with_common({"damping", "stiffness"})},
-      {name(T::kFuzzyUnidirectional), with_common({"fuzzy"})},
-      {name(T::kFuzzyRuleSet1), with_common({"fuzzy"})},
-      {name(T::kFuzzyRuleBase), with_common({"rule_base"})},
-      {name(T::kForcePi), classic(T::kForcePi)},
-      {name(T::kImpedanceForceTracking), classic(T::kImpedanceForceTracking)},
-      {name(T::kAdmittance), classic(T::kAdmittance)},
-      {name(T::kHybrid), classic(T::kHybrid)},
-      {name(T::kParallel), classic(T::kParallel)},
-      // ours: gains per unit apparent mass, so no inertia key
-      {name(T::kUnidirectional), without_inertia(with_common(
-          {"force_gain", "integral_rate", "integral_limit", "normal_damping", "approach_damping",
-           "push_min", "push_max", "floor_force", "floor_gain", "tangent_stiffness", "tangent_damping"}))}};
-  r.require_map(f,
-                "a map with type (impedance, fuzzy_unidirectional, fuzzy_rule_set_1, "
-                "fuzzy_rule_base, force_pi, impedance_force_tracking, admittance, hybrid, parallel "
-                "or unidirectional) and its parameters");
+    sets.push_back({k.name, std::move(keys)});
+  }
+  r.require_map(f, fmt::format("a map with type ({}) and its parameters", controller_kind_list()));
+  const std::string_view chosen = sets[read_variant(r, f, "type", sets)].name;
+  const ControllerKind& kind = *find_controller_kind(chosen);
   ControllerSpec spec;
-  spec.type = static_cast<T>(read_variant(r, f, "type", kSets));
-  if (is_classic(spec.type)) detail::read_classic_controller(r, f, spec);
-  if (spec.type == T::kUnidirectional) {
-    spec.unidirectional = read_unidirectional(r, f);
-  } else if (!is_classic(spec.type)) {
-    spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));
-  }
-  if (spec.type == T::kImpedance) {
-    spec.damping = r.number(r.child(f, "damping"), non_negative("N s/m"));
-    spec.stiffness = r.number(r.child(f, "stiffness"), non_negative("N/m"));
-  } else if (spec.type == T::kFuzzyRuleBase) {
-    spec.rule_base = detail::read_rule_base(r, r.child(f, "rule_base"));
-  } else if (spec.type != T::kUnidirectional) {
-    const Field fuzzy = r.child(f, "fuzzy");
-    if (fuzzy.node) spec.fuzzy = read_fuzzy(r, fuzzy, spec.type == T::kFuzzyRuleSet1);
-  }
+  spec.type = kind.type;
+  if (kind.type == ControllerType::kRegistered) spec.registered = kind.name;
+  if (kind.inertia) spec.inertia = r.number(r.child(f, "inertia"), positive("kg"));
+  if (kind.read) kind.read(r, f, spec);
   const Field normal = r.child(f, "normal");
   if (normal.node) {
     spec.normal = r.choice(normal, {"geometry", "measured_force"}) == 0
@@ -459,9 +367,9 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
       }
     }
     spec.at_reference = false;
-    spec.q = r.numbers(q, dof, detail::any_number("rad"));
+    spec.q = r.numbers(q, dof, schema::any_number("rad"));
     spec.dq =
-        dq.node ? r.numbers(dq, dof, detail::any_number("rad/s")) : std::vector<double>(dof, 0.0);
+        dq.node ? r.numbers(dq, dof, schema::any_number("rad/s")) : std::vector<double>(dof, 0.0);
     return spec;
   }
   if (dq.node) r.expected(dq, "dq only together with an explicit q", "dq without q");
@@ -472,7 +380,7 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
   const Field velocity = r.child(f, "velocity");
   if (velocity.node) r.choice(velocity, {"zero"});
   const Field q_rest = r.child(f, "q_rest");
-  if (q_rest.node) spec.q_rest = r.numbers(q_rest, dof, detail::any_number("rad"));
+  if (q_rest.node) spec.q_rest = r.numbers(q_rest, dof, schema::any_number("rad"));
   return spec;
 }
 
@@ -517,7 +425,7 @@ SensorSpec read_sensor(const Reader& r, const Field& f, const SimulationSpec& si
   SensorSpec spec;
   spec.force_noise = r.number_or(r.child(f, "force_noise"), non_negative("N"), spec.force_noise);
   const Field bias = r.child(f, "force_bias");
-  if (bias.node) spec.force_bias = r.numbers(bias, kTaskDim, detail::any_number("N"));
+  if (bias.node) spec.force_bias = r.numbers(bias, kTaskDim, schema::any_number("N"));
   // a first-order low-pass discretised with dt: 0 (off) or below the Nyquist frequency
   const double nyquist = 1.0 / (2.0 * sim.dt);
   spec.force_cutoff =
@@ -575,7 +483,7 @@ MetricsSpec read_metrics(const Reader& r, const Field& f, const SimulationSpec& 
   return spec;
 }
 
-Scenario build(const Reader& r, const detail::TreeNode& root_node) {
+Scenario build(const Reader& r, const schema::TreeNode& root_node) {
   const Field root{&root_node, "", root_node.where};
   r.check_keys(
       root, {"name", "robot", "plant", "surface", "contact", "trajectory", "force", "disturbances",
@@ -608,7 +516,7 @@ Scenario build(const Reader& r, const detail::TreeNode& root_node) {
 }
 
 [[noreturn]] void internal_error(const std::string& source, std::string_view what) {
-  detail::fail(source, {}, "", fmt::format("could not load the scenario (internal error: {})", what));
+  schema::fail(source, {}, "", fmt::format("could not load the scenario (internal error: {})", what));
 }
 
 }  // namespace
@@ -616,13 +524,13 @@ Scenario build(const Reader& r, const detail::TreeNode& root_node) {
 Scenario load_scenario_from_string(const std::string& text, const std::string& source,
                                    const std::vector<Override>& overrides) {
   try {
-    if (text.size() > detail::kMaxFileBytes) {
-      detail::fail_expected(source, {}, "",
-                            fmt::format("a scenario of at most {} bytes", detail::kMaxFileBytes),
+    if (text.size() > schema::kMaxFileBytes) {
+      schema::fail_expected(source, {}, "",
+                            fmt::format("a scenario of at most {} bytes", schema::kMaxFileBytes),
                             fmt::format("{} bytes", text.size()));
     }
-    detail::TreeNode root = detail::parse_document(text, source);
-    for (const Override& o : overrides) detail::apply_override(root, o, source);
+    schema::TreeNode root = schema::parse_document(text, source);
+    for (const Override& o : overrides) schema::apply_override(root, o, source);
     return build(Reader(source), root);
   } catch (const ScenarioError&) {
     throw;
@@ -636,7 +544,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& s
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   std::string text;
   try {
-    text = detail::read_scenario_file(path);
+    text = schema::read_scenario_file(path);
   } catch (const ScenarioError&) {
     throw;
   } catch (const std::exception& e) {

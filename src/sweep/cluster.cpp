@@ -8,8 +8,8 @@
 
 #include "fuzzyforce/io/json.hpp"
 #include "fuzzyforce/io/process.hpp"
-#include "fuzzyforce/scenario/detail/reader.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/reader.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
 #include "fuzzyforce/sweep/results.hpp"
 
@@ -237,14 +237,14 @@ std::string slurm_record_json(const SlurmRecord& r) {
 }
 
 SlurmRecord read_slurm_record(const std::string& path) {
-  const detail::TreeNode root = detail::parse_document(detail::read_scenario_file(path), path);
-  const detail::Reader r(path);
-  const detail::Field top{&root, "", root.where};
+  const schema::TreeNode root = schema::parse_document(schema::read_scenario_file(path), path);
+  const schema::Reader r(path);
+  const schema::Field top{&root, "", root.where};
   r.require_map(top, "a map");
   r.check_keys(top, {"sweep", "fingerprint", "runs", "shards", "array_job", "merge_job"});
   const auto text = [&](const char* key) {
-    const detail::Field f = r.child(top, key);
-    if (f.node == nullptr || f.node->kind != detail::TreeNode::Kind::kScalar) {
+    const schema::Field f = r.child(top, key);
+    if (f.node == nullptr || f.node->kind != schema::TreeNode::Kind::kScalar) {
       r.expected(f, "a string");
     }
     return f.node->text;

@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdint>
 
-#include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/schema/reader.hpp"
 
 namespace fuzzyforce::sweep_detail {
 
 namespace {
 
-using detail::TreeNode;
+using schema::TreeNode;
 
 bool is_path_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
@@ -53,7 +53,7 @@ std::string quoted(std::string_view s) {
 }
 
 std::string scalar_flow(const TreeNode& node) {
-  const bool plain = node.plain && (detail::parse_number(node) || plain_safe(node.text));
+  const bool plain = node.plain && (schema::parse_number(node) || plain_safe(node.text));
   return plain ? node.text : quoted(node.text);
 }
 
@@ -144,7 +144,7 @@ std::string reword_rejection(const ErrorParts& rejection, std::string_view base,
   if (!m.path.empty() && m.path != cause.path) {
     const std::string at =
         m.from_set || m.line == 0 ? std::string() : fmt::format("{}:{}, ", base, m.line);
-    where = fmt::format(" ({}with {} = {})", at, cause.path, detail::shorten(cause.value));
+    where = fmt::format(" ({}with {} = {})", at, cause.path, schema::shorten(cause.value));
   }
   if (!m.path.empty() && !m.expected.empty()) {
     return fmt::format("expected {} for {}{}, found {}", m.expected, m.path, where, m.found);

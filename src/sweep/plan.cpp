@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/schema/reader.hpp"
 #include "fuzzyforce/sweep/random.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
@@ -30,7 +30,7 @@ double metric_value(const Metrics& m, const std::string& key) {
   throw std::invalid_argument(fmt::format(
       "expected a condition '<metric> <op> <number>' with op one of > >= < <= == !=, found '{}' "
       "({})",
-      detail::shorten(text), why));
+      schema::shorten(text), why));
 }
 
 }  // namespace
@@ -89,14 +89,14 @@ Condition parse_condition(const std::string& text) {
   for (const std::string& k : sweep_metric_keys()) names.push_back(k);
   names.push_back(kFailed);
   if (std::find(names.begin(), names.end(), c.metric) == names.end()) {
-    const std::string_view best = detail::closest_match(c.metric, names);
+    const std::string_view best = schema::closest_match(c.metric, names);
     const std::string hint = c.metric == kWallTime ? " (wall_time_s is not reproducible)"
                              : best.empty()        ? ""
                                                    : fmt::format(" (did you mean '{}'?)", best);
     throw std::invalid_argument(
         fmt::format("expected a metric of metrics.json ({}) or failed, found '{}'{}",
-                    detail::join(std::vector<std::string_view>(names.begin(), names.end() - 1)),
-                    detail::shorten(c.metric), hint));
+                    schema::join(std::vector<std::string_view>(names.begin(), names.end() - 1)),
+                    schema::shorten(c.metric), hint));
   }
   skip();
   static const std::pair<std::string_view, Condition::Op> kOps[] = {

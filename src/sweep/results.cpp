@@ -15,8 +15,8 @@
 #include <stdexcept>
 
 #include "fuzzyforce/io/json.hpp"
-#include "fuzzyforce/scenario/detail/reader.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/reader.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
 
 namespace fuzzyforce {
@@ -86,7 +86,7 @@ std::vector<Stretch> scan_stretches(const std::string& path, std::string& header
       throw std::invalid_argument(
           fmt::format("{}:{}: expected a row starting with a run index, "
                       "found '{}'",
-                      path, line_no, detail::shorten(line)));
+                      path, line_no, schema::shorten(line)));
     }
     if (first || index <= prev) out.push_back({path, pos, pos});
     out.back().end = std::ftell(f.get());
@@ -235,7 +235,7 @@ std::vector<char> read_done_runs(const std::string& path, const std::string& hea
           throw std::invalid_argument(
               fmt::format("{}:{}: --resume: expected a row of this sweep (run index below {}), "
                           "found '{}'",
-                          path, line_no, run_count, detail::shorten(line)));
+                          path, line_no, run_count, schema::shorten(line)));
         }
         done[index] = 1;
       }
@@ -332,21 +332,21 @@ std::string sweep_info_json(const SweepInfo& i) {
 }
 
 SweepInfo read_sweep_info(const std::string& path) {
-  const detail::TreeNode root = detail::parse_document(detail::read_scenario_file(path), path);
-  const detail::Reader r(path);
-  const detail::Field top{&root, "", root.where};
+  const schema::TreeNode root = schema::parse_document(schema::read_scenario_file(path), path);
+  const schema::Reader r(path);
+  const schema::Field top{&root, "", root.where};
   r.check_keys(top, {"sweep", "fingerprint", "runs", "shard", "shards", "header", "plot"});
   SweepInfo info;
-  const auto text = [&](const detail::Field& f) {
-    if (f.node == nullptr || f.node->kind != detail::TreeNode::Kind::kScalar) {
+  const auto text = [&](const schema::Field& f) {
+    if (f.node == nullptr || f.node->kind != schema::TreeNode::Kind::kScalar) {
       r.expected(f, "a string");
     }
     return f.node->text;
   };
   const auto count = [&](const char* key) {
-    return static_cast<std::size_t>(r.number(r.child(top, key), detail::non_negative()));
+    return static_cast<std::size_t>(r.number(r.child(top, key), schema::non_negative()));
   };
-  const auto flag = [&](const detail::Field& f) { return r.choice(f, {"false", "true"}) == 1; };
+  const auto flag = [&](const schema::Field& f) { return r.choice(f, {"false", "true"}) == 1; };
   info.sweep = text(r.child(top, "sweep"));
   info.fingerprint = text(r.child(top, "fingerprint"));
   info.header = text(r.child(top, "header"));
@@ -356,7 +356,7 @@ SweepInfo read_sweep_info(const std::string& path) {
   if (info.shards == 0 || info.shard >= info.shards) {
     r.expected(r.child(top, "shard"), fmt::format("a shard below shards = {}", info.shards));
   }
-  const detail::Field plot = r.child(top, "plot");
+  const schema::Field plot = r.child(top, "plot");
   r.require_map(plot, "a map");
   PlotSpec& p = info.plot;
   p.kind = static_cast<PlotSpec::Kind>(
@@ -367,7 +367,7 @@ SweepInfo read_sweep_info(const std::string& path) {
   p.y = text(r.child(plot, "y"));
   p.log_x = flag(r.child(plot, "log_x"));
   p.log_y = flag(r.child(plot, "log_y"));
-  for (const detail::Field& s : r.items(r.child(plot, "series"), "a list")) {
+  for (const schema::Field& s : r.items(r.child(plot, "series"), "a list")) {
     p.series.push_back(text(s));
   }
   return info;

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "fuzzyforce/scenario/detail/reader.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/reader.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 #include "fuzzyforce/sweep/detail.hpp"
 
 namespace fuzzyforce {
@@ -19,9 +19,9 @@ namespace fuzzyforce {
 namespace {
 
 namespace fs = std::filesystem;
-using detail::Field;
-using detail::Reader;
-using detail::TreeNode;
+using schema::Field;
+using schema::Reader;
+using schema::TreeNode;
 
 constexpr std::size_t kMaxCount = 1000000;         // values of one range
 constexpr double kMaxRuns = 1.0e9;                 // rows of one sweep
@@ -59,7 +59,7 @@ std::uint64_t integer(const Reader& r, const Field& f, double lo, double hi,
   const std::string expect =
       fmt::format("an integer in [{}, {}] ({})", format_number(lo), format_number(hi), what);
   if (f.node == nullptr) r.expected(f, expect);
-  const std::optional<double> v = detail::parse_number(*f.node);
+  const std::optional<double> v = schema::parse_number(*f.node);
   if (!v || !std::isfinite(*v) || *v != std::floor(*v) || *v < lo || *v > hi) r.expected(f, expect);
   return static_cast<std::uint64_t>(*v);
 }
@@ -85,7 +85,7 @@ std::string key_path(const Reader& r, const Field& f) {
     r.expected(f,
                "a key path like contact.stiffness or disturbances[0].magnitude (keys joined with "
                "'.', list items as [i])",
-               fmt::format("'{}'", detail::shorten(key)));
+               fmt::format("'{}'", schema::shorten(key)));
   }
   return key;
 }
@@ -146,12 +146,12 @@ class SweepReader {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
       r_.expected(f, "a scenario file (relative to the sweep file)",
-                  fmt::format("'{}' ({})", detail::shorten(given),
+                  fmt::format("'{}' ({})", schema::shorten(given),
                               fs::exists(path, ec) ? "not a file" : "no such file"));
     }
     std::string text;
     try {
-      text = detail::read_scenario_file(path);
+      text = schema::read_scenario_file(path);
     } catch (const ScenarioError& e) {
       r_.fail(f, fmt::format("expected a readable scenario file, found {}", e.what()));
     }
@@ -357,7 +357,7 @@ class SweepReader {
     const std::vector<Field> items = r_.items(f, "a non-empty list of values");
     if (items.empty()) r_.expected(f, "a non-empty list of values");
     for (const Field& item : items) {
-      const std::optional<double> v = detail::parse_number(*item.node);
+      const std::optional<double> v = schema::parse_number(*item.node);
       if (v && std::isfinite(*v)) {
         add_value(axis, format_number(*v), format_number(*v));
       } else {
@@ -379,7 +379,7 @@ class SweepReader {
                                  : "[start, stop, count] with count >= 2";
     if (f.node->kind != TreeNode::Kind::kList || f.node->items.size() != 3) r_.expected(f, what);
     const std::vector<Field> items = r_.items(f, what);
-    const detail::Range any = log ? detail::positive() : detail::any_number();
+    const schema::Range any = log ? schema::positive() : schema::any_number();
     const double a = r_.number(items[0], any);
     const double b = r_.number(items[1], any);
     const auto n = static_cast<std::size_t>(integer(r_, items[2], 2, kMaxCount, "the count"));
@@ -393,13 +393,13 @@ class SweepReader {
     r_.require_map(f, "a map with low, high, tolerance and until");
     r_.check_keys(f, {"low", "high", "tolerance", "until"});
     BisectSpec& b = axis.bisect;
-    b.low = r_.number(r_.child(f, "low"), detail::any_number());
-    detail::Range above = detail::any_number();
+    b.low = r_.number(r_.child(f, "low"), schema::any_number());
+    schema::Range above = schema::any_number();
     above.lo = b.low;
     above.lo_open = true;
     above.bounds = fmt::format("> bisect.low = {}", format_number(b.low));
     b.high = r_.number(r_.child(f, "high"), above);
-    detail::Range tol = detail::positive();
+    schema::Range tol = schema::positive();
     tol.hi = b.high - b.low;
     tol.bounds = fmt::format("in (0, high - low] = (0, {}] (absolute)", format_number(tol.hi));
     b.tolerance = r_.number(r_.child(f, "tolerance"), tol);
@@ -421,7 +421,7 @@ class SweepReader {
       if (it == axis.labels.end()) {
         const std::vector<std::string_view> names(axis.labels.begin(), axis.labels.end());
         r_.fail(item, fmt::format("expected one of the axis's values ({}), found '{}'",
-                                  detail::join(names), detail::shorten(e.key)));
+                                  schema::join(names), schema::shorten(e.key)));
       }
       const auto i = static_cast<std::size_t>(it - axis.labels.begin());
       with_entries_[i] = read_overrides(item, true, axis.base[i]);
@@ -478,8 +478,8 @@ class SweepReader {
     }
     const std::vector<Field> ab = r_.items(body, what);
     d.a = r_.number(ab[0],
-                    d.kind == DrawKind::kLogUniform ? detail::positive() : detail::any_number());
-    detail::Range second = detail::positive();
+                    d.kind == DrawKind::kLogUniform ? schema::positive() : schema::any_number());
+    schema::Range second = schema::positive();
     if (d.kind != DrawKind::kNormal) {
       second.lo = d.a;
       second.bounds = fmt::format("> {} (the low end)", format_number(d.a));
@@ -528,9 +528,9 @@ class SweepReader {
     const std::string name = r_.text(f, what);
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) return name;
     const std::vector<std::string_view> names(allowed.begin(), allowed.end());
-    const std::string_view best = detail::closest_match(name, names);
-    r_.expected(f, fmt::format("{} ({})", what, names.empty() ? "none" : detail::join(names)),
-                fmt::format("'{}'{}", detail::shorten(name),
+    const std::string_view best = schema::closest_match(name, names);
+    r_.expected(f, fmt::format("{} ({})", what, names.empty() ? "none" : schema::join(names)),
+                fmt::format("'{}'{}", schema::shorten(name),
                             best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best)));
   }
 
@@ -576,7 +576,7 @@ class SweepReader {
 SweepSpec load_sweep_from_string(const std::string& text, const std::string& source) {
   TreeNode root;
   try {
-    root = detail::parse_document(text, source);
+    root = schema::parse_document(text, source);
   } catch (const ScenarioError& e) {
     throw ScenarioError(reword(e.what(), text));
   }
@@ -586,7 +586,7 @@ SweepSpec load_sweep_from_string(const std::string& text, const std::string& sou
 SweepSpec load_sweep(const std::string& path) {
   std::string text;
   try {
-    text = detail::read_scenario_file(path);
+    text = schema::read_scenario_file(path);
   } catch (const ScenarioError& e) {
     throw ScenarioError(reword(e.what()));
   }

@@ -575,7 +575,7 @@ std::string run_view_json(const Scenario& sc, const RunTable& ts, const std::str
   std::string out = "{";
   out += fmt::format("\"kind\":\"run\",\"title\":{},\"name\":{},\"space\":{},", json_string(title),
                      json_string(sc.name), ax.n);
-  out += fmt::format("\"controller\":{},\"contact\":{},", json_string(to_string(sc.controller.type)),
+  out += fmt::format("\"controller\":{},\"contact\":{},", json_string(controller_name(sc.controller)),
                      json_string(to_string(sc.contact.model)));
   out += fmt::format("\"force\":{{\"desired\":{},\"max\":{},\"min\":{}}},",
                      json_number(sc.force.desired), json_number(sc.force.max),

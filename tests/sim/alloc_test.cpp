@@ -23,6 +23,7 @@
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/control/factory.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
+#include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/control/unidirectional.hpp"
 #include "fuzzyforce/model/planar_2link.hpp"
 #include "fuzzyforce/model/urdf.hpp"
@@ -353,23 +354,16 @@ std::string case_name(const ::testing::TestParamInfo<StepCase>& info) {
   return std::string(info.param.controller) + "_" + fuzzyforce::to_string(info.param.contact);
 }
 
-constexpr auto kControllers = std::to_array<const char*>({"impedance", "fuzzy_unidirectional",
-                                                     "fuzzy_rule_set_1", "fuzzy_rule_base",
-                                                     "force_pi",
-                                                     "impedance_force_tracking",
-                                                     "admittance",
-                                                     "hybrid",
-                                                     "parallel",
-                                                     "unidirectional",
-                                                     });
+
 constexpr std::array<ContactModelType, 4> kContacts = {
     ContactModelType::kKelvinVoigt, ContactModelType::kHuntCrossley,
     ContactModelType::kRigidBilateral, ContactModelType::kRigidUnilateral};
 
 std::vector<StepCase> all_cases() {
   std::vector<StepCase> cases;
-  for (const char* ctrl : kControllers) {
-    for (ContactModelType cm : kContacts) cases.push_back({ctrl, cm});
+  // every controller kind of the registry (control/registry.hpp)
+  for (const ControllerKind& k : controller_kinds()) {
+    for (ContactModelType cm : kContacts) cases.push_back({k.name.c_str(), cm});
   }
   return cases;
 }

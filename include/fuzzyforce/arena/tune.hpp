@@ -13,21 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/metrics.hpp"
 
 namespace fuzzyforce::arena {
 
-/// One searched gain. Its value v sets every key of `keys` to v times the matching `factors`
-/// entry (a scale of several keys, e.g. the three d_m levels of the fuzzy rule set).
-struct TuneParameter {
-  std::string name;                  ///< as printed and in the fragment's comment
-  std::vector<std::string> keys;     ///< scenario key paths under controller (without the prefix)
-  std::vector<double> factors;       ///< one per key
-  double lo = 0.0, hi = 0.0;         ///< the box, lo < hi (lo > 0 when `log`)
-  double start = 0.0;                ///< the type's default, inside [lo, hi]
-  bool log = true;                   ///< searched in log(v) (else in v)
-};
+/// One searched gain of a controller kind's box (control/registry.hpp, TunableGain).
+using TuneParameter = TunableGain;
 
 /// Options of the search.
 struct MinimiseOptions {
@@ -63,16 +56,18 @@ MinimiseResult minimise(const std::vector<TuneParameter>& params,
 /// (faulted: diverged, penetrated, non-finite) run.
 double tuning_cost(const Metrics& m) noexcept;
 
-/// The controller types the arena compares, in its order; `fuzzy_rule_base` is not one (its
-/// rules are the user's, there is no fixed law to tune).
-const std::vector<std::string>& arena_controller_types();
+/// The controller kinds the arena compares: every kind of the registry with a tuning box, in the
+/// registry's order; `fuzzy_rule_base` is not one (its rules are the user's, there is no fixed
+/// law to tune).
+std::vector<std::string> arena_controller_types();
 
-/// The search box of `type` (docs/arena/README.md lists them). Throws std::invalid_argument
-/// naming the type and the known ones for any other.
+/// The search box of `type`, its registry row's (docs/arena/README.md lists them). Throws
+/// std::invalid_argument naming the type and the known ones for any other.
 std::vector<TuneParameter> tune_parameters(const std::string& type);
 
 /// The controller block that selects `type` with its default gains on the paper's scenario:
-/// YAML flow text for `controller=` (the paper's m_m, d_m, k_m where the type needs them).
+/// YAML flow text for `controller=` (its row's tune_start: the paper's m_m, d_m, k_m where the
+/// type needs them).
 std::string default_controller(const std::string& type);
 
 /// The controller block for `type` at gains `values` (one per tune_parameters(type) entry).

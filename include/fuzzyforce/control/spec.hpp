@@ -3,8 +3,10 @@
 /// controller and force: the control law of a scenario and its force targets, as plain SI
 /// values (turned into a Controller by make_controller in control/factory.hpp).
 
+#include <any>
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -122,9 +124,13 @@ enum class ControllerType {
   kHybrid,                 ///< Raibert-Craig selection in Khatib's unified form (classic)
   kParallel,               ///< Chiaverini-Sciavicco parallel force/position (classic)
   kUnidirectional,         ///< ours: explicit normal force command (control/unidirectional.hpp)
+  /// a kind registered from outside the library (control/registry.hpp); ControllerSpec::
+  /// registered names it. Not a scenario name.
+  kRegistered,
 };
 
-/// The one name table of ControllerType, in enum order (scenario names).
+/// The scenario names of the built-in ControllerType values, in enum order (kRegistered has
+/// none: its spec names its kind). The rows of control/registry.hpp use it.
 inline constexpr auto kControllerTypeNames = std::to_array<std::string_view>({
     "impedance", "fuzzy_unidirectional", "fuzzy_rule_set_1", "fuzzy_rule_base",
     "force_pi",
@@ -135,12 +141,13 @@ inline constexpr auto kControllerTypeNames = std::to_array<std::string_view>({
     "unidirectional",
 });
 
-/// Scenario name of a controller type.
+/// Scenario name of a built-in controller type ("registered" for kRegistered).
 constexpr std::string_view to_string(ControllerType t) noexcept {
-  return kControllerTypeNames[static_cast<std::size_t>(t)];
+  return t == ControllerType::kRegistered ? std::string_view("registered")
+                                          : kControllerTypeNames[static_cast<std::size_t>(t)];
 }
 
-/// The controller type of a scenario name; nullopt for an unknown name.
+/// The built-in controller type of a scenario name; nullopt for any other name.
 constexpr std::optional<ControllerType> controller_type_from_name(std::string_view name) noexcept {
   for (std::size_t i = 0; i < kControllerTypeNames.size(); ++i) {
     if (kControllerTypeNames[i] == name) return static_cast<ControllerType>(i);
@@ -211,6 +218,16 @@ struct ControllerSpec {
   /// force_pi, impedance_force_tracking, admittance, hybrid, parallel (impedance_force_tracking
   /// also reads inertia, damping and stiffness: eq. 7's m_m, d_m, k_m)
   ClassicSpec classic;
+  /// A kind registered from outside the library (type kRegistered, control/registry.hpp): its
+  /// name, and its parameters as its own type (what its row's reader stored, its builder reads).
+  std::string registered;
+  std::any params;
 };
+
+/// The scenario name of the spec's kind (the built-in type's, or the registered kind's).
+inline std::string_view controller_name(const ControllerSpec& spec) noexcept {
+  return spec.type == ControllerType::kRegistered ? std::string_view(spec.registered)
+                                                  : to_string(spec.type);
+}
 
 }  // namespace fuzzyforce

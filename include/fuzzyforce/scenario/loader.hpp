@@ -11,21 +11,13 @@
 
 #include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/scenario/scenario.hpp"
+#include "fuzzyforce/schema/override.hpp"
 
 namespace fuzzyforce {
 
 /// The loader raises ScenarioError (core/error.hpp); what() is the whole one-line message
 /// (without the leading "error: ").
 
-/// An override `key.path=value` applied to the YAML tree before validation (e.g.
-/// `contact.stiffness=1e5`, `disturbances[0].direction=tangent`). The value is parsed as YAML.
-struct Override {
-  std::string path;
-  std::string value;
-};
-
-/// Parse `key.path=value`; throws ScenarioError on a malformed string.
-Override parse_override(const std::string& text);
 
 /// Load, apply overrides, validate. Throws ScenarioError.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fuzzyforce/core/error.hpp"
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 #include "fuzzyforce/sweep/spec.hpp"
 
 namespace fuzzyforce::sweep_detail {
@@ -20,7 +20,7 @@ std::vector<double> range_values(double start, double stop, std::size_t count, b
 
 /// The node as one line of YAML flow text that parses back to the same node
 /// (`[1, 0]`, `{type: hold, point: [0.8, -0.1]}`, a quoted string stays quoted).
-std::string to_flow(const detail::TreeNode& node);
+std::string to_flow(const schema::TreeNode& node);
 
 /// The loader's rejection of `base` as the sweep reads it: the error's parts when it is about
 /// `base` and its key path is a plain one (letters, digits, _ - . [ ]: what an override can

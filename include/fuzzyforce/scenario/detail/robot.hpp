@@ -5,10 +5,12 @@
 
 #include <cstddef>
 
-#include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/schema/reader.hpp"
 #include "fuzzyforce/scenario/scenario.hpp"
 
 namespace fuzzyforce::detail {
+
+using namespace fuzzyforce::schema;  // the schema reads of scenario/reader.hpp
 
 /// planar_2link: its links, and the dimension of its task space (the plane), which the points,
 /// directions and forces of a planar scenario share.

@@ -5,10 +5,12 @@
 
 #include <cstddef>
 
-#include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/schema/reader.hpp"
 #include "fuzzyforce/scenario/scenario.hpp"
 
 namespace fuzzyforce::detail {
+
+using namespace fuzzyforce::schema;  // the schema reads of scenario/reader.hpp
 
 /// The trajectory section; its points and directions live in the surface's space (`space` axes),
 /// its orientation is read for robot's pose task only. Throws ScenarioError naming FILE:LINE

@@ -1,5 +1,5 @@
 // controller.rule_base: a fuzzy rule base declared in the scenario file (docs/scenario.md)
-#include "fuzzyforce/scenario/detail/rule_base.hpp"
+#include "keys.hpp"
 
 #include <fmt/format.h>
 
@@ -188,6 +188,14 @@ RuleBaseSpec read_rule_base(const Reader& r, const Field& f) {
     }
   }
   return spec;
+}
+
+}  // namespace fuzzyforce::detail
+
+namespace fuzzyforce::detail {
+
+void read_rule_base_keys(const Reader& r, const Field& f, ControllerSpec& spec) {
+  spec.rule_base = read_rule_base(r, r.child(f, "rule_base"));
 }
 
 }  // namespace fuzzyforce::detail

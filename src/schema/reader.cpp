@@ -1,5 +1,5 @@
 // typed reads from the scenario tree with one-line messages
-#include "fuzzyforce/scenario/detail/reader.hpp"
+#include "fuzzyforce/schema/reader.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
-namespace fuzzyforce::detail {
+namespace fuzzyforce::schema {
 
 namespace {
 
@@ -133,7 +133,7 @@ std::string join(const std::vector<std::string_view>& words) {
 std::string show(double v) { return fmt::format("{}", v); }
 
 void Reader::fail(const Field& field, std::string_view message, ErrorKind kind) const {
-  detail::fail(source_, field.where, field.path, message, kind);
+  schema::fail(source_, field.where, field.path, message, kind);
 }
 
 void Reader::expected(const Field& field, std::string_view what) const {
@@ -141,7 +141,7 @@ void Reader::expected(const Field& field, std::string_view what) const {
 }
 
 void Reader::expected(const Field& field, std::string_view what, std::string_view found) const {
-  detail::fail_expected(source_, field.where, field.path, what, found);
+  schema::fail_expected(source_, field.where, field.path, what, found);
 }
 
 void Reader::require_map(const Field& field, std::string_view what) const {
@@ -304,4 +304,4 @@ std::string resolve_path(const std::string& source, const std::string& file) {
   return (std::filesystem::path(source).parent_path() / p).lexically_normal().string();
 }
 
-}  // namespace fuzzyforce::detail
+}  // namespace fuzzyforce::schema

@@ -1,9 +1,10 @@
 #pragma once
 /// \file tree.hpp
-/// Internal to the scenario loader: a plain copy of the YAML document that remembers where each
-/// node came from (file line or a --set override), so that every later error can name its line.
-/// yaml-cpp stays out of the public headers; this tree is what the overrides edit and what the
-/// validation walks.
+/// The scenario document as a tree (namespace fuzzyforce::schema): a plain copy of the YAML
+/// document that remembers where each node came from (file line or a --set override), so that
+/// every later error can name its line. yaml-cpp stays out of the public headers; this tree is
+/// what the overrides edit, what the validation walks (scenario/reader.hpp), and what sweep and
+/// arena build scenario variants on.
 
 #include <optional>
 #include <string>
@@ -11,9 +12,9 @@
 #include <vector>
 
 #include "fuzzyforce/core/error.hpp"
-#include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/schema/override.hpp"
 
-namespace fuzzyforce::detail {
+namespace fuzzyforce::schema {
 
 /// Where a node is: a 1-based line of the file, or an override from the command line.
 struct Where {
@@ -84,4 +85,4 @@ std::string shorten(std::string_view text);
 /// A short, single-line description of a node for `found ...` ("a map", "'abc'", ...).
 std::string describe(const TreeNode& node);
 
-}  // namespace fuzzyforce::detail
+}  // namespace fuzzyforce::schema

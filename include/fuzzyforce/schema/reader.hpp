@@ -1,7 +1,10 @@
 #pragma once
 /// \file reader.hpp
-/// Internal to the scenario loader: typed reads from the tree (numbers with ranges, lists,
-/// enums, maps with a closed set of keys), each failing with one `expected ..., found ...` line.
+/// The schema reads of scenario files (namespace fuzzyforce::schema): typed reads from the tree
+/// of scenario/tree.hpp (numbers with ranges, lists, enums, maps with a closed set of keys), each
+/// failing with one `FILE:LINE: PATH: expected ..., found ...` ScenarioError. The loader reads
+/// every section with it; a variant registered from outside the library (a controller kind of
+/// scenario/controllers.hpp) reads its own keys with it; sweep and arena read their files with it.
 
 #include <array>
 #include <cstddef>
@@ -10,9 +13,9 @@
 #include <string_view>
 #include <vector>
 
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 
-namespace fuzzyforce::detail {
+namespace fuzzyforce::schema {
 
 /// A value to read: the node (nullptr when the key is missing), its key path, and where a message
 /// points (the node, or the enclosing map for a missing key).
@@ -121,4 +124,4 @@ std::string join(const std::vector<std::string_view>& words);
 /// Shortest round-trip text of a number.
 std::string show(double v);
 
-}  // namespace fuzzyforce::detail
+}  // namespace fuzzyforce::schema

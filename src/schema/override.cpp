@@ -3,9 +3,9 @@
 
 #include <charconv>
 
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 
-namespace fuzzyforce::detail {
+namespace fuzzyforce::schema {
 
 namespace {
 
@@ -115,18 +115,18 @@ void apply_override(TreeNode& root, const Override& override_value, const std::s
   *node = std::move(value);
 }
 
-}  // namespace fuzzyforce::detail
+}  // namespace fuzzyforce::schema
 
 namespace fuzzyforce {
 
 Override parse_override(const std::string& text) {
   const std::size_t eq = text.find('=');
-  if (eq == std::string::npos) detail::bad_override(text, "no '='");
-  const std::string_view path = detail::trim(std::string_view(text).substr(0, eq));
-  if (path.empty()) detail::bad_override(text, "an empty key path");
-  std::vector<detail::Segment> segments;
-  if (!detail::split_path(path, segments)) {
-    detail::bad_override(text, fmt::format("the malformed key path '{}'", detail::shorten(path)));
+  if (eq == std::string::npos) schema::bad_override(text, "no '='");
+  const std::string_view path = schema::trim(std::string_view(text).substr(0, eq));
+  if (path.empty()) schema::bad_override(text, "an empty key path");
+  std::vector<schema::Segment> segments;
+  if (!schema::split_path(path, segments)) {
+    schema::bad_override(text, fmt::format("the malformed key path '{}'", schema::shorten(path)));
   }
   return Override{std::string(path), text.substr(eq + 1)};
 }

@@ -1,5 +1,5 @@
 // the yaml tree of a scenario: parsing, duplicate keys, aliases, limits, messages
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
@@ -13,7 +13,7 @@
 #include <sstream>
 #include <utility>
 
-namespace fuzzyforce::detail {
+namespace fuzzyforce::schema {
 
 namespace {
 
@@ -412,4 +412,4 @@ std::string describe(const TreeNode& node) {
   return "an unknown value";
 }
 
-}  // namespace fuzzyforce::detail
+}  // namespace fuzzyforce::schema

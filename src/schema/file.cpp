@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "fuzzyforce/scenario/detail/tree.hpp"
+#include "fuzzyforce/schema/tree.hpp"
 
-namespace fuzzyforce::detail {
+namespace fuzzyforce::schema {
 
 std::string read_scenario_file(const std::string& path) {
   namespace fs = std::filesystem;
@@ -58,4 +58,4 @@ std::string read_scenario_file(const std::string& path) {
   return text;
 }
 
-}  // namespace fuzzyforce::detail
+}  // namespace fuzzyforce::schema
