@@ -1,6 +1,6 @@
 // make_contact_model validates what it builds: a Scenario built in code (not read from YAML)
 // with a contact parameter out of its range is refused, naming the key and the value in the
-// loader's words (the loader's own messages for the same mistakes: tests/scenario/loader_test.cpp)
+// loader's words (the loader's own messages for the same mistakes: tests/scenario/loader_mutations*_test.cpp)
 #include <gtest/gtest.h>
 
 #include <functional>
