@@ -141,6 +141,16 @@ double max_gravity_torque_on_reference(const Scenario& sc) {
   return g_max;
 }
 
+ReferenceStart reference_start(const Scenario& sc) {
+  // the paper's planar task: two axes
+  Reference ref = make_reference(2);
+  const auto surface = make_surface(sc.surface);
+  Trajectory(sc.trajectory, 2, surface.get()).evaluate(0.0, ref);
+  SurfaceQuery q;
+  surface->query(ref.x, q);
+  return {ref.x[0], ref.x[1], q.distance};
+}
+
 const std::vector<std::string>& claim_names() {
   static const std::vector<std::string> names = {
       "1. impedance controller loses contact after the disturbance",
@@ -400,11 +410,24 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
     c.variant = v->key;
     c.run = j.name;
     c.m_m = j.sc.controller.inertia;
-    const CompliantNormalMode mode =
-        compliant_normal_mode(c.m_m, imp.controller.damping, imp.controller.stiffness, v->spec, a,
-                              imp.force.desired, imp.disturbances[0].duration);
-    if (std::isfinite(mode.peak_time)) {
-      c.long_duration = mode.peak_time;
+    const auto mode = [&](double m_m) {
+      return compliant_normal_mode(m_m, imp.controller.damping, imp.controller.stiffness, v->spec,
+                                   a, imp.force.desired, imp.disturbances[0].duration);
+    };
+    c.mode = mode(c.m_m);
+    const double mm0 = imp.controller.inertia;
+    for (double mm : st::inertia_grid(mm0)) c.grid_modes.emplace_back(mm, mode(mm));
+    // the margin at the shipped m_m this check was scaled from
+    for (const auto& mj : mjobs) {
+      if (mj.controller == "impedance" && mj.variant == v->key && mj.study == "m_m" &&
+          mj.value == mm0) {
+        c.predicted_margin = mj.r.margin * mm0 / c.m_m;
+      }
+    }
+    c.predicted_min_force =
+        c.mode.rest_force - imp.disturbances[0].magnitude * c.mode.peak_drop;
+    if (std::isfinite(c.mode.peak_time)) {
+      c.long_duration = c.mode.peak_time;
       c.long_run = st::long_pulse_run_name("impedance", c.m_m, c.long_duration, v->key);
       Job lj;
       lj.name = c.long_run;
@@ -452,6 +475,8 @@ std::string reproduce_huang2003(const ReproduceOptions& opt) {
   rd.n_Mrinv_n = a;
   rd.rigid_margin_closed_form = fz.force.desired / (fz.controller.inertia * rd.n_Mrinv_n);
   rd.max_gravity_torque_Nm = max_gravity_torque_on_reference(imp);
+  rd.reference_start = reference_start(imp);
+  rd.outlook = claims_outlook(rd);
 
   if (opt.real_arms) {
     RealArmsOptions ra;

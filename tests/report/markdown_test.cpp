@@ -36,6 +36,9 @@ ReportData report_of(const Scenario& imp, const Scenario& fz) {
     }
     rd.claims[d.key] = cols;
   }
+  // what reproduce_huang2003 computes besides the runs
+  rd.reference_start = reference_start(imp);
+  rd.outlook = claims_outlook(rd);
   return rd;
 }
 

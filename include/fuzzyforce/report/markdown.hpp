@@ -1,7 +1,9 @@
 #pragma once
 /// \file markdown.hpp
 /// report.md and the terminal claims table of `fuzzyforce reproduce huang2003`, written only
-/// from the runs' results (no number is typed in).
+/// from the runs' results (no number is typed in), and the results they are written from
+/// (ReportData). The renderers only format: every number they print is computed by
+/// reproduce_huang2003 (reproduce.cpp) or claims_outlook (claims_outlook.cpp) into ReportData.
 
 #include <map>
 #include <string>
@@ -23,6 +25,45 @@ struct CompliantCheck {
   /// the mode is overdamped and has no peak)
   std::string long_run;
   double long_duration = 0.0;  ///< s
+  /// the contact's normal mode (compliant_normal_mode) at m_m, and at each m_m of the impedance
+  /// inertia grid (huang2003::inertia_grid of the shipped m_m, which it starts with)
+  CompliantNormalMode mode;
+  std::vector<std::pair<double, CompliantNormalMode>> grid_modes;
+  /// the margin the 1/m_m scaling predicts at m_m from the shipped m_m's, N
+  double predicted_margin = 0.0;
+  /// the smallest f_n the mode at m_m gives under the printed pulse, f_n at rest - pulse x peak
+  /// drop, N
+  double predicted_min_force = 0.0;
+};
+
+/// One environment of claim 1's outlook: the impedance margin at the shipped m_m and the m_m that
+/// would bring it down to the printed pulse if margin x m_m stayed constant (the rigid closed
+/// form).
+struct InertiaNeeded {
+  std::string variant;  ///< ContactVariant::key
+  double margin = 0.0;  ///< N, at the shipped m_m
+  std::vector<double> products;  ///< margin x m_m over the inertia grid (bracketed, finite), N kg
+  double m_m = 0.0;              ///< shipped m_m x margin / pulse
+};
+
+/// A fuzzy run of the slope study whose d_m covers at least 10 % of [d_s, d_b] (claim 5).
+struct AdaptingCase {
+  std::string variant;  ///< ContactVariant::key
+  std::string slopes;   ///< the k_p = k_n label of the slope study
+  double dm_min = 0.0, dm_max = 0.0;
+};
+
+/// "What would make the claims hold": which change (if any) gives each printed claim, from the
+/// margin studies and the slope runs (claims_outlook).
+struct ClaimsOutlook {
+  double pulse = 0.0;             ///< the printed pulse, N
+  double m_m = 0.0;               ///< the shipped impedance m_m
+  std::vector<double> inertia_grid;  ///< the impedance m_m grid
+  bool any_below = false;  ///< the impedance margin is below the pulse in some environment
+  std::vector<InertiaNeeded> needed;
+  /// fuzzy / impedance margin over every tested setting; ratio_hi = 0: none could be formed
+  double ratio_lo = 0.0, ratio_hi = 0.0;
+  std::vector<AdaptingCase> adapting;
 };
 
 struct ReportData {
@@ -47,7 +88,13 @@ struct ReportData {
   std::vector<CompliantCheck> compliant_checks;
   /// the section "On real arms" (report/real_arms.hpp), Markdown; empty when not run
   std::string real_arms;
+  /// where the impedance scenario's reference starts (reference_start)
+  ReferenceStart reference_start;
+  ClaimsOutlook outlook;  ///< claims_outlook of the rest
 };
+
+/// The outlook of the claims from rd's margins and runs (everything but rd.outlook).
+ClaimsOutlook claims_outlook(const ReportData& rd);
 
 /// The environment of the figures and of the side-by-side metrics: the shipped scenarios' own
 /// contact when it is one of rd.variants, else the first variant.

@@ -63,6 +63,14 @@ const ContactVariant* shipped_variant(const std::vector<ContactVariant>& variant
 /// m.
 double max_gravity_torque_on_reference(const Scenario& scenario);
 
+/// Where the reference of the paper's planar task (two axes) starts: x_d(0), and its signed
+/// distance to the surface (SurfaceQuery::distance: > 0 inside the solid), m.
+struct ReferenceStart {
+  double x = 0.0, y = 0.0;
+  double distance = 0.0;
+};
+ReferenceStart reference_start(const Scenario& scenario);
+
 /// The normal direction of a Kelvin-Voigt contact under eq. 7 with fixed d_m, k_m and the exact
 /// model. With the penetration delta (= n^T e on the surface) and f_n = k_e delta + c_e
 /// delta_dot, the normal row of eq. 7 reads
