@@ -130,12 +130,6 @@ target_compile_options(fuzzyforce_app PRIVATE -Wall -Wextra)
 target_compile_definitions(fuzzyforce_app PRIVATE
   FUZZYFORCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
-# the comparison table of docs/controllers.md, section unidirectional
-# (scripts/unidirectional-study.sh); not installed
-add_executable(unidirectional_study apps/unidirectional_study/main.cpp)
-target_link_libraries(unidirectional_study PRIVATE fuzzyforce CLI11::CLI11 fmt::fmt)
-target_compile_options(unidirectional_study PRIVATE -Wall -Wextra)
-
 # install + exported package config so find_package(fuzzyforce) works
 install(TARGETS ${FF_LAYERS} fuzzyforce EXPORT fuzzyforceTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

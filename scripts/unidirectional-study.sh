@@ -3,7 +3,8 @@
 # unidirectional controller against the paper's fuzzy one on the paper's arm, every contact model,
 # ideal and realistic digital conditions (and each imperfection alone), margins by sim/margin.hpp;
 # writes out/unidirectional-study/study.{md,csv} and splices study.md into docs/controllers.md
-# between its two unidirectional-study markers. Every number of that section comes from here.
+# between its two unidirectional-study markers. Every number of that section comes from here
+# (`fuzzyforce study unidirectional`, src/arena/unidirectional_study.cpp).
 #   scripts/unidirectional-study.sh            (Release build in $BUILD_DIR, default build/)
 #   JOBS=4 TORQUE_LIMIT=20 scripts/unidirectional-study.sh
 set -euo pipefail
@@ -15,8 +16,8 @@ out=out/unidirectional-study
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
 fi
-cmake --build "$BUILD_DIR" -j "$jobs" --target unidirectional_study > /dev/null
-"$BUILD_DIR/unidirectional_study" --scenario scenarios/huang2003-fuzzy.yaml \
+cmake --build "$BUILD_DIR" -j "$jobs" --target fuzzyforce_app > /dev/null
+"$BUILD_DIR/fuzzyforce" study unidirectional --scenario scenarios/huang2003-fuzzy.yaml \
   --torque-limit "$torque" --out "$out" --jobs "$jobs" > /dev/null
 /usr/bin/python3 - "$out/study.md" docs/controllers.md "$torque" <<'PY'
 import sys

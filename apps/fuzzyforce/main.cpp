@@ -18,6 +18,7 @@
 #include "fuzzyforce/report/robustness.hpp"
 #include "cmd_arena.hpp"
 #include "cmd_dynamics.hpp"
+#include "cmd_study.hpp"
 #include "cmd_sweep.hpp"
 #include "exit_codes.hpp"
 #include "fuzzyforce/contact/contact_model.hpp"
@@ -239,6 +240,9 @@ int main(int argc, char** argv) {
   ArenaCommands arena_opts;
   add_arena_commands(app, arena_opts);
 
+  StudyCommands study_opts;
+  add_study_commands(app, study_opts);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -253,6 +257,8 @@ int main(int argc, char** argv) {
   if (handled) return sweep_code;
   const int arena_code = run_arena_commands(arena_opts, handled);
   if (handled) return arena_code;
+  const int study_code = run_study_commands(study_opts, handled);
+  if (handled) return study_code;
 
   try {
     if (*run) return cmd_run(run_path, run_out, run_sets, run_force);

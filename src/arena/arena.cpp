@@ -165,6 +165,24 @@ Scenario approach_scenario(const Scenario& base, double gap, double speed, doubl
   return sc;
 }
 
+SteppedRun stepped_run(const Scenario& sc, const std::function<void(const Simulator&)>& each_step) {
+  Simulator sim(sc);
+  MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, kInf);
+  acc.add(sim.sample(), 0.0);
+  Status st = Status::kOk;
+  while (sim.step_index() < sim.total_steps()) {
+    st = sim.step();
+    if (st != Status::kOk) break;
+    acc.add(sim.sample(), sim.dt());
+    each_step(sim);
+  }
+  SteppedRun r;
+  r.metrics = acc.finish(sim.step_index(), 0.0);
+  r.ok = st == Status::kOk;
+  if (!r.ok) r.failure = sim.failure();
+  return r;
+}
+
 namespace {
 
 void note_failure(CellResult& r, const std::string& what, const std::string& why) {
@@ -172,27 +190,21 @@ void note_failure(CellResult& r, const std::string& what, const std::string& why
   r.ok = false;
 }
 
-// the no-pulse run, stepped here to keep f_n(t) for the stability detector
+// the no-pulse run, stepped to keep f_n(t) for the stability detector
 void free_run(const Scenario& base, CellResult& r) {
   Scenario sc = base;
   for (auto& d : sc.disturbances) d.magnitude = 0.0;
-  Simulator sim(sc);
-  MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, kInf);
-  acc.add(sim.sample(), 0.0);
   std::vector<double> t, fn;
-  t.reserve(static_cast<std::size_t>(sim.total_steps()) + 1);
-  fn.reserve(t.capacity());
-  Status st = Status::kOk;
-  while (sim.step_index() < sim.total_steps()) {
-    st = sim.step();
-    if (st != Status::kOk) break;
-    acc.add(sim.sample(), sim.dt());
+  const auto steps = static_cast<std::size_t>(std::llround(sc.simulation.duration / sc.simulation.dt));
+  t.reserve(steps + 1);
+  fn.reserve(steps + 1);
+  const SteppedRun run = stepped_run(sc, [&](const Simulator& sim) {
     t.push_back(sim.sample().t);
     fn.push_back(sim.sample().fn);
-  }
-  const Metrics mt = acc.finish(sim.step_index(), 0.0);
-  const bool faulted = st != Status::kOk;
-  if (faulted) note_failure(r, "no pulse", sim.failure());
+  });
+  const Metrics& mt = run.metrics;
+  const bool faulted = !run.ok;
+  if (faulted) note_failure(r, "no pulse", run.failure);
   r.separations = mt.separations;
   r.contact_lost_s = mt.contact_lost_s;
   r.rms_force_error_N = mt.rms_force_error_N;

@@ -9,11 +9,17 @@
 /// run_rows): computed on its workers, appended to DIR/cells/results.csv, resumable.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "fuzzyforce/arena/signals.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sim/metrics.hpp"
+
+namespace fuzzyforce {
+class Simulator;
+}  // namespace fuzzyforce
 
 namespace fuzzyforce::arena {
 
@@ -102,6 +108,18 @@ struct CellResult {
 /// cannot be reached.
 Scenario approach_scenario(const Scenario& sc, double gap = 5e-3, double speed = 0.1,
                            double duration = 1.5);
+
+/// A run stepped by the caller's loop rather than run_scenario, for what a cell measures beyond
+/// the metrics: `each_step` sees the simulator after every step (its sample, plant and step).
+struct SteppedRun {
+  Metrics metrics;  ///< from metrics.from to the end (or the fault)
+  bool ok = true;   ///< no fault
+  std::string failure;  ///< the simulator's reason when !ok
+};
+/// Steps `scenario` as given (the no-pulse run of the arena and of the unidirectional study:
+/// the caller zeroes the pulse) to its end or its first fault.
+SteppedRun stepped_run(const Scenario& scenario,
+                       const std::function<void(const Simulator&)>& each_step);
 
 /// Runs one cell's four kinds of runs. `trace_path` non-empty: the approach's f_n(t) is written
 /// there (t - t_contact, f_n; every 1 ms). Never throws for a failed run (ok = false).
