@@ -4,6 +4,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 
 namespace fuzzyforce::python {
@@ -70,10 +71,7 @@ class PySimulator {
     Status st = Status::kOk;
     {
       py::gil_scoped_release nogil;
-      while (sim_->step_index() < n) {
-        st = sim_->step();
-        if (st != Status::kOk) break;
-      }
+      st = step_until(*sim_, n, nullptr);
     }
     check(st);
   }

@@ -169,13 +169,10 @@ SteppedRun stepped_run(const Scenario& sc, const std::function<void(const Simula
   Simulator sim(sc);
   MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, kInf);
   acc.add(sim.sample(), 0.0);
-  Status st = Status::kOk;
-  while (sim.step_index() < sim.total_steps()) {
-    st = sim.step();
-    if (st != Status::kOk) break;
-    acc.add(sim.sample(), sim.dt());
-    each_step(sim);
-  }
+  const Status st = step_until(sim, sim.total_steps(), &acc, [&](const Simulator& s) {
+    each_step(s);
+    return true;
+  });
   SteppedRun r;
   r.metrics = acc.finish(sim.step_index(), 0.0);
   r.ok = st == Status::kOk;
@@ -219,13 +216,11 @@ void approach_run(const Scenario& base, CellResult& r, const std::string& trace_
   const Scenario sc = approach_scenario(base);
   Simulator sim(sc);
   std::vector<double> t{sim.sample().t}, fn{sim.sample().fn};
-  Status st = Status::kOk;
-  while (sim.step_index() < sim.total_steps()) {
-    st = sim.step();
-    if (st != Status::kOk) break;
-    t.push_back(sim.sample().t);
-    fn.push_back(sim.sample().fn);
-  }
+  const Status st = step_until(sim, sim.total_steps(), nullptr, [&](const Simulator& s) {
+    t.push_back(s.sample().t);
+    fn.push_back(s.sample().fn);
+    return true;
+  });
   if (st != Status::kOk) note_failure(r, "approach", sim.failure());
   r.approach = first_contact_overshoot(t, fn, sc.force.desired, kOvershootWindow);
   if (trace_path.empty()) return;

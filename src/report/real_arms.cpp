@@ -44,11 +44,11 @@ double inverse_apparent_mass_at_pulse(const Scenario& sc) {
   Simulator sim(sc);
   const double start = sc.disturbances.at(0).start;
   const double dt = sc.simulation.dt;
-  while (sim.sample().t < start - 0.5 * dt && sim.step_index() < sim.total_steps()) {
-    if (sim.step() != Status::kOk) {
-      throw std::runtime_error(fmt::format("on real arms: the run of {} failed before its pulse: {}",
-                                           sc.source, sim.failure()));
-    }
+  const auto before_pulse = [&](const Simulator& s) { return s.sample().t < start - 0.5 * dt; };
+  if (before_pulse(sim) &&
+      step_until(sim, sim.total_steps(), nullptr, before_pulse) != Status::kOk) {
+    throw std::runtime_error(fmt::format("on real arms: the run of {} failed before its pulse: {}",
+                                         sc.source, sim.failure()));
   }
   return inverse_apparent_mass(sim);
 }

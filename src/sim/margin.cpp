@@ -9,6 +9,7 @@
 #include "fuzzyforce/core/bisect.hpp"
 #include "fuzzyforce/core/error.hpp"
 #include "fuzzyforce/sim/metrics.hpp"
+#include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 
 namespace fuzzyforce {
@@ -33,14 +34,11 @@ MarginResult contact_margin(const Scenario& base, const MarginOptions& opt) {
                               std::lround((d.start + d.duration + opt.settle) / dt));
   MarginResult r;
   // the prefix before the pulse is the same for every trial: simulate it once
-  while (sim.step_index() < k_pulse) {
-    if (sim.step() != Status::kOk) {
-      r.failed = true;
-      r.opens_without_disturbance = true;
-      r.bracketed = true;
-      return r;
-    }
-    acc.add(sim.sample(), dt);
+  if (step_until(sim, k_pulse, &acc) != Status::kOk) {
+    r.failed = true;
+    r.opens_without_disturbance = true;
+    r.bracketed = true;
+    return r;
   }
   if (acc.separations() > 0) {
     r.opens_without_disturbance = true;
@@ -54,15 +52,16 @@ MarginResult contact_margin(const Scenario& base, const MarginOptions& opt) {
     sim.set_disturbance_magnitude(opt.disturbance, magnitude);
     MetricsAccumulator a = acc0;
     ++r.runs;
-    while (sim.step_index() < k_end) {
-      if (sim.step() != Status::kOk) {
-        r.failed = true;
-        return true;
-      }
-      a.add(sim.sample(), dt);
-      if (a.separations() > 0) return true;
+    bool separated = false;
+    const Status st = step_until(sim, k_end, &a, [&](const Simulator&) {
+      separated = a.separations() > 0;
+      return !separated;
+    });
+    if (st != Status::kOk) {
+      r.failed = true;
+      return true;
     }
-    return false;
+    return separated;
   };
   if (opens(0.0)) {
     r.opens_without_disturbance = true;

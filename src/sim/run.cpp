@@ -49,19 +49,15 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   }
   acc.add(sim.sample(), 0.0);
 
-  Status st = Status::kOk;
-  const long n = sim.total_steps();
-  while (sim.step_index() < n) {
-    st = sim.step();
-    if (st != Status::kOk) break;
-    acc.add(sim.sample(), sim.dt());
-    if (opt.stop_on_separation && acc.separations() > 0) break;
-    if (rec && sim.step_index() % every == 0) {
+  const Status st = step_until(sim, sim.total_steps(), &acc, [&](const Simulator& s) {
+    if (opt.stop_on_separation && acc.separations() > 0) return false;
+    if (rec && s.step_index() % every == 0) {
       if (rec->full()) rec->flush();
-      rec->push(sim.sample());
+      rec->push(s.sample());
     }
-    if (opt.table && sim.step_index() % every == 0) keep();
-  }
+    if (opt.table && s.step_index() % every == 0) keep();
+    return true;
+  });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   Metrics m = acc.finish(sim.step_index(), wall);

@@ -6,11 +6,35 @@
 #include <memory>
 #include <string>
 
-#include "fuzzyforce/sim/spec.hpp"
 #include "fuzzyforce/sim/metrics.hpp"
+#include "fuzzyforce/sim/simulator.hpp"
+#include "fuzzyforce/sim/spec.hpp"
 #include "fuzzyforce/sim/timeseries.hpp"
 
 namespace fuzzyforce {
+
+/// The one step loop under every run (run_scenario, the margin search, the arena's and the
+/// studies' runs, the real-arms report): steps `sim` while its step index is below `until`
+/// (clamped to its total steps); after each successful step it adds the sample to `acc` (when
+/// not null), then calls `each(sim)`, which returns false to stop there. Returns the status of
+/// the step that failed (sim.failure() says why), else Status::kOk. The loop allocates nothing
+/// and throws nothing itself; what `each` does is the caller's.
+template <class Each>
+Status step_until(Simulator& sim, long until, MetricsAccumulator* acc, Each&& each) {
+  const long n = until < sim.total_steps() ? until : sim.total_steps();
+  while (sim.step_index() < n) {
+    const Status st = sim.step();
+    if (st != Status::kOk) return st;
+    if (acc != nullptr) acc->add(sim.sample(), sim.dt());
+    if (!each(static_cast<const Simulator&>(sim))) break;
+  }
+  return Status::kOk;
+}
+
+/// step_until without an observer.
+inline Status step_until(Simulator& sim, long until, MetricsAccumulator* acc) noexcept {
+  return step_until(sim, until, acc, [](const Simulator&) noexcept { return true; });
+}
 
 struct RunOptions {
   std::string out_dir;  ///< empty: no files
