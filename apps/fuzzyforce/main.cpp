@@ -22,6 +22,7 @@
 #include "cmd_sweep.hpp"
 #include "exit_codes.hpp"
 #include "fuzzyforce/contact/contact_model.hpp"
+#include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
@@ -161,6 +162,18 @@ int cmd_view(const std::string& dir, const std::string& out) {
   return 0;
 }
 
+// every controller kind of the registry (control/registry.hpp): name, what it is, its own keys
+int cmd_controllers() {
+  for (const ControllerKind& k : controller_kinds()) {
+    std::string keys;
+    if (k.inertia) keys = "inertia";
+    for (const std::string& key : k.keys) keys += (keys.empty() ? "" : ", ") + key;
+    fmt::print("{}\n  {}\n  keys: {}{}\n", k.name, k.doc, keys.empty() ? "-" : keys,
+               k.tunables.empty() ? "  (not tuned by the arena)" : "");
+  }
+  return 0;
+}
+
 int cmd_fll(const std::string& path) {
   const Scenario sc = load_scenario(path);
   fuzzy::RuleBase rb = [&] {
@@ -227,6 +240,9 @@ int main(int argc, char** argv) {
       ->required();
   view->add_option("--out", view_out, "the HTML file to write (default: RUN_DIR/view.html)");
 
+  auto* ctrls = app.add_subcommand(
+      "controllers", "list the controller kinds (controller.type), each with its own keys");
+
   std::string fll_path;
   auto* fll = app.add_subcommand("fll", "print the scenario's rule base in fuzzylite's FLL format");
   fll->add_option("scenario", fll_path, "scenario YAML file with a fuzzy controller")->required();
@@ -268,6 +284,7 @@ int main(int argc, char** argv) {
     }
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
+    if (*ctrls) return cmd_controllers();
     if (*view) return cmd_view(view_dir, view_out);
     if (*dyn.app) return run_dynamics(dyn);
   } catch (...) {

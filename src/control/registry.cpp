@@ -69,7 +69,7 @@ std::deque<ControllerKind> builtin_kinds() {
                },
                {around("inertia", 1.2), fuzzy_scale(), around("fuzzy.lambda", 5.0)},
                start(kPaperFuzzy, T::kFuzzyUnidirectional), ""});
-  k.push_back({"fuzzy_rule_set_1", "eq. 7 with d_m and k_m from Rule Set 1 (eq. 18-19)",
+  k.push_back({"fuzzy_rule_set_1", "eq. 7 with both d_m and k_m from Rule Set 1",
                T::kFuzzyRuleSet1, {"fuzzy"}, true, detail::read_rule_set_1_keys,
                [](const ControllerSpec& s, Nominal n, const ForceTargets& t) -> Law {
                  return std::make_unique<FuzzyRuleSet1Controller>(std::move(n), t, s.inertia,

@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "fuzzyforce/control/registry.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -138,3 +140,19 @@ TEST(Cli, NumericalFailureKeepsAValidCsvAndSaysFailed) {
 }
 
 }  // namespace
+
+// `fuzzyforce controllers` lists every row of the registry, in its order, with its line and keys
+TEST(Cli, ControllersListsEveryKindOfTheRegistry) {
+  const Result r = run("controllers");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::size_t at = 0;
+  for (const fuzzyforce::ControllerKind& k : fuzzyforce::controller_kinds()) {
+    const std::size_t name = r.out.find(k.name + "\n  " + k.doc + "\n  keys: ", at);
+    ASSERT_NE(name, std::string::npos) << k.name << " missing or out of order in:\n" << r.out;
+    at = name + k.name.size();
+    for (const std::string& key : k.keys) {
+      EXPECT_NE(r.out.find(key, name), std::string::npos) << k.name << ": " << key;
+    }
+  }
+  EXPECT_EQ(count_lines(r.out), 3 * static_cast<int>(fuzzyforce::controller_kinds().size()));
+}
