@@ -3,8 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cctype>
 #include <stdexcept>
 #include <utility>
 
@@ -12,6 +10,7 @@
 #include "fuzzyforce/control/factory.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
 #include "fuzzyforce/control/unidirectional.hpp"
+#include "fuzzyforce/core/registry.hpp"
 #include "keys.hpp"
 
 namespace fuzzyforce {
@@ -161,8 +160,8 @@ std::deque<ControllerKind> builtin_kinds() {
   return k;
 }
 
-std::deque<ControllerKind>& kinds() {
-  static std::deque<ControllerKind> rows = [] {
+Registry<ControllerKind>& kinds() {
+  static Registry<ControllerKind> rows = [] {
     std::deque<ControllerKind> k = builtin_kinds();
     // the rows are the built-in types' one list: in enum order, named by the one name table
     for (std::size_t i = 0; i < k.size(); ++i) {
@@ -171,27 +170,16 @@ std::deque<ControllerKind>& kinds() {
                                " out of the order of ControllerType");
       }
     }
-    return k;
+    return Registry<ControllerKind>(std::move(k));
   }();
   return rows;
 }
 
-bool valid_name(std::string_view name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
-
 }  // namespace
 
-const std::deque<ControllerKind>& controller_kinds() { return kinds(); }
+const std::deque<ControllerKind>& controller_kinds() { return kinds().rows(); }
 
-const ControllerKind* find_controller_kind(std::string_view name) {
-  for (const ControllerKind& k : kinds()) {
-    if (k.name == name) return &k;
-  }
-  return nullptr;
-}
+const ControllerKind* find_controller_kind(std::string_view name) { return kinds().find(name); }
 
 const ControllerKind* controller_kind_of(const ControllerSpec& spec) {
   return find_controller_kind(controller_name(spec));
@@ -203,7 +191,7 @@ void register_controller_kind(ControllerKind kind) {
         fmt::format("register_controller_kind: expected {}, found {}", what,
                     kind.name.empty() ? std::string("an empty name") : "'" + kind.name + "'"));
   };
-  if (!valid_name(kind.name)) bad("a name of letters, digits and '_'");
+  if (!is_registry_name(kind.name)) bad("a name of letters, digits and '_'");
   if (find_controller_kind(kind.name) != nullptr) bad("a name no other controller kind has");
   if (kind.type != ControllerType::kRegistered) bad("type ControllerType::kRegistered");
   if (!kind.build) bad("a row with a builder");
@@ -214,17 +202,11 @@ void register_controller_kind(ControllerKind kind) {
           "log scale)");
     }
   }
-  kinds().push_back(std::move(kind));
+  kinds().add(std::move(kind));
 }
 
 std::string controller_kind_list(std::string_view last_separator) {
-  std::string out;
-  const auto& k = kinds();
-  for (std::size_t i = 0; i < k.size(); ++i) {
-    if (i > 0) out += i + 1 == k.size() ? std::string(last_separator) : std::string(", ");
-    out += k[i].name;
-  }
-  return out;
+  return kinds().names(last_separator);
 }
 
 }  // namespace fuzzyforce

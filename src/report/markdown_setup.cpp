@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fuzzyforce/contact/contact_model.hpp"
+#include "fuzzyforce/geometry/registry.hpp"
 #include "fuzzyforce/report/markdown.hpp"
 #include "fuzzyforce/report/study.hpp"
 #include "markdown_detail.hpp"
@@ -42,27 +43,9 @@ const char* solid_name(Solid s) { return s == Solid::kInside ? "inside" : "outsi
 
 // the "here" and "why" cells of the surface row
 std::pair<std::string, std::string> surface_cells(const SurfaceSpec& s) {
-  std::string here;
-  if (s.type == "circle") {
-    here = fmt::format("circle, centre ({}), radius {} m", joined(s.center), s.radius);
-  } else if (s.type == "ellipse") {
-    here = fmt::format("ellipse, centre ({}), semi-axes {} m and {} m, angle {} rad",
-                       joined(s.center), s.semi_axes[0], s.semi_axes[1], s.angle);
-  } else if (s.type == "sphere") {
-    here = fmt::format("sphere, centre ({}), radius {} m", joined(s.center), s.radius);
-  } else if (s.type == "cylinder") {
-    here = fmt::format("cylinder, axis through ({}) along ({}), radius {} m", joined(s.point),
-                       joined(s.axis), s.radius);
-  } else if (s.type == "heightfield") {
-    here = fmt::format("heightfield {}, node (0, 0) at ({}), spacing ({}) m",
-                       fs::path(s.file).filename().string(), joined(s.origin), joined(s.spacing));
-  } else if (s.type == "mesh") {
-    here = fmt::format("mesh {}, scale {}, offset ({}) m", fs::path(s.file).filename().string(),
-                       s.scale, joined(s.origin));
-  } else {
-    here = fmt::format("{} through ({}), outward normal ({})", s.type, joined(s.point),
-                       joined(s.normal));
-  }
+  // the workpiece in its row's words (geometry/registry.hpp)
+  const SurfaceKind* kind = find_surface_kind(s.type);
+  std::string here = kind != nullptr && kind->describe ? kind->describe(s) : s.type;
   here += fmt::format(", solid {}", solid_name(s.solid));
   std::string why = "printed; ";
   if (s.type == "circle") {

@@ -15,6 +15,7 @@
 
 #include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/geometry/build.hpp"
+#include "fuzzyforce/geometry/registry.hpp"
 #include "fuzzyforce/scenario/detail/robot.hpp"
 #include "fuzzyforce/scenario/detail/trajectory.hpp"
 #include "fuzzyforce/schema/reader.hpp"
@@ -66,99 +67,20 @@ Solid read_solid(const Reader& r, const Field& map) {
 
 // ---- surface ------------------------------------------------------------------------------------
 
-// points and directions of the surfaces of a 3-D task
-constexpr std::size_t kSpaceDim = 3;
-// largest workpiece file read (a heightfield CSV, an STL mesh; the geometry readers have the same
-// bounds and check them again)
-constexpr std::uintmax_t kMaxWorkpieceBytes = std::uintmax_t{128} << 20;
-
-// surface.file: the path as written, resolved against the scenario's folder, of a regular file
-std::string read_workpiece_file(const Reader& r, const Field& f, std::string_view what) {
-  const std::string written =
-      r.text(f, fmt::format("the path of {} (relative to the scenario file's folder)", what));
-  const std::string path = resolve_path(r.source(), written);
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    r.expected(f, what, fmt::format("no such file '{}'", path));
-  }
-  if (status.type() == fs::file_type::directory) {
-    r.expected(f, what, fmt::format("a directory '{}'", path));
-  }
-  if (ec) r.expected(f, what, fmt::format("'{}' ({})", path, ec.message()));
-  // not a device or a pipe (which could be read forever)
-  if (status.type() != fs::file_type::regular) {
-    r.expected(f, what, fmt::format("'{}', which is not a regular file", path));
-  }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxWorkpieceBytes) {
-    r.expected(f, fmt::format("{} of at most {} bytes", what, kMaxWorkpieceBytes),
-               fmt::format("'{}' of {} bytes", path, size));
-  }
-  return path;
-}
-
 SurfaceSpec read_surface(const Reader& r, const Field& f) {
-  static const std::vector<KeySet> kSets{
-      {"circle", {"type", "center", "radius", "solid"}},
-      {"line", {"type", "point", "normal", "solid"}},
-      {"ellipse", {"type", "center", "semi_axes", "angle", "solid"}},
-      {"plane", {"type", "point", "normal", "solid"}},
-      {"sphere", {"type", "center", "radius", "solid"}},
-      {"cylinder", {"type", "point", "axis", "radius", "solid"}},
-      {"heightfield", {"type", "file", "origin", "spacing", "solid"}},
-      {"mesh", {"type", "file", "scale", "origin", "solid", "crease_angle"}}};
-  r.require_map(f,
-                "a map with type (circle, line, ellipse, plane, sphere, cylinder, heightfield or "
-                "mesh) and its keys");
-  SurfaceSpec spec;
-  const std::size_t type = read_variant(r, f, "type", kSets);
-  spec.type = std::string(kSets[type].name);
-  const auto point = [&](std::string_view key, std::size_t dim) {
-    return r.numbers(r.child(f, key), dim, schema::any_number("m"));
-  };
-  switch (type) {
-    case 0:  // circle
-      spec.center = point("center", kTaskDim);
-      spec.radius = r.number(r.child(f, "radius"), positive("m"));
-      break;
-    case 1:  // line
-      spec.point = point("point", kTaskDim);
-      spec.normal = r.nonzero_vector(r.child(f, "normal"), kTaskDim, "");
-      break;
-    case 2:  // ellipse
-      spec.center = point("center", kTaskDim);
-      spec.semi_axes = r.numbers(r.child(f, "semi_axes"), kTaskDim, positive("m"));
-      spec.angle = r.number(r.child(f, "angle"), schema::any_number("rad"));
-      break;
-    case 3:  // plane
-      spec.point = point("point", kSpaceDim);
-      spec.normal = r.nonzero_vector(r.child(f, "normal"), kSpaceDim, "");
-      break;
-    case 4:  // sphere
-      spec.center = point("center", kSpaceDim);
-      spec.radius = r.number(r.child(f, "radius"), positive("m"));
-      break;
-    case 5:  // cylinder
-      spec.point = point("point", kSpaceDim);
-      spec.axis = r.nonzero_vector(r.child(f, "axis"), kSpaceDim, "");
-      spec.radius = r.number(r.child(f, "radius"), positive("m"));
-      break;
-    case 6:  // heightfield
-      spec.file = read_workpiece_file(r, r.child(f, "file"), "a CSV grid of heights");
-      spec.origin = point("origin", kSpaceDim);
-      spec.spacing = r.numbers(r.child(f, "spacing"), 2, positive("m"));
-      break;
-    default: {  // mesh
-      spec.file = read_workpiece_file(r, r.child(f, "file"), "an STL file");
-      spec.scale = r.number_or(r.child(f, "scale"), positive("m per file unit"), spec.scale);
-      spec.crease_angle = r.number_or(r.child(f, "crease_angle"),
-                                      between(0.0, true, 180.0, false, "deg", ""), spec.crease_angle);
-      const Field origin = r.child(f, "origin");
-      if (origin.node) spec.origin = point("origin", kSpaceDim);
-      break;
-    }
+  // one key set per surface kind (geometry/registry.hpp), in the registry's order
+  const std::deque<SurfaceKind>& kinds = surface_kinds();
+  std::vector<KeySet> sets;  // views of the rows' texts (which live as long as the process)
+  for (const SurfaceKind& k : kinds) {
+    std::vector<std::string_view> keys{"type"};
+    keys.insert(keys.end(), k.keys.begin(), k.keys.end());
+    sets.push_back({k.name, std::move(keys)});
   }
+  r.require_map(f, fmt::format("a map with type ({}) and its keys", surface_kind_list()));
+  SurfaceSpec spec;
+  const SurfaceKind& kind = *find_surface_kind(sets[read_variant(r, f, "type", sets)].name);
+  spec.type = kind.name;
+  kind.read(r, f, spec);
   spec.solid = read_solid(r, f);
   if (!spec.file.empty()) {
     // the file is read now: a CSV that does not parse or a mesh that is not watertight is this
@@ -228,9 +150,9 @@ ContactSpec read_contact(const Reader& r, const Field& f) {
   return spec;
 }
 
-// the dimension of the space a surface lives in: the planar curves 2, every other surface 3
+// the dimension of the space a surface lives in (its row's: the planar curves 2, the rest 3)
 std::size_t surface_space(const SurfaceSpec& s) {
-  return s.type == "circle" || s.type == "line" || s.type == "ellipse" ? 2 : 3;
+  return static_cast<std::size_t>(find_surface_kind(s.type)->space);
 }
 
 ForceSpec read_force(const Reader& r, const Field& f) {

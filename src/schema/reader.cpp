@@ -304,4 +304,31 @@ std::string resolve_path(const std::string& source, const std::string& file) {
   return (std::filesystem::path(source).parent_path() / p).lexically_normal().string();
 }
 
+std::string read_file_path(const Reader& r, const Field& f, std::string_view what,
+                           std::uintmax_t max_bytes) {
+  namespace fs = std::filesystem;
+  const std::string written =
+      r.text(f, fmt::format("the path of {} (relative to the scenario file's folder)", what));
+  const std::string path = resolve_path(r.source(), written);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) {
+    r.expected(f, what, fmt::format("no such file '{}'", path));
+  }
+  if (status.type() == fs::file_type::directory) {
+    r.expected(f, what, fmt::format("a directory '{}'", path));
+  }
+  if (ec) r.expected(f, what, fmt::format("'{}' ({})", path, ec.message()));
+  // not a device or a pipe (which could be read forever)
+  if (status.type() != fs::file_type::regular) {
+    r.expected(f, what, fmt::format("'{}', which is not a regular file", path));
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    r.expected(f, fmt::format("{} of at most {} bytes", what, max_bytes),
+               fmt::format("'{}' of {} bytes", path, size));
+  }
+  return path;
+}
+
 }  // namespace fuzzyforce::schema

@@ -5,8 +5,11 @@
 // registration is process-wide and would change the kind lists other areas' tests check.)
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <any>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -17,6 +20,8 @@
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/core/error.hpp"
+#include "fuzzyforce/geometry/registry.hpp"
+#include "fuzzyforce/geometry/surface3d.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 
@@ -75,9 +80,34 @@ ControllerKind ratio_row() {
   return k;
 }
 
+// A workpiece kind of its own: a plane through (0.5, 0, height) tilted by `tilt` degrees about
+// the base y axis, its two keys stored in the spec's shared point and normal.
+SurfaceKind tilted_plane_row() {
+  SurfaceKind k;
+  k.name = "tilted_plane";
+  k.doc = "a plane through (0.5, 0, height), tilted about y (a test plugin)";
+  k.space = 3;
+  k.keys = {"height", "tilt", "solid"};
+  k.read = [](const schema::Reader& r, const schema::Field& f, SurfaceSpec& s) {
+    const double h = r.number(r.child(f, "height"), schema::any_number("m"));
+    const double tilt = r.number(r.child(f, "tilt"), schema::between(-90.0, true, 90.0, true,
+                                                                     "deg", ""));
+    const double a = tilt * M_PI / 180.0;
+    s.point = {0.5, 0.0, h};
+    s.normal = {std::sin(a), 0.0, std::cos(a)};
+  };
+  k.build = [](const SurfaceSpec& s) -> std::shared_ptr<const Surface> {
+    return make_plane({s.point[0], s.point[1], s.point[2]}, {s.normal[0], s.normal[1], s.normal[2]},
+                      s.solid);
+  };
+  k.describe = [](const SurfaceSpec& s) { return fmt::format("tilted plane at {} m", s.point[2]); };
+  return k;
+}
+
 // registered once per process, before any scenario is loaded (as a user's main would)
 const bool kRegistered = [] {
   register_controller_kind(ratio_row());
+  register_surface_kind(tilted_plane_row());
   return true;
 }();
 
@@ -222,6 +252,41 @@ TEST(RegisteredController, TheTunerSeesItsBox) {
   EXPECT_EQ(p.damping, 20.0);
   EXPECT_EQ(p.ratio, 2.0);
   EXPECT_EQ(p.inertia, 1.2);
+}
+
+// The surface row works the same way: loaded from the Panda's scenario with the plugin's two keys,
+// it is exactly the shipped tilted plane, step by step.
+TEST(RegisteredSurface, LoadsAndIsTheSurfaceItDeclares) {
+  const std::string panda = std::string(FF_SOURCE_DIR) + "/scenarios/panda-plane-circle.yaml";
+  const std::vector<Override> shorter{{"simulation.duration", "0.6"}, {"metrics.from", "0.1"}};
+  std::vector<Override> ours = shorter;
+  ours.push_back({"surface", "{type: tilted_plane, height: 0.3, tilt: 10, solid: inside}"});
+  const Scenario a_sc = load_scenario(panda, ours);
+  const Scenario b_sc = load_scenario(panda, shorter);
+  EXPECT_EQ(a_sc.surface.type, "tilted_plane");
+  ASSERT_EQ(a_sc.surface.normal.size(), 3U);
+  // 10 degrees: the shipped file's normal to the last digit
+  EXPECT_NEAR(a_sc.surface.normal[0], b_sc.surface.normal[0], 1e-16);
+  EXPECT_NEAR(a_sc.surface.normal[2], b_sc.surface.normal[2], 1e-16);
+  Simulator a(a_sc);
+  Simulator b(b_sc);
+  double peak = 0.0;
+  while (a.step_index() < a.total_steps()) {
+    ASSERT_EQ(a.step(), Status::kOk) << a.failure();
+    ASSERT_EQ(b.step(), Status::kOk) << b.failure();
+    ASSERT_NEAR(a.sample().fn, b.sample().fn, 1e-9) << "t = " << a.time();
+    peak = std::max(peak, a.sample().fn);
+  }
+  EXPECT_GT(peak, 1.0);  // in contact
+  // its keys are checked by the loader, with its own ranges
+  std::vector<Override> bad = shorter;
+  bad.push_back({"surface", "{type: tilted_plane, height: 0.3, tilt: 95}"});
+  try {
+    load_scenario(panda, bad);
+    FAIL() << "a tilt of 95 degrees loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("surface.tilt"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RegisteredController, RegistrationRefusesBadRows) {

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -118,6 +119,12 @@ std::size_t read_variant(const Reader& r, const Field& map, std::string_view sel
 /// A file's path as written in the scenario (a URDF, a workpiece), resolved against the folder
 /// of the scenario file `source` (an absolute path as it is), lexically normal.
 std::string resolve_path(const std::string& source, const std::string& file);
+
+/// A file key (surface.file, robot.urdf, ...): the path as written, resolved against the folder
+/// of the scenario file (resolve_path), of a regular file of at most `max_bytes`; fails naming
+/// `what` ("an STL file") for a missing file, a directory, a device or pipe, or a larger file.
+std::string read_file_path(const Reader& r, const Field& f, std::string_view what,
+                           std::uintmax_t max_bytes);
 
 /// "a, b, c"
 std::string join(const std::vector<std::string_view>& words);
