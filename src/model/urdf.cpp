@@ -4,7 +4,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -55,6 +59,188 @@ std::string link_list(const urdf::ModelInterface& model) {
   throw SpecError(std::move(parts));
 }
 
+// ---- urdfdom's own reasons ----------------------------------------------------------------------
+
+// urdfdom says why it refuses a file through console_bridge, whose output handler and level are
+// process-wide. While parse_urdf runs (one at a time: parses of the library are serialized by a
+// mutex, they are short), this handler is installed and the level lowered to warnings; what the
+// parsing thread logs is kept, what other threads log goes on to the handler it replaced, at the
+// level that was set. The handler is a static object, so console_bridge's "previous handler"
+// slot never points at a dead one.
+class UrdfdomLog final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* filename,
+           int line) override {
+    Lines* const sink = thread_sink();
+    if (sink == nullptr) {  // another thread's message (console_bridge calls under its lock)
+      if (previous_ != nullptr && level >= previous_level_) previous_->log(text, level, filename, line);
+      return;
+    }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) sink->errors.push_back(clean(text));
+    else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) sink->warnings.push_back(clean(text));
+  }
+
+  struct Lines {
+    std::vector<std::string> errors, warnings;
+  };
+
+  static UrdfdomLog& instance() {
+    static UrdfdomLog log;
+    return log;
+  }
+
+  // parse `xml`; `reason` gets urdfdom's errors (else its warnings) joined by "; "
+  urdf::ModelInterfaceSharedPtr parse(const std::string& xml, std::string& reason) {
+    static std::mutex mutex;
+    const std::lock_guard<std::mutex> lock(mutex);
+    Lines lines;
+    previous_ = console_bridge::getOutputHandler();
+    previous_level_ = console_bridge::getLogLevel();
+    thread_sink() = &lines;
+    console_bridge::useOutputHandler(this);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
+    struct Restore {
+      UrdfdomLog& log;
+      ~Restore() {
+        console_bridge::setLogLevel(log.previous_level_);
+        console_bridge::useOutputHandler(log.previous_);
+        thread_sink() = nullptr;
+      }
+    } restore{*this};
+    urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    const std::vector<std::string>& said = lines.errors.empty() ? lines.warnings : lines.errors;
+    reason.clear();
+    for (const auto& s : said) {
+      if (!s.empty()) reason += (reason.empty() ? "" : "; ") + s;
+    }
+    return model;
+  }
+
+ private:
+  UrdfdomLog() = default;
+
+  static Lines*& thread_sink() {
+    thread_local Lines* sink = nullptr;
+    return sink;
+  }
+
+  // one line: newlines, returns and tabs become spaces, the ends trimmed
+  static std::string clean(std::string text) {
+    for (char& c : text) {
+      if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    }
+    const auto first = text.find_first_not_of(' ');
+    if (first == std::string::npos) return {};
+    return text.substr(first, text.find_last_not_of(' ') - first + 1);
+  }
+
+  console_bridge::OutputHandler* previous_ = nullptr;
+  console_bridge::LogLevel previous_level_ = console_bridge::CONSOLE_BRIDGE_LOG_WARN;
+};
+
+// ---- xacro -------------------------------------------------------------------------------------
+
+// what shows that `xml` (named `source`) is an unexpanded xacro file, or "" when nothing does:
+// a name ending in .xacro, the xacro namespace, a xacro: element or attribute (outside comments)
+std::string xacro_sign(const std::string& xml, const std::string& source) {
+  const auto ends_with = [](const std::string& s, const std::string& end) {
+    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+  };
+  if (ends_with(source, ".xacro")) return "a file name ending in .xacro";
+  std::string text;  // without comments
+  for (std::size_t pos = 0; pos < xml.size();) {
+    const std::size_t open = xml.find("<!--", pos);
+    text.append(xml, pos, open == std::string::npos ? std::string::npos : open - pos);
+    if (open == std::string::npos) break;
+    const std::size_t close = xml.find("-->", open + 4);
+    if (close == std::string::npos) break;
+    pos = close + 3;
+  }
+  const std::size_t ns = text.find("xmlns:xacro");
+  const std::size_t element = text.find("<xacro:");
+  if (element != std::string::npos) {
+    const std::size_t end = text.find_first_of(" \t\r\n/>", element + 1);
+    return "a <" + text.substr(element + 1, end == std::string::npos ? std::string::npos : end - element - 1) +
+           "> element";
+  }
+  for (std::size_t at = text.find("xacro:"); at != std::string::npos; at = text.find("xacro:", at + 1)) {
+    if (at > 0 && (text[at - 1] == ' ' || text[at - 1] == '\t' || text[at - 1] == '\n' || text[at - 1] == '\r')) {
+      const std::size_t end = text.find_first_of("= \t\r\n", at);
+      return "a " + text.substr(at, end == std::string::npos ? std::string::npos : end - at) + " attribute";
+    }
+  }
+  if (ns != std::string::npos) return "the xacro namespace (xmlns:xacro)";
+  return {};
+}
+
+// the command that expands `file`: xacro FILE > FILE minus .xacro (plus .urdf), or
+// FILE.expanded.urdf for a file that is not named .xacro
+std::string xacro_command(const std::string& file) {
+  std::string out = file;
+  const auto strip = [&](const std::string& end) {
+    if (out.size() > end.size() && out.compare(out.size() - end.size(), end.size(), end) == 0) {
+      out.resize(out.size() - end.size());
+      return true;
+    }
+    return false;
+  };
+  if (strip(".xacro")) {
+    if (!(out.size() > 5 && out.compare(out.size() - 5, 5, ".urdf") == 0)) out += ".urdf";
+  } else {
+    strip(".urdf");
+    out += ".expanded.urdf";
+  }
+  return "xacro " + file + " > " + out;
+}
+
+// ---- links -------------------------------------------------------------------------------------
+
+// what is wrong with a link's inertial, or "": a finite mass >= 0 and a finite inertia tensor
+// about its centre of mass whose principal moments are >= 0 and each at most the sum of the
+// other two (up to 1e-9 of the largest); a massless link, a point mass and a thin rod pass (as
+// SerialChain accepts a positive semidefinite tensor)
+std::string inertial_problem(const urdf::Link& link) {
+  if (!link.inertial) return {};
+  const urdf::Inertial& in = *link.inertial;
+  const auto show = [](double v) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+  };
+  const std::string name = "link '" + link.name + "': ";
+  if (!(std::isfinite(in.mass) && in.mass >= 0.0)) {
+    return name + "expected a mass >= 0 (kg), found " + show(in.mass);
+  }
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const std::string expected =
+      "expected an inertia tensor about the centre of mass with principal moments >= 0, each at "
+      "most the sum of the other two (kg m^2), found ";
+  if (!I.allFinite()) return name + expected + "a non-finite entry";
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d l = es.eigenvalues();  // ascending
+  const double tol = 1e-9 * l.cwiseAbs().maxCoeff();
+  // eigenvalues to 6 digits (the last ones are rounding)
+  const auto g6 = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return std::string(buffer);
+  };
+  const std::string moments = "principal moments (" + g6(l[0]) + ", " + g6(l[1]) + ", " + g6(l[2]) + ")";
+  if (l[0] < -tol) return name + expected + moments + ": not positive semidefinite";
+  if (l[0] + l[1] < l[2] - tol) {
+    return name + expected + moments + ": " + g6(l[2]) + " > " + g6(l[0]) + " + " + g6(l[1]) +
+           " (no rigid body has them)";
+  }
+  return {};
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 }  // namespace
 
 Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
@@ -66,12 +252,18 @@ Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
 
 ChainDescription parse_urdf_chain(const std::string& xml, const std::string& source,
                                   const UrdfChainOptions& opt) {
-  // urdfdom reports through console_bridge on stderr; the one error line is ours (set once: the
-  // level is process-wide and parses may run in parallel sweep rows)
-  static std::once_flag quiet;
-  std::call_once(quiet, [] { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); });
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) fail(source, "", "a URDF robot description", "text urdfdom cannot parse");
+  // an unexpanded xacro file may even parse (urdfdom skips the elements it does not know)
+  if (const std::string sign = xacro_sign(xml, source); !sign.empty()) {
+    fail(source, "", "a URDF robot description (run `" + xacro_command(source) + "` first)",
+         "unexpanded xacro (" + sign + ")");
+  }
+  // urdfdom reports through console_bridge; its reason becomes part of the one error line
+  std::string reason;
+  const urdf::ModelInterfaceSharedPtr model = UrdfdomLog::instance().parse(xml, reason);
+  if (!model) {
+    fail(source, "", "a URDF robot description",
+         "text urdfdom cannot parse (urdfdom: " + (reason.empty() ? "no reason given" : reason) + ")");
+  }
   const RobotKeys& keys = opt.keys;
   for (const auto* key : {&opt.base, &opt.tip}) {
     if (!model->getLink(*key)) {
@@ -92,6 +284,43 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   }
   std::reverse(path.begin(), path.end());
 
+  // the moving joints, the mimic and the fixed ones on the way
+  std::vector<std::string> moving, mimic, fixed;
+  const urdf::Joint* first_mimic = nullptr;
+  for (const auto& joint : path) {
+    const bool moves = joint->type == urdf::Joint::REVOLUTE ||
+                       joint->type == urdf::Joint::CONTINUOUS ||
+                       joint->type == urdf::Joint::PRISMATIC;
+    if (joint->type == urdf::Joint::FIXED) fixed.push_back(joint->name);
+    if (!moves) continue;
+    moving.push_back(joint->name);
+    if (joint->mimic) {
+      mimic.push_back(joint->name + " of " + joint->mimic->joint_name);
+      if (first_mimic == nullptr) first_mimic = joint.get();
+    }
+  }
+  if (static_cast<int>(moving.size()) > kMaxDof) {
+    std::string found = std::to_string(moving.size()) + " (" + joined(moving);
+    if (!mimic.empty()) found += "; mimic: " + joined(mimic);
+    if (!fixed.empty()) found += "; fixed, not counted: " + joined(fixed);
+    fail(source, keys.tip, "at most " + std::to_string(kMaxDof) + " moving joints from base to tip",
+         found + ")");
+  }
+  // a mimic joint is not an independent coordinate: reading it as one would be silently wrong
+  if (first_mimic != nullptr) {
+    const urdf::JointMimic& m = *first_mimic->mimic;
+    const auto show = [](double v) {
+      char buffer[32];
+      const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+      return std::string(buffer, result.ptr);
+    };
+    fail(source, keys.robot, "", "",
+         "joint '" + first_mimic->name +
+             "' on the path from base to tip: expected an independent joint, found a mimic of joint '" +
+             m.joint_name + "' (q = " + show(m.multiplier) + " q_" + m.joint_name + " + " + show(m.offset) +
+             "), which fuzzyforce does not follow: end the chain before it");
+  }
+
   ChainDescription d;
   d.name = model->getName();
   d.task = opt.task;
@@ -100,7 +329,11 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   BodyInertia* body = nullptr;  // nullptr: still the fixed base
   for (const auto& joint : path) {
     X = X * to_transform(joint->parent_to_joint_origin_transform);
-    const BodyInertia child = link_inertia(*model->getLink(joint->child_link_name));
+    const urdf::Link& child_link = *model->getLink(joint->child_link_name);
+    if (const std::string problem = inertial_problem(child_link); !problem.empty()) {
+      fail(source, keys.robot, "", "", problem);
+    }
+    const BodyInertia child = link_inertia(child_link);
     switch (joint->type) {
       case urdf::Joint::FIXED:
         if (body != nullptr) *body = *body + child.transformed(X);
@@ -108,10 +341,6 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
       case urdf::Joint::REVOLUTE:
       case urdf::Joint::CONTINUOUS:
       case urdf::Joint::PRISMATIC: {
-        if (static_cast<int>(d.joints.size()) == kMaxDof) {
-          fail(source, keys.tip,
-               "at most " + std::to_string(kMaxDof) + " moving joints from base to tip", "more");
-        }
         ChainJoint j;
         j.name = joint->name;
         j.prismatic = joint->type == urdf::Joint::PRISMATIC;

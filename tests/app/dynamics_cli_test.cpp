@@ -353,7 +353,8 @@ TEST(DynamicsCli, NotAUrdfNamedLikeOne) {
   const Result r = run(file + " --base a --tip a --q 0");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "error: " + file +
-                       ": expected a URDF robot description, found text urdfdom cannot parse\n");
+                       ": expected a URDF robot description, found text urdfdom cannot parse (urdfdom: "
+                       "Error reading end tag.)\n");
   // a file that does not start with '<' is read as a scenario
   const std::string text = folder.write("notes.txt", "a: [1, 2\n");
   const Result t = run(text + " --q 0");

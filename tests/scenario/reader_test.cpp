@@ -119,7 +119,8 @@ TEST(LoaderErrorParts, AChainProblemIsAtItsRobotKey) {
   EXPECT_EQ(file.parts().path, "robot.file") << file.what();
   EXPECT_EQ(file.parts().expected, "a URDF robot description");
   EXPECT_EQ(file.parts().found,
-            "text urdfdom cannot parse in '" + std::string(FF_SOURCE_DIR) + "/robots/README.md'");
+            "text urdfdom cannot parse (urdfdom: Error document empty.) in '" +
+                std::string(FF_SOURCE_DIR) + "/robots/README.md'");
 }
 
 }  // namespace

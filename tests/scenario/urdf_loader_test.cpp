@@ -324,14 +324,15 @@ const Bad kBad[] = {
     {"file_device", "arms/planar_2link.urdf", "/dev/zero", 4,
      "robot.file: expected a URDF file, found '/dev/zero', which is not a regular file"},
     {"file_not_urdf", "arms/planar_2link.urdf", "arms/not_urdf.urdf", 4,
-     "robot.file: expected a URDF robot description, found text urdfdom cannot parse in "
-     "'{dir}/arms/not_urdf.urdf'"},
+     "robot.file: expected a URDF robot description, found text urdfdom cannot parse (urdfdom: "
+     "Error document empty.) in '{dir}/arms/not_urdf.urdf'"},
     {"file_list", "arms/planar_2link.urdf", "[a, b]", 4,
      "robot.file: expected a URDF file path (relative to the scenario file's folder), found a list "
      "of 2 items"},
     {"too_many_joints", "  file: arms/planar_2link.urdf\n  base: base\n  tip: tool\n",
      "  file: arms/eight.urdf\n  base: l0\n  tip: l8\n", 6,
-     "robot.tip: expected at most 7 moving joints from base to tip, found more"},
+     "robot.tip: expected at most 7 moving joints from base to tip, found 8 (j1, j2, j3, j4, j5, "
+     "j6, j7, j8)"},
     // base and tip
     {"base_missing", "  base: base\n", "", 3,
      "robot.base: expected the name of the URDF link the chain starts from, found nothing "

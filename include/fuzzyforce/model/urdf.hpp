@@ -29,9 +29,15 @@ struct UrdfChainOptions {
 
 /// Read `file`. Throws a SpecError (core/error.hpp; source FILE, subject the key as
 /// options.keys name it, e.g. robot.tip) with one line `FILE: KEY: expected ..., found ...`
-/// for a missing or unparsable file, an unknown link, a base that is not an ancestor of the tip,
-/// an unsupported joint type (floating, planar) on the path, or a chain of more than kMaxDof
-/// moving joints; KEY is the name options.keys give the setting (robot.base, ...).
+/// for a missing file; an unexpanded xacro file (named .xacro, or with the xacro namespace or
+/// xacro: elements or attributes; the line gives the `xacro` command); a file urdfdom refuses
+/// (urdfdom's own reasons, logged through console_bridge and captured for the call, joined by
+/// "; "); an unknown link, a base that is not an ancestor of the tip; more than kMaxDof moving
+/// joints from base to tip (counted, named, the mimic and fixed ones among them named); a
+/// mimic joint, an unsupported joint type (floating, planar) on the path; a link on the path
+/// with a negative mass or an inertia whose principal moments are negative or break the
+/// triangle inequality (named as the link). KEY is the name options.keys give the setting
+/// (robot.base, ...). Parses are serialized (console_bridge's handler is process-wide).
 ChainDescription read_urdf_chain(const std::string& file, const UrdfChainOptions& options);
 /// The same from the text of a URDF; `source` names it in messages.
 ChainDescription parse_urdf_chain(const std::string& xml, const std::string& source,
