@@ -62,7 +62,7 @@ std::string link_list(const urdf::ModelInterface& model) {
 // ---- urdfdom's own reasons ----------------------------------------------------------------------
 
 // urdfdom says why it refuses a file through console_bridge, whose output handler and level are
-// process-wide. While parse_urdf runs (one at a time: parses of the library are serialized by a
+// process-wide. While parse() runs (one at a time: parses of the library are serialized by a
 // mutex, they are short), this handler is installed and the level lowered to warnings; what the
 // parsing thread logs is kept, what other threads log goes on to the handler it replaced, at the
 // level that was set. The handler is a static object, so console_bridge's "previous handler"
