@@ -135,6 +135,11 @@ target_compile_definitions(fuzzyforce_app PRIVATE
 add_executable(unidirectional_study apps/unidirectional_study/main.cpp)
 target_link_libraries(unidirectional_study PRIVATE fuzzyforce CLI11::CLI11 fmt::fmt)
 target_compile_options(unidirectional_study PRIVATE -Wall -Wextra)
+if(FUZZYFORCE_SANITIZE)
+  # no test runs it (the study script builds it by name in a Release build): the sanitizer
+  # build's `all` leaves it out
+  set_target_properties(unidirectional_study PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 # install + exported package config so find_package(fuzzyforce) works
 install(TARGETS ${FF_LAYERS} fuzzyforce EXPORT fuzzyforceTargets

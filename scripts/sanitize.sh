@@ -2,6 +2,10 @@
 # Build and run the test suite under AddressSanitizer (with LeakSanitizer) and
 # UndefinedBehaviorSanitizer (g++, -O2 as the Release build, with line tables only: stack traces
 # keep their file and line, and the build skips the full debug information it never reads).
+# The library (src/) is compiled at -O2 like that; the test sources (tests/) at -O1
+# (FUZZYFORCE_TEST_OPT): instrumented, the same tests, built in less CPU time (docs/ci.md). The
+# sanitizer build's `all` is what ctest runs: the library, the test executables, the command
+# line and the viewer bundle the tests call (not unidirectional_study, which no test runs).
 # Not run here: the layer probes (compile-only checks of the include trees, run by the Release
 # suite) and the Python tests (the module is not built under the sanitizers: an extension of an
 # ASan build needs the runtime preloaded into python3).
@@ -10,7 +14,7 @@ cd "$(dirname "$0")/.."
 BUILD_DIR="${BUILD_DIR:-build-asan}"
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
-  -DFUZZYFORCE_SANITIZE=ON -DFUZZYFORCE_BUILD_TESTS=ON > /dev/null
+  -DFUZZYFORCE_SANITIZE=ON -DFUZZYFORCE_BUILD_TESTS=ON -DFUZZYFORCE_TEST_OPT=-O1 > /dev/null
 cmake --build "$BUILD_DIR" -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E '^layers\.'

@@ -1,6 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The optimisation level of the test executables' own sources (everything compiled in tests/,
+# the <area>/extra.cmake checks included), after the build type's flags, so it wins; the library
+# (src/) keeps the build type's flags, whatever this says. Empty (the default): the build type's
+# level for the tests too. scripts/sanitize.sh passes -O1: the instrumented test sources compile
+# in about a third less CPU time than at -O2 (docs/ci.md); the library code the tests exercise
+# is instrumented at -O2 either way.
+set(FUZZYFORCE_TEST_OPT "" CACHE STRING
+  "Optimisation flag for the sources under tests/ only (e.g. -O1); empty: the build type's")
+if(FUZZYFORCE_TEST_OPT)
+  if(NOT FUZZYFORCE_TEST_OPT MATCHES "^-O[0-3gs]?$")
+    message(FATAL_ERROR "FUZZYFORCE_TEST_OPT=${FUZZYFORCE_TEST_OPT}: expected one -O flag")
+  endif()
+  add_compile_options(${FUZZYFORCE_TEST_OPT})
+endif()
+
 # one test executable per area keeps rebuilds small; every *_test.cpp under tests/<area>/ is picked up
 file(GLOB FF_TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${FF_TEST_AREAS})
