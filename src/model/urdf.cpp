@@ -141,7 +141,8 @@ class UrdfdomLog final : public console_bridge::OutputHandler {
 // ---- xacro -------------------------------------------------------------------------------------
 
 // what shows that `xml` (named `source`) is an unexpanded xacro file, or "" when nothing does:
-// a name ending in .xacro, the xacro namespace, a xacro: element or attribute (outside comments)
+// a name ending in .xacro, a xacro: element or attribute (outside comments); not the xacro
+// namespace alone, which xacro's own output keeps on <robot>
 std::string xacro_sign(const std::string& xml, const std::string& source) {
   const auto ends_with = [](const std::string& s, const std::string& end) {
     return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
@@ -156,7 +157,6 @@ std::string xacro_sign(const std::string& xml, const std::string& source) {
     if (close == std::string::npos) break;
     pos = close + 3;
   }
-  const std::size_t ns = text.find("xmlns:xacro");
   const std::size_t element = text.find("<xacro:");
   if (element != std::string::npos) {
     const std::size_t end = text.find_first_of(" \t\r\n/>", element + 1);
@@ -169,7 +169,6 @@ std::string xacro_sign(const std::string& xml, const std::string& source) {
       return "a " + text.substr(at, end == std::string::npos ? std::string::npos : end - at) + " attribute";
     }
   }
-  if (ns != std::string::npos) return "the xacro namespace (xmlns:xacro)";
   return {};
 }
 

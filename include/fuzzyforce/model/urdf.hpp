@@ -29,7 +29,7 @@ struct UrdfChainOptions {
 
 /// Read `file`. Throws a SpecError (core/error.hpp; source FILE, subject the key as
 /// options.keys name it, e.g. robot.tip) with one line `FILE: KEY: expected ..., found ...`
-/// for a missing file; an unexpanded xacro file (named .xacro, or with the xacro namespace or
+/// for a missing file; an unexpanded xacro file (named .xacro, or with
 /// xacro: elements or attributes; the line gives the `xacro` command); a file urdfdom refuses
 /// (urdfdom's own reasons, logged through console_bridge and captured for the call, joined by
 /// "; "); an unknown link, a base that is not an ancestor of the tip; more than kMaxDof moving
