@@ -21,6 +21,7 @@
 
 #include "fuzzyforce/geometry/build.hpp"
 #include "fuzzyforce/geometry/surface3d.hpp"
+#include "support/temp_dir.hpp"
 #include "geometry/allocations.hpp"
 #include "geometry/check3d.hpp"
 
@@ -36,29 +37,7 @@ using test::query3;
 
 constexpr std::uint64_t kSeed = 20240612;
 
-// a folder of its own, removed at the end of the test
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("ff_heightfield_test_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
+using fuzzyforce::testing::TempDir;
 
 std::string error_of_csv(const std::string& path) {
   try {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fuzzyforce/geometry/build.hpp"
+#include "support/temp_dir.hpp"
 #include "geometry/check3d.hpp"
 #include "geometry/meshes.hpp"
 
@@ -22,29 +23,7 @@ namespace {
 
 // ---- STL ---------------------------------------------------------------------------------------
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("ff_mesh_test_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using fuzzyforce::testing::TempDir;
 
 std::string ascii_stl(const TriangleSoup& s) {
   std::string out = "solid test part\n";

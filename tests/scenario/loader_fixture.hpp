@@ -18,6 +18,7 @@
 #include "fuzzyforce/sim/simulator.hpp"
 
 #include "fuzzyforce/scenario/loader.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fuzzyforce::loader_test {
 
@@ -150,28 +151,7 @@ inline std::string replace_once(std::string text, const std::string& find, const
 }
 
 // a temporary directory removed at the end of the test
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("ff_scenario_test_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string write(const std::string& name, const std::string& content) const {
-    const fs::path p = path_ / name;
-    std::ofstream out(p, std::ios::binary);
-    out << content;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using fuzzyforce::testing::TempDir;
 
 // ---- table of mutations of kBase -------------------------------------------------------------
 
