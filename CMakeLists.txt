@@ -74,7 +74,7 @@ ff_layer(ff_fuzzy     AREA fuzzy      DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_model     AREA model      DEPS ff_core
          PRIVATE_DEPS urdfdom::urdfdom_model console_bridge::console_bridge)
 ff_layer(ff_geometry  AREA geometry   DEPS ff_core ff_schema PRIVATE_DEPS fmt::fmt)
-ff_layer(ff_contact   AREA contact    DEPS ff_core PRIVATE_DEPS fmt::fmt)
+ff_layer(ff_contact   AREA contact    DEPS ff_core ff_schema PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_trajectory AREA trajectory DEPS ff_geometry PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_control   AREA control    DEPS ff_model ff_fuzzy ff_schema PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_io        AREA io         DEPS ff_core PRIVATE_DEPS fmt::fmt)

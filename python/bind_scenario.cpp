@@ -113,7 +113,7 @@ Attributes give the most used settings; to_dict() the whole file with the overri
           [](const PyScenario& p) { return std::string(controller_name(p.sc.controller)); })
       .def_property_readonly(
           "contact_model",
-          [](const PyScenario& p) { return std::string(to_string(p.sc.contact.model)); })
+          [](const PyScenario& p) { return contact_name(p.sc.contact); })
       .def_property_readonly(
           "desired_force", [](const PyScenario& p) { return p.sc.force.desired; },
           "force.desired f_dm, N")
@@ -123,7 +123,7 @@ Attributes give the most used settings; to_dict() the whole file with the overri
       .def("__repr__", [](const PyScenario& p) {
         return fmt::format("<fuzzyforce.Scenario '{}' from {}: {} controller, {} contact>",
                            p.sc.name, p.sc.source, controller_name(p.sc.controller),
-                           to_string(p.sc.contact.model));
+                           contact_name(p.sc.contact));
       });
 
   m.def("load", &load_py, py::arg("path"), py::arg("set") = py::none(),

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzzyforce/contact/registry.hpp"
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/core/types.hpp"
 #include "fuzzyforce/scenario/loader.hpp"

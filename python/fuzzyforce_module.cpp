@@ -5,7 +5,8 @@
 //
 // Threads: run, sweep, margin and Simulator.run release the GIL around the C++ work; a Python
 // controller re-takes it for each update. Errors: fuzzyforce::ScenarioError becomes
-// fuzzyforce.ScenarioError (a ValueError) with the CLI's one-line message (without "error: ").
+// fuzzyforce.ScenarioError (a ValueError) with the CLI's one-line message (without "error: "),
+// an override named `set=` instead of `--set`.
 
 #include "bindings.hpp"
 
@@ -32,6 +33,17 @@ contact-retention margins. See docs/python.md.
       "Bad input: a scenario (or sweep, URDF) that cannot be loaded, built or simulated. str(e) is "
       "the CLI's one-line message `FILE:LINE: key.path: expected ..., found ...` (the CLI prints "
       "it after 'error: ').";
+  // the same line as the CLI's, but an override is named as Python gives it (set=, not --set)
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ScenarioError& e) {
+      const std::string message =
+          e.structured() && e.parts().from_set ? format_error(e.parts(), "set=") : e.what();
+      py::object type = py::module_::import("fuzzyforce").attr("ScenarioError");
+      PyErr_SetString(type.ptr(), message.c_str());
+    }
+  });
   auto& simulation_error =
       py::register_exception<python::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
   simulation_error.attr("__doc__") =

@@ -57,22 +57,24 @@ class PythonController final : public Controller {
       const Array a = Array::ensure(r);
       if (!a || a.ndim() != 1 || a.shape(0) != dof_) {
         PyErr_Clear();  // Array::ensure's own conversion error, if any
-        const std::string message =
-            fmt::format("controller: expected it to return {} joint torques (N m), found {}", dof_,
-                        py::str(py::repr(r)).cast<std::string>());
-        PyErr_SetString(PyExc_ValueError, message.c_str());
-        throw py::error_already_set();
+        fail(fmt::format("expected it to return {} joint torques (N m), found {}", dof_,
+                         py::str(py::repr(r)).cast<std::string>()),
+             in);
       }
       const auto v = a.unchecked<1>();
       for (int i = 0; i < dof_; ++i) out.tau[i] = v(i);
       out.d_m = out.k_m = out.s = 0.0;
       out.f_m = in.force.size() == in.normal.size() ? in.normal.dot(in.force) : 0.0;
       if (!out.tau.allFinite()) {
-        out.tau.setZero();
-        return Status::kNonFinite;
+        fail(fmt::format("returned a torque that is not finite, {}", vec(out.tau)), in);
       }
       return Status::kOk;
     } catch (py::error_already_set& e) {
+      // the callable's own exception keeps its type and message; a note says when and on what
+      if (!own_error_ && !slot_->error) {
+        add_note(e, fmt::format("raised by the Python controller {}", given(in)));
+      }
+      own_error_ = false;
       keep(e);
     } catch (const std::exception& e) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
@@ -90,10 +92,43 @@ class PythonController final : public Controller {
   }
 
  private:
+  static std::string vec(const VectorQ& v) {
+    std::string out = "[";
+    for (Eigen::Index i = 0; i < v.size(); ++i) out += fmt::format("{}{:.6g}", i ? ", " : "", v[i]);
+    return out + "]";
+  }
+  static std::string vec(const VectorX& v) {
+    std::string out = "[";
+    for (Eigen::Index i = 0; i < v.size(); ++i) out += fmt::format("{}{:.6g}", i ? ", " : "", v[i]);
+    return out + "]";
+  }
+  /// "at t = ... s, given q = [...] rad, dq = [...] rad/s, force = [...] N"
+  static std::string given(const ControlInput& in) {
+    return fmt::format("at t = {:.6g} s, given q = {} rad, dq = {} rad/s, force = {} N", in.t,
+                       vec(in.q), vec(in.dq), vec(in.force));
+  }
+  /// Raises the controller's ValueError `controller: WHAT at t = ..., given ...` (kept in the
+  /// slot by the catch in update, and re-raised by whoever ran the simulation).
+  [[noreturn]] void fail(const std::string& what, const ControlInput& in) {
+    own_error_ = true;
+    const std::string message = fmt::format("controller: {} {}", what, given(in));
+    PyErr_SetString(PyExc_ValueError, message.c_str());
+    throw py::error_already_set();
+  }
+  /// Python 3.11's BaseException.add_note; older interpreters keep the exception as it is.
+  static void add_note(py::error_already_set& e, const std::string& note) noexcept {
+    try {
+      const py::object value = e.value();
+      if (py::hasattr(value, "add_note")) value.attr("add_note")(note);
+    } catch (...) {
+      PyErr_Clear();  // the note is a help; the exception itself is what is re-raised
+    }
+  }
   void keep(py::error_already_set& e) noexcept {
     if (!slot_->error) slot_->error.emplace(std::move(e));
   }
   py::object f_, advance_, reset_;
+  bool own_error_ = false;  ///< the exception in flight is fail()'s (its message says when)
   int dof_;
   std::shared_ptr<PythonControllerSlot> slot_;
 };

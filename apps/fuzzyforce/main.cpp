@@ -22,6 +22,7 @@
 #include "cmd_sweep.hpp"
 #include "exit_codes.hpp"
 #include "fuzzyforce/contact/contact_model.hpp"
+#include "fuzzyforce/contact/registry.hpp"
 #include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
@@ -38,11 +39,22 @@ namespace {
 void print_summary(const Scenario& sc, const Metrics& m) {
   fmt::print(
       "{}: {} controller, {} contact, {} steps in {:.3f} s ({:.1f}x real time)\n", sc.name,
-      controller_name(sc.controller), to_string(sc.contact.model), m.steps, m.wall_time_s,
+      controller_name(sc.controller), contact_name(sc.contact), m.steps, m.wall_time_s,
       m.wall_time_s > 0 ? static_cast<double>(m.steps) * sc.simulation.dt / m.wall_time_s : 0.0);
+  // the whole run first: the window below leaves out the start, where the landing peak is
+  fmt::print("  whole run: peak normal force {:.4g} N at t = {:.4g} s{}\n", m.peak_force_N,
+             m.peak_force_t_s,
+             m.peak_force_N >= sc.force.max && m.peak_force_t_s < m.metrics_from_s
+                 ? fmt::format(" (above force.max {:.4g} N, before the window)", sc.force.max)
+                 : std::string());
+  fmt::print("  over t >= {:.4g} s (metrics.from) to {:.4g} s:\n", m.metrics_from_s,
+             sc.simulation.duration);
   for (const auto& [k, v] : m.numeric()) {
-    if (k == "steps" || k == "wall_time_s") continue;
-    fmt::print("  {:<40} {:.6g}\n", k, v);
+    if (k == "steps" || k == "wall_time_s" || k == "peak_force_N" || k == "peak_force_t_s" ||
+        k == "metrics_from_s") {
+      continue;
+    }
+    fmt::print("    {:<38} {:.6g}\n", k, v);
   }
   fmt::print("  {:<40} {}\n", "status", m.status);
   if (!m.ok) fmt::print("  {:<40} {}\n", "failure", m.failure);

@@ -52,10 +52,12 @@ def pd_force_law(scenario, kp_t=400.0, kd_t=40.0, kf=0.5, kd_n=150.0):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join("out", "python"), help="folder for the figure")
-    ap.add_argument("--duration", type=float, default=4.0, help="simulated seconds")
+    # the whole scenario (10 s) by default: a shorter window hides the PD law's late dip
+    ap.add_argument("--duration", type=float, default=None,
+                    help="simulated seconds (default: the scenario's own duration)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    sets = {"simulation.duration": args.duration}
+    sets = {} if args.duration is None else {"simulation.duration": args.duration}
 
     impedance = ff.load(os.path.join(SCENARIOS, "huang2003-impedance.yaml"), set=sets)
     fuzzy = ff.load(os.path.join(SCENARIOS, "huang2003-fuzzy.yaml"), set=sets)
@@ -65,7 +67,8 @@ def main():
         "PD force law (Python)": ff.run(impedance, controller=pd_force_law(impedance)),
     }
 
-    keys = ["min_normal_force_after_disturbance_N", "max_normal_force_N", "separations",
+    keys = ["min_normal_force_after_disturbance_N", "min_normal_force_N", "max_normal_force_N",
+            "peak_force_N", "peak_force_t_s", "separations",
             "contact_lost_s", "rms_force_error_N", "rms_position_error_m", "status"]
     print(f"{'metric':40}" + "".join(f"{name:>24}" for name in runs))
     for k in keys:

@@ -130,6 +130,7 @@ struct Ranking {
   std::string arm, condition;
   std::vector<std::string> ctrls;  // sorted best first
   std::map<std::string, double> mean;
+  std::map<std::string, int> place;  // competition rank of the mean rank: ties share a place
   std::map<std::string, std::map<std::string, double>> per_metric;  // ctrl -> metric -> mean
   std::set<std::string> discriminating;  // metrics on which not every entry ties
 };
@@ -173,6 +174,12 @@ Ranking rank(const Table& t, const std::string& arm, const std::string& cond) {
   rk.ctrls = ctrls;
   std::stable_sort(rk.ctrls.begin(), rk.ctrls.end(),
                    [&](const std::string& a, const std::string& b) { return rk.mean[a] < rk.mean[b]; });
+  std::vector<double> means;
+  for (const auto& c : rk.ctrls) means.push_back(rk.mean[c]);
+  const std::vector<double> places = ranks(means, false);
+  for (std::size_t i = 0; i < rk.ctrls.size(); ++i) {
+    rk.place[rk.ctrls[i]] = static_cast<int>(places[i]);
+  }
   return rk;
 }
 
@@ -349,14 +356,14 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
         "margin (higher is better), time out of contact with no pulse, RMS normal-force error, "
         "peak force over f_max, time out of contact under the printed pulse, first-contact "
         "overshoot (lower is better) and stability (stable is better). The score is the mean "
-        "rank over all of them.\n\n";
+        "rank over all of them; entries with the same score share a place.\n\n";
   for (const Ranking& rk : rankings) {
     md += fmt::format("**{}, {}**\n\n", rk.arm == "paper" ? "Paper's arm" : "Panda",
                       rk.condition);
     std::vector<std::vector<std::string>> body;
     for (std::size_t i = 0; i < rk.ctrls.size(); ++i) {
       const std::string& c = rk.ctrls[i];
-      std::vector<std::string> line{fmt::format("{}", i + 1), c, num(rk.mean.at(c), 3)};
+      std::vector<std::string> line{fmt::format("{}", rk.place.at(c)), c, num(rk.mean.at(c), 3)};
       for (const RankMetric& m : rank_metrics()) line.push_back(num(rk.per_metric.at(c).at(m.key), 2));
       body.push_back(std::move(line));
     }
@@ -367,8 +374,9 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
 
   md += "## What each controller is good and bad at\n\n";
   md += "From the ranking tables above: a metric is a strength where the controller's mean rank "
-        "on it is among the best third of the entries, a weakness where it is among the worst "
-        "third (metrics on which every entry ties are neither); the counts are over the cells of the paper's arm (and the Panda's where run).\n\n";
+        "on it is at most 3 and among the best third of the entries, a weakness where it is among "
+        "the worst three and the worst third (metrics on which every entry ties are neither); the "
+        "counts are over the cells of the paper's arm (and the Panda's where run).\n\n";
   for (const auto& c : t.values("controller")) {
     if (c.find('@') != std::string::npos) continue;
     std::vector<std::string> good, bad;
@@ -380,8 +388,8 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
         const double v = rk.per_metric.at(c).at(m.key);
         const std::string where = fmt::format("{} ({} {}, mean rank {})", m.label, rk.arm,
                                               rk.condition, num(v, 2));
-        if (v <= 1.0 + n / 3.0) good.push_back(where);
-        if (v > 1.0 + 2.0 * n / 3.0) bad.push_back(where);
+        if (v <= std::min(3.0, 1.0 + n / 3.0)) good.push_back(where);
+        if (v > std::max(n - 3.0, 1.0 + 2.0 * n / 3.0)) bad.push_back(where);
       }
     }
     long keep = 0, total = 0, stable = 0, failures = 0;
@@ -408,7 +416,7 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
   md += "\n";
 
   md += "## Unidirectional against the paper's fuzzy controller\n\n";
-  md += "The margin ratio of `unidirectional` over `fuzzy_unidirectional`, as issue 14 states "
+  md += "The margin ratio of `unidirectional` over `fuzzy_unidirectional`, as the project states "
         "its goal (at least 2x under the realistic digital conditions on every contact model): "
         "the references (ours at its defaults, the paper's at its printed gains) and the tuned "
         "pair.\n\n";
@@ -507,7 +515,7 @@ std::string arena_json(const Table& t, bool quick, double wall_s) {
         items.push_back(fmt::format(
             "    {{\"arm\": {}, \"condition\": {}, \"rank\": {}, \"controller\": {}, "
             "\"mean_rank\": {}}}",
-            json_literal(arm), json_literal(cond), i + 1, json_literal(rk.ctrls[i]),
+            json_literal(arm), json_literal(cond), rk.place.at(rk.ctrls[i]), json_literal(rk.ctrls[i]),
             json_num(rk.mean.at(rk.ctrls[i]))));
       }
     }
@@ -557,14 +565,22 @@ void plots(const std::string& dir, const Table& t) {
       for (const auto& contact : contacts) {
         const std::string an = fmt::format("approach_{}_{}_{}", arm, cond, contact);
         std::string plot_cmd;
+        // one colour and dash per controller, the same in every figure (gnuplot's own cycle
+        // repeats after 8 colours): 10 colours, then the dash pattern changes
+        static constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                                   "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                                                   "#bcbd22", "#17becf"};
+        std::size_t style = 0;
         for (const auto& c : ctrls) {
           if (c.find('@') != std::string::npos) continue;
+          const std::size_t k = style++;
           const auto* r = t.find(arm, cond, contact, c);
           if (r == nullptr) continue;
           const std::string trace = fmt::format("traces/{}.dat", t.at(*r, "index"));
           if (!fs::exists(out / trace)) continue;
-          plot_cmd += fmt::format("{}'{}' using 1:2 with lines title '{}'",
-                                  plot_cmd.empty() ? "" : ", ", trace, c);
+          plot_cmd += fmt::format("{}'{}' using 1:2 with lines lw 1.5 lc rgb '{}' dt {} title '{}'",
+                                  plot_cmd.empty() ? "" : ", ", trace, kColours[k % 10],
+                                  1 + (k / 10 + k % 3) % 5, c);
         }
         if (plot_cmd.empty()) continue;
         gp += fmt::format(
@@ -609,7 +625,7 @@ std::string write_arena_outputs(const std::string& dir, const std::vector<std::s
     for (const auto& cond : t.values("condition", arm)) {
       const Ranking rk = rank(t, arm, cond);
       text += fmt::format("{} {}:", arm, cond);
-      for (std::size_t i = 0; i < rk.ctrls.size(); ++i) text += fmt::format(" {}. {}", i + 1, rk.ctrls[i]);
+      for (const auto& c : rk.ctrls) text += fmt::format(" {}. {}", rk.place.at(c), c);
       text += "\n";
     }
   }

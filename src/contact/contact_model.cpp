@@ -1,5 +1,7 @@
 #include "fuzzyforce/contact/contact_model.hpp"
 
+#include "builtin.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Cholesky>
@@ -121,31 +123,37 @@ void require_non_negative(const char* key, double value, const char* bounds) {
   require(std::isfinite(value) && value >= 0.0, key, value, bounds);
 }
 
-void validate(const ContactSpec& s) {
-  switch (s.model) {
-    case ContactModelType::kKelvinVoigt:
-      require_positive("stiffness", s.stiffness, "> 0 (N/m)");
-      require_non_negative("damping", s.damping, ">= 0 (N s/m)");
-      break;
-    case ContactModelType::kHuntCrossley:
-      require_positive("stiffness", s.stiffness, "> 0 (N/m^p)");
-      require(std::isfinite(s.exponent) && s.exponent >= 1.0, "exponent", s.exponent, ">= 1");
-      require_non_negative("damping", s.damping, ">= 0 (s/m)");
-      break;
-    case ContactModelType::kRigidUnilateral:
-      require(s.restitution >= 0.0 && s.restitution <= 1.0, "restitution", s.restitution,
-              "in [0, 1]");
-      [[fallthrough]];
-    case ContactModelType::kRigidBilateral:
-      require_positive("baumgarte_frequency", s.baumgarte_frequency, "> 0 (rad/s)");
-      break;
-    default:
-      throw std::invalid_argument(fmt::format(
-          "contact.model: expected one of kelvin_voigt, hunt_crossley, rigid_bilateral, "
-          "rigid_unilateral, found {}",
-          static_cast<int>(s.model)));
-  }
-  const FrictionSpec& f = s.friction;
+}  // namespace
+
+// the built-in rows' builders (src/contact/builtin.hpp): each checks its own keys
+namespace contact_detail {
+
+std::unique_ptr<ContactModel> make_kelvin_voigt(const ContactSpec& s) {
+  require_positive("stiffness", s.stiffness, "> 0 (N/m)");
+  require_non_negative("damping", s.damping, ">= 0 (N s/m)");
+  return std::make_unique<CompliantContact>(s);
+}
+
+std::unique_ptr<ContactModel> make_hunt_crossley(const ContactSpec& s) {
+  require_positive("stiffness", s.stiffness, "> 0 (N/m^p)");
+  require(std::isfinite(s.exponent) && s.exponent >= 1.0, "exponent", s.exponent, ">= 1");
+  require_non_negative("damping", s.damping, ">= 0 (s/m)");
+  return std::make_unique<CompliantContact>(s);
+}
+
+std::unique_ptr<ContactModel> make_rigid_bilateral(const ContactSpec& s) {
+  require_positive("baumgarte_frequency", s.baumgarte_frequency, "> 0 (rad/s)");
+  return std::make_unique<RigidContact>(s);
+}
+
+std::unique_ptr<ContactModel> make_rigid_unilateral(const ContactSpec& s) {
+  require(s.restitution >= 0.0 && s.restitution <= 1.0, "restitution", s.restitution,
+          "in [0, 1]");
+  require_positive("baumgarte_frequency", s.baumgarte_frequency, "> 0 (rad/s)");
+  return std::make_unique<RigidContact>(s);
+}
+
+void validate_friction(const FrictionSpec& f) {
   require_non_negative("friction.coefficient", f.coefficient, ">= 0");
   if (f.model != FrictionModel::kRegularized && f.model != FrictionModel::kStickSlip) {
     throw std::invalid_argument(
@@ -155,7 +163,7 @@ void validate(const ContactSpec& s) {
   require_positive("friction.velocity_threshold", f.velocity_threshold, "> 0 (m/s)");
 }
 
-}  // namespace
+}  // namespace contact_detail
 
 bool ContactModel::slide(double fn, const MatrixXT& T, const VectorX& xdot, FrictionData& fd,
                          VectorX& force, double& power) const noexcept {
@@ -198,10 +206,5 @@ bool ContactModel::opens(double) const noexcept { return false; }
 
 ImpactOutcome ContactModel::impact(double, double) const noexcept { return {}; }
 
-std::unique_ptr<ContactModel> make_contact_model(const ContactSpec& spec) {
-  validate(spec);
-  if (is_rigid(spec.model)) return std::make_unique<RigidContact>(spec);
-  return std::make_unique<CompliantContact>(spec);
-}
 
 }  // namespace fuzzyforce

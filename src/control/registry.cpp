@@ -186,13 +186,10 @@ const ControllerKind* controller_kind_of(const ControllerSpec& spec) {
 }
 
 void register_controller_kind(ControllerKind kind) {
-  const auto bad = [&](const std::string& what) {
-    throw std::invalid_argument(
-        fmt::format("register_controller_kind: expected {}, found {}", what,
-                    kind.name.empty() ? std::string("an empty name") : "'" + kind.name + "'"));
+  const auto bad = [&](std::string_view what) {
+    kinds().refuse("register_controller_kind", what, kind.name);
   };
-  if (!is_registry_name(kind.name)) bad("a name of letters, digits and '_'");
-  if (find_controller_kind(kind.name) != nullptr) bad("a name no other controller kind has");
+  kinds().check_name("register_controller_kind", "controller", kind.name);
   if (kind.type != ControllerType::kRegistered) bad("type ControllerType::kRegistered");
   if (!kind.build) bad("a row with a builder");
   for (const TunableGain& g : kind.tunables) {

@@ -53,10 +53,10 @@ std::string one_line(std::string_view text) {
   return out;
 }
 
-std::string format_error(const ErrorParts& parts) {
+std::string format_error(const ErrorParts& parts, std::string_view overrides) {
   std::string out = one_line(parts.source);
   if (parts.from_set) {
-    out += ": " + one_line(parts.path) + " (from --set)";
+    out += ": " + one_line(parts.path) + " (from " + std::string(overrides) + ")";
   } else {
     if (parts.line > 0) {
       out += ':';

@@ -287,15 +287,12 @@ const std::deque<SurfaceKind>& surface_kinds() { return kinds().rows(); }
 const SurfaceKind* find_surface_kind(std::string_view name) { return kinds().find(name); }
 
 void register_surface_kind(SurfaceKind kind) {
-  const auto bad = [&](const std::string& what) {
-    throw std::invalid_argument(
-        fmt::format("register_surface_kind: expected {}, found {}", what,
-                    kind.name.empty() ? std::string("an empty name") : "'" + kind.name + "'"));
-  };
-  if (!is_registry_name(kind.name)) bad("a name of letters, digits and '_'");
-  if (find_surface_kind(kind.name) != nullptr) bad("a name no other surface kind has");
-  if (kind.space != 2 && kind.space != 3) bad("space 2 (a planar curve) or 3 (a surface)");
-  if (!kind.read || !kind.build) bad("a row with a reader and a builder");
+  constexpr std::string_view kWho = "register_surface_kind";
+  kinds().check_name(kWho, "surface", kind.name);
+  if (kind.space != 2 && kind.space != 3) {
+    kinds().refuse(kWho, "space 2 (a planar curve) or 3 (a surface)", kind.name);
+  }
+  if (!kind.read || !kind.build) kinds().refuse(kWho, "a row with a reader and a builder", kind.name);
   kinds().add(std::move(kind));
 }
 

@@ -13,6 +13,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fuzzyforce/contact/registry.hpp"
 #include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/geometry/build.hpp"
 #include "fuzzyforce/geometry/registry.hpp"
@@ -98,11 +99,15 @@ SurfaceSpec read_surface(const Reader& r, const Field& f) {
 }
 
 ContactSpec read_contact(const Reader& r, const Field& f) {
-  static const std::vector<KeySet> kSets{
-      {"kelvin_voigt", {"model", "stiffness", "damping", "friction"}},
-      {"hunt_crossley", {"model", "stiffness", "exponent", "damping", "friction"}},
-      {"rigid_bilateral", {"model", "baumgarte_frequency", "friction"}},
-      {"rigid_unilateral", {"model", "restitution", "baumgarte_frequency", "friction"}}};
+  // one key set per contact kind (contact/registry.hpp), in the registry's order
+  const std::deque<ContactKind>& kinds = contact_kinds();
+  std::vector<KeySet> sets;  // views of the rows' texts (which live as long as the process)
+  for (const ContactKind& k : kinds) {
+    std::vector<std::string_view> keys{"model"};
+    keys.insert(keys.end(), k.keys.begin(), k.keys.end());
+    keys.push_back("friction");
+    sets.push_back({k.name, std::move(keys)});
+  }
   r.require_map(f, "a map with model and its parameters");
   ContactSpec spec;
   const Field friction = r.child(f, "friction");
@@ -120,33 +125,10 @@ ContactSpec read_contact(const Reader& r, const Field& f) {
     spec.friction.velocity_threshold = r.number_or(r.child(friction, "velocity_threshold"),
                                                    positive("m/s"), spec.friction.velocity_threshold);
   }
-  const Field baumgarte = r.child(f, "baumgarte_frequency");
-  switch (read_variant(r, f, "model", kSets)) {
-    case 0:
-      spec.model = ContactModelType::kKelvinVoigt;
-      spec.stiffness = r.number(r.child(f, "stiffness"), positive("N/m"));
-      spec.damping = r.number_or(r.child(f, "damping"), non_negative("N s/m"), spec.damping);
-      break;
-    case 1:
-      spec.model = ContactModelType::kHuntCrossley;
-      spec.stiffness = r.number(r.child(f, "stiffness"), positive("N/m^p"));
-      spec.exponent = r.number_or(r.child(f, "exponent"), between(1.0, false, kInf, false, "", ""),
-                                  spec.exponent);
-      spec.damping = r.number_or(r.child(f, "damping"), non_negative("s/m"), spec.damping);
-      break;
-    case 2:
-      spec.model = ContactModelType::kRigidBilateral;
-      spec.baumgarte_frequency =
-          r.number_or(baumgarte, positive("rad/s"), spec.baumgarte_frequency);
-      break;
-    default:
-      spec.model = ContactModelType::kRigidUnilateral;
-      spec.restitution = r.number_or(r.child(f, "restitution"),
-                                     between(0.0, false, 1.0, false, "", ""), spec.restitution);
-      spec.baumgarte_frequency =
-          r.number_or(baumgarte, positive("rad/s"), spec.baumgarte_frequency);
-      break;
-  }
+  const ContactKind& kind = *find_contact_kind(sets[read_variant(r, f, "model", sets)].name);
+  spec.model = kind.type;
+  if (kind.type == ContactModelType::kRegistered) spec.registered = kind.name;
+  kind.read(r, f, spec);
   return spec;
 }
 
@@ -397,11 +379,13 @@ MetricsSpec read_metrics(const Reader& r, const Field& f, const SimulationSpec& 
   if (!f.node) return spec;
   r.require_map(f, "a map with from");
   r.check_keys(f, {"from"});
-  spec.from =
-      r.number_or(r.child(f, "from"),
-                  between(0.0, false, sim.duration, true, "s",
-                          fmt::format("in [0, simulation.duration) = [0, {})", show(sim.duration))),
-                  spec.from);
+  Range window = between(0.0, false, sim.duration, true, "s",
+                         fmt::format("in [0, simulation.duration) = [0, {})", show(sim.duration)));
+  // a run shortened below the window (the duration from --set, from in the file) needs both keys
+  window.above_hint = fmt::format(
+      "the two keys go together: set both, e.g. simulation.duration={} and metrics.from=0",
+      show(sim.duration));
+  spec.from = r.number_or(r.child(f, "from"), window, spec.from);
   return spec;
 }
 

@@ -202,7 +202,14 @@ double Reader::number(const Field& field, const Range& range) const {
   const std::optional<double> v = parse_number(*field.node);
   if (!v) expected(field, range.describe());
   if (!std::isfinite(*v)) expected(field, range.describe(true));
-  if (!range.contains(*v)) expected(field, range.describe());
+  if (!range.contains(*v)) {
+    const bool above = *v > range.hi || (range.hi_open && *v == range.hi);
+    if (above && !range.above_hint.empty()) {
+      expected(field, range.describe(),
+               fmt::format("{} ({})", describe(*field.node), range.above_hint));
+    }
+    expected(field, range.describe());
+  }
   return *v;
 }
 

@@ -15,8 +15,13 @@ MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
     : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance) {}
 
 void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
-  if (s.t < from_ - 1e-12) return;
   const double fn = s.fn;
+  if (!any_sample_ || fn > peak_fn_) {
+    peak_fn_ = fn;
+    peak_t_ = s.t;
+    any_sample_ = true;
+  }
+  if (s.t < from_ - 1e-12) return;
   const bool contact = fn > 0.0;
   const double pe = (s.ref.x - s.x).norm();
   // the position error in the surface's tangent space (one tangent in a planar task)
@@ -81,6 +86,9 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.max_tangential_error_m = max_te_;
   m.max_orientation_error_rad = max_rot_;
   m.friction_work_J = friction_work_;
+  m.peak_force_N = peak_fn_;
+  m.peak_force_t_s = peak_t_;
+  m.metrics_from_s = from_;
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;
@@ -108,6 +116,9 @@ std::vector<std::pair<std::string, double>> Metrics::numeric() const {
           {"max_tangential_error_m", max_tangential_error_m},
           {"max_orientation_error_rad", max_orientation_error_rad},
           {"friction_work_J", friction_work_J},
+          {"peak_force_N", peak_force_N},
+          {"peak_force_t_s", peak_force_t_s},
+          {"metrics_from_s", metrics_from_s},
           {"steps", static_cast<double>(steps)},
           {"wall_time_s", wall_time_s}};
 }

@@ -23,7 +23,12 @@
 #include "fuzzyforce/geometry/registry.hpp"
 #include "fuzzyforce/geometry/surface3d.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
+#include "support/traces.hpp"
+#include "fuzzyforce/view/json.hpp"
+#include "fuzzyforce/view/run_view.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -191,13 +196,7 @@ TEST(RegisteredController, LoadsFromYamlAndRunsTheLawItDeclares) {
   // a different ratio is a different law: the traces part
   Simulator c(paper_with("{type: ratio_impedance, inertia: 1.2, damping: 15, ratio: 8}"));
   Simulator d(builtin);
-  bool differ = false;
-  for (int k = 0; k < 20000 && !differ; ++k) {
-    ASSERT_EQ(c.step(), Status::kOk);
-    ASSERT_EQ(d.step(), Status::kOk);
-    differ = c.sample().fn != d.sample().fn;
-  }
-  EXPECT_TRUE(differ);
+  EXPECT_TRUE(fuzzyforce::testing::forces_part(c, d, 20000));
 }
 
 TEST(RegisteredController, LoadsFromAScenarioFile) {
@@ -287,6 +286,43 @@ TEST(RegisteredSurface, LoadsAndIsTheSurfaceItDeclares) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("surface.tilt"), std::string::npos) << e.what();
   }
+}
+
+// The run viewer has no drawing of its own for the registered kind: it samples the kind's own
+// closest-point query, so the page shows the tilted plane, every vertex on it, around the path.
+TEST(RegisteredSurface, TheViewerDrawsItFromItsOwnQuery) {
+  const std::string panda = std::string(FF_SOURCE_DIR) + "/scenarios/panda-plane-circle.yaml";
+  const Scenario sc = load_scenario(
+      panda, {{"simulation.duration", "0.3"},
+              {"metrics.from", "0.1"},
+              {"surface", "{type: tilted_plane, height: 0.3, tilt: 10, solid: inside}"}});
+  fuzzyforce::testing::TempDir dir;
+  RunOptions opt;
+  opt.out_dir = dir.path().string();
+  ASSERT_TRUE(run_scenario(sc, opt).ok);
+  const view::RunTable ts = view::read_timeseries((dir.path() / "timeseries.csv").string());
+  const view::JsonValue page =
+      view::parse_json(view::run_view_json(sc, ts, "", "", "plugin"), "page");
+  const view::JsonValue* surface = page.find("surface");
+  ASSERT_NE(surface, nullptr);
+  ASSERT_EQ(surface->find("kind")->string, "mesh");
+  EXPECT_EQ(surface->find("type")->string, "tilted_plane");
+  const auto& xyz = surface->find("positions")->array;
+  ASSERT_GE(xyz.size(), 3U * 49 * 49);
+  const double a = 10.0 * M_PI / 180.0;
+  const Eigen::Vector3d n(std::sin(a), 0.0, std::cos(a)), p0(0.5, 0.0, 0.3);
+  double lo_x = 1e9, hi_x = -1e9;
+  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+    const Eigen::Vector3d p(xyz[i].number, xyz[i + 1].number, xyz[i + 2].number);
+    // the page writes 7 significant digits: coordinates of about 0.5 m to within 5e-8 m each
+    ASSERT_NEAR(n.dot(p - p0), 0.0, 2e-7) << "vertex " << i / 3 << " is off the plane";
+    lo_x = std::min(lo_x, p.x());
+    hi_x = std::max(hi_x, p.x());
+  }
+  // it covers the tool's path (x of the tool at the start, from the timeseries)
+  const double x0 = ts.column("x")->front();
+  EXPECT_LT(lo_x, x0);
+  EXPECT_GT(hi_x, x0);
 }
 
 TEST(RegisteredController, RegistrationRefusesBadRows) {

@@ -33,7 +33,10 @@ def test_missing_file(ff, tmp_path):
 def test_bad_override(ff, key, value):
     with pytest.raises(ff.ScenarioError) as e:
         ff.load(IMPEDANCE, set={key: value})
-    assert str(e.value) == cli_error("run", IMPEDANCE, "--set", f"{key}={value}")
+    # the CLI's line, the override named as Python gives it
+    cli_line = cli_error("run", IMPEDANCE, "--set", f"{key}={value}")
+    assert str(e.value) == cli_line.replace("(from --set)", "(from set=)")
+    assert "--set" not in str(e.value)
     # run() and Simulator() raise the same
     with pytest.raises(ff.ScenarioError) as e2:
         ff.run(IMPEDANCE, set={key: value})
@@ -78,12 +81,45 @@ def test_controller_errors(ff):
             raise Boom("at %g" % ci.t)
         return [0.0, 0.0]
 
-    with pytest.raises(Boom):
+    with pytest.raises(Boom) as e:
         ff.run(IMPEDANCE, set={"simulation.duration": 0.01, "metrics.from": 0.0}, controller=boom)
+    # its own exception, with a note (Python >= 3.11) of when it raised and on what input
+    if hasattr(e.value, "add_note"):
+        notes = getattr(e.value, "__notes__", [])
+        assert len(notes) == 1 and notes[0].startswith("raised by the Python controller at t = ")
+        assert "given q = [" in notes[0] and "dq = [" in notes[0] and "force = [" in notes[0]
     sim = ff.Simulator(IMPEDANCE, controller=boom, set={"simulation.duration": 0.01, "metrics.from": 0.0})
     with pytest.raises(Boom):
         sim.run()
     assert sim.t > 0.005 - 1e-12
+
+
+def test_controller_returning_nan_is_named(ff):
+    # the callable is blamed, with the time and the input it was given, not the scenario
+    def nan_after(ci):
+        return [float("nan"), 0.0] if ci.t > 0.003 else [0.0, 0.0]
+
+    short = {"simulation.duration": 0.01, "metrics.from": 0.0}
+    with pytest.raises(ValueError) as e:
+        ff.run(IMPEDANCE, set=short, controller=nan_after)
+    message = str(e.value)
+    assert not isinstance(e.value, ff.ScenarioError), message
+    assert message.startswith("controller: returned a torque that is not finite, [nan, 0]"), message
+    t = float(message.split("at t = ")[1].split(" s")[0])
+    assert 0.003 < t < 0.0045, message
+    assert "given q = [" in message and "force = [" in message
+    sim = ff.Simulator(IMPEDANCE, controller=nan_after, set=short)
+    with pytest.raises(ValueError, match="not finite"):
+        sim.run()
+
+
+def test_two_keys_that_go_together_are_named(ff):
+    # shortening the run below metrics.from: the error says to set both
+    with pytest.raises(ff.ScenarioError) as e:
+        ff.load(IMPEDANCE, set={"simulation.duration": 0.2})
+    assert "metrics.from" in str(e.value)
+    assert "set both, e.g. simulation.duration=0.2 and metrics.from=0" in str(e.value)
+    ff.load(IMPEDANCE, set={"simulation.duration": 0.2, "metrics.from": 0.0})
 
 
 def test_failed_run_is_a_status(ff):

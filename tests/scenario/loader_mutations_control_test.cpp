@@ -257,7 +257,8 @@ const Mutation kControlMutations[] = {
     {"metrics_scalar", "metrics", "*", "metrics: 0.5\n", "metrics",
      "expected a map with from, found 0.5"},
     {"metrics_from_at_end", "metrics", "from: 0.5", "from: 10", "metrics.from",
-     "expected a number in [0, simulation.duration) = [0, 10) (s), found 10"},
+     "expected a number in [0, simulation.duration) = [0, 10) (s), found 10 (the two keys go "
+     "together: set both, e.g. simulation.duration=10 and metrics.from=0)"},
     {"metrics_from_negative", "metrics", "from: 0.5", "from: -1", "metrics.from", "found -1"},
     {"metrics_from_nan", "metrics", "from: 0.5", "from: .nan", "metrics.from",
      "expected a finite number in [0, simulation.duration) = [0, 10) (s), found .nan"},

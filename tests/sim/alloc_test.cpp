@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "fuzzyforce/contact/contact_model.hpp"
+#include "fuzzyforce/contact/registry.hpp"
 #include "fuzzyforce/control/controller.hpp"
 #include "fuzzyforce/control/factory.hpp"
 #include "fuzzyforce/control/fuzzy.hpp"
@@ -355,15 +356,12 @@ std::string case_name(const ::testing::TestParamInfo<StepCase>& info) {
 }
 
 
-constexpr std::array<ContactModelType, 4> kContacts = {
-    ContactModelType::kKelvinVoigt, ContactModelType::kHuntCrossley,
-    ContactModelType::kRigidBilateral, ContactModelType::kRigidUnilateral};
-
 std::vector<StepCase> all_cases() {
   std::vector<StepCase> cases;
-  // every controller kind of the registry (control/registry.hpp)
+  // every controller kind of the registry (control/registry.hpp) on every contact kind of its
+  // registry (contact/registry.hpp)
   for (const ControllerKind& k : controller_kinds()) {
-    for (ContactModelType cm : kContacts) cases.push_back({k.name.c_str(), cm});
+    for (const ContactKind& cm : contact_kinds()) cases.push_back({k.name.c_str(), cm.type});
   }
   return cases;
 }

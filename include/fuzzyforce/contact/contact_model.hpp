@@ -48,6 +48,7 @@ inline double compliant_normal_force(const ContactSpec& c, double delta, double 
     }
     case ContactModelType::kRigidBilateral:
     case ContactModelType::kRigidUnilateral:
+    case ContactModelType::kRegistered:
       return 0.0;
   }
   return 0.0;
@@ -154,10 +155,11 @@ class ContactModel {
   FrictionSpec friction_;
 };
 
-/// The contact model of a spec. Throws std::invalid_argument naming the key
-/// ("contact.stiffness: expected a number > 0 (N/m), found -5") for a parameter of the model
-/// out of its range: stiffness, damping, exponent, restitution, baumgarte_frequency and the
-/// friction's coefficient and velocity_threshold (the ranges of docs/contact.md).
+/// The contact model of a spec, built by its registry row (contact/registry.hpp). Throws
+/// std::invalid_argument naming the key ("contact.stiffness: expected a number > 0 (N/m), found
+/// -5") for a parameter of the model out of its range: the row's own keys (the built-in rows:
+/// stiffness, damping, exponent, restitution, baumgarte_frequency), then the friction's
+/// coefficient and velocity_threshold (the ranges of docs/contact.md); and for a kind no row has.
 std::unique_ptr<ContactModel> make_contact_model(const ContactSpec& spec);
 
 }  // namespace fuzzyforce

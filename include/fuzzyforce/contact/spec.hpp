@@ -1,10 +1,22 @@
 #pragma once
 /// \file spec.hpp
 /// contact: how the environment produces the force (the paper does not say; docs/contact.md).
+/// The kinds and their keys are rows of the contact registry (contact/registry.hpp).
+
+#include <any>
+#include <string>
 
 namespace fuzzyforce {
 
-enum class ContactModelType { kKelvinVoigt, kHuntCrossley, kRigidBilateral, kRigidUnilateral };
+/// The built-in models, and kRegistered for a kind registered from outside the library
+/// (ContactSpec::registered names it).
+enum class ContactModelType {
+  kKelvinVoigt,
+  kHuntCrossley,
+  kRigidBilateral,
+  kRigidUnilateral,
+  kRegistered
+};
 
 /// contact.friction.model: how the Coulomb law is made a function of the sliding velocity.
 enum class FrictionModel {
@@ -30,6 +42,10 @@ struct ContactSpec {
   /// Baumgarte stabilisation of the rigid constraint: d_ddot + 2 w d_dot + w^2 d = 0, w in rad/s
   double baumgarte_frequency = 50.0;
   FrictionSpec friction;  ///< every model
+  /// A registered kind (model == kRegistered): its name (contact.model) and its own parameters,
+  /// of the type its row's reader stores (std::any_cast in its builder). Unused otherwise.
+  std::string registered;
+  std::any params;
 };
 
 /// True for the two constraint models.
@@ -37,13 +53,15 @@ constexpr bool is_rigid(ContactModelType m) noexcept {
   return m == ContactModelType::kRigidBilateral || m == ContactModelType::kRigidUnilateral;
 }
 
-/// Scenario name of a contact model.
+/// Scenario name of a built-in contact model ("registered" for a registered one: contact_name()
+/// in contact/registry.hpp gives every kind's name).
 constexpr const char* to_string(ContactModelType m) noexcept {
   switch (m) {
     case ContactModelType::kKelvinVoigt: return "kelvin_voigt";
     case ContactModelType::kHuntCrossley: return "hunt_crossley";
     case ContactModelType::kRigidBilateral: return "rigid_bilateral";
     case ContactModelType::kRigidUnilateral: return "rigid_unilateral";
+    case ContactModelType::kRegistered: return "registered";
   }
   return "unknown";
 }

@@ -39,8 +39,9 @@ struct ErrorParts {
 std::string one_line(std::string_view text);
 
 /// `SOURCE[:LINE][: PATH]: MESSAGE`, or `SOURCE: PATH (from --set): MESSAGE` for an override;
-/// each part made one line.
-std::string format_error(const ErrorParts& parts);
+/// each part made one line. `overrides` names where the overrides came from in the front end
+/// that reports it: `--set` on the command line, `set=` in Python.
+std::string format_error(const ErrorParts& parts, std::string_view overrides = "--set");
 
 /// Bad input, with a one-line message `FILE[:LINE]: key.path: expected ..., found ...`.
 class ScenarioError : public std::runtime_error {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <deque>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -38,6 +39,25 @@ class Registry {
 
   /// Appends a row (its content checked by the caller, its name unique).
   void add(Row row) { rows_.push_back(std::move(row)); }
+
+  /// Throws std::invalid_argument `FUNCTION: expected WHAT, found 'NAME'` (or `found an empty
+  /// name`): a registration's refusal of a row.
+  [[noreturn]] static void refuse(std::string_view function, std::string_view what,
+                                  const std::string& name) {
+    throw std::invalid_argument(std::string(function) + ": expected " + std::string(what) +
+                                ", found " +
+                                (name.empty() ? std::string("an empty name") : "'" + name + "'"));
+  }
+
+  /// The checks every registration makes of a new row's name: a registry name, and not taken
+  /// by another `kind_word` kind (refuse() otherwise).
+  void check_name(std::string_view function, std::string_view kind_word,
+                  const std::string& name) const {
+    if (!is_registry_name(name)) refuse(function, "a name of letters, digits and '_'", name);
+    if (find(name) != nullptr) {
+      refuse(function, "a name no other " + std::string(kind_word) + " kind has", name);
+    }
+  }
 
   /// "a, b or c" (`last_separator` between the last two).
   std::string names(std::string_view last_separator) const {

@@ -3,8 +3,8 @@
 /// The surface registry: one row per workpiece kind (surface.type), the only list of them. A row
 /// holds the kind's scenario name, its documentation line, the space it lives in, its keys of the
 /// `surface` map and their reader, its builder and its description for reports. The scenario
-/// loader and make_surface iterate the rows (the run viewer's drawing of each kind is the one
-/// list left, src/view/run_view.cpp).
+/// loader and make_surface iterate the rows. The run viewer draws the built-in kinds from their
+/// specs and any other kind by sampling its own closest-point query (src/view/surface_view.cpp).
 ///
 /// A kind from outside the library is one row too: register_surface_kind before loading a
 /// scenario that names it. Its parameters are fields of SurfaceSpec, which every kind shares.

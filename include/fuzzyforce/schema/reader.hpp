@@ -35,6 +35,9 @@ struct Range {
   bool hi_open = false;
   std::string unit;
   std::string bounds;
+  /// Added after the value found when it is above the range: for an upper bound set by another
+  /// key, what to change (e.g. "set both keys, ...").
+  std::string above_hint;
 
   bool contains(double v) const;
   /// "a number > 0 (kg)"; "a finite number > 0 (kg)" when `finite`.

@@ -1,7 +1,8 @@
 #pragma once
 /// \file metrics.hpp
-/// Run metrics, accumulated at every step (not only at output samples) over t >= metrics.from.
-/// The key names are a contract (docs/outputs.md).
+/// Run metrics, accumulated at every step (not only at output samples) over t >= metrics.from,
+/// the window; peak_force_N and peak_force_t_s cover the whole run from t = 0. The key names are
+/// a contract (docs/outputs.md).
 
 #include <string>
 #include <utility>
@@ -35,6 +36,9 @@ struct Metrics {
   double max_tangential_error_m = 0.0;    ///< largest |T^T (r_d - r)|
   double max_orientation_error_rad = 0.0; ///< largest angle of R_d R^T (a pose task; else 0)
   double friction_work_J = 0.0;  ///< work the friction force did on the tool (<= 0: it dissipates)
+  double peak_force_N = 0.0;     ///< largest fn of the whole run (from t = 0, not the window)
+  double peak_force_t_s = 0.0;   ///< when peak_force_N happened (the first time, on a tie)
+  double metrics_from_s = 0.0;   ///< the window's start (metrics.from)
   long steps = 0;
   double wall_time_s = 0.0;
   bool ok = true;
@@ -68,6 +72,8 @@ class MetricsAccumulator {
   double max_te_ = 0.0, max_rot_ = 0.0, friction_work_ = 0.0;
   long separations_ = 0;
   bool any_dist_ = false;
+  bool any_sample_ = false;  ///< of the whole run (n_ counts the window's)
+  double peak_fn_ = 0.0, peak_t_ = 0.0;
 };
 
 }  // namespace fuzzyforce
