@@ -323,9 +323,11 @@ SimulationSpec read_simulation(const Reader& r, const Field& f) {
 SensorSpec read_sensor(const Reader& r, const Field& f, const SimulationSpec& sim) {
   r.require_map(f,
                 "a map with any of force_noise, force_bias, force_cutoff, force_delay, "
-                "position_noise, velocity_noise, seed");
+                "position_noise, velocity_noise, seed, force_bias_drift, force_range, "
+                "velocity_delay, velocity_cutoff, encoder_counts");
   r.check_keys(f, {"force_noise", "force_bias", "force_cutoff", "force_delay", "position_noise",
-                   "velocity_noise", "seed"});
+                   "velocity_noise", "seed", "force_bias_drift", "force_range", "velocity_delay",
+                   "velocity_cutoff", "encoder_counts"});
   SensorSpec spec;
   spec.force_noise = r.number_or(r.child(f, "force_noise"), non_negative("N"), spec.force_noise);
   const Field bias = r.child(f, "force_bias");
@@ -350,6 +352,28 @@ SensorSpec read_sensor(const Reader& r, const Field& f, const SimulationSpec& si
       r.number_or(r.child(f, "velocity_noise"), non_negative("rad/s"), spec.velocity_noise);
   const Field seed = r.child(f, "seed");
   if (seed.node) spec.seed = r.unsigned_integer(seed, "an integer in [0, 2^64)");
+  // realism II
+  const Field drift = r.child(f, "force_bias_drift");
+  if (drift.node) spec.force_bias_drift = r.numbers(drift, kTaskDim, schema::any_number("N/s"));
+  spec.force_range = r.number_or(r.child(f, "force_range"), positive("N"), spec.force_range);
+  const Field vdelay = r.child(f, "velocity_delay");
+  spec.velocity_delay = r.number_or(vdelay, non_negative("s"), spec.velocity_delay);
+  if (spec.velocity_delay > 0.0 && !is_multiple(spec.velocity_delay, sim.dt)) {
+    r.expected(vdelay, fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)",
+                                   show(sim.dt)));
+  }
+  spec.velocity_cutoff =
+      r.number_or(r.child(f, "velocity_cutoff"),
+                  between(0.0, false, nyquist, true, "Hz",
+                          fmt::format("in [0, 1/(2 simulation.dt)) = [0, {})", show(nyquist))),
+                  spec.velocity_cutoff);
+  const Field counts = r.child(f, "encoder_counts");
+  if (counts.node) {
+    spec.encoder_counts = r.unsigned_integer(counts, "a whole number of counts per revolution >= 4");
+    if (spec.encoder_counts < 4) {
+      r.expected(counts, "a whole number of counts per revolution >= 4");
+    }
+  }
   return spec;
 }
 

@@ -47,9 +47,16 @@ Status Simulator::control_sized(SimSample& s) noexcept {
   cin_.v_d.template head<M>(space_) = sized<M>(s.ref.v);
   cin_.a_d.template head<M>(space_) = sized<M>(s.ref.a);
   if (sensing_) {
-    // what the sensors reported at the last step boundary (Sensors::sample)
-    cin_.q += sensors_.q_noise();
-    cin_.dq += sensors_.dq_noise();
+    // what the sensors reported at the last step boundary (Sensors::sample): the joint signals
+    // themselves when they are sampled (an encoder, a velocity delay or filter), else the
+    // state of this evaluation with the noise of that sample
+    if (joints_sampled_) {
+      assign<N>(cin_.q, sensors_.q_measured());
+      assign<N>(cin_.dq, sensors_.dq_measured());
+    } else {
+      cin_.q += sensors_.q_noise();
+      cin_.dq += sensors_.dq_noise();
+    }
     cin_.force = sensors_.force().head(cin_.force.size());
     if (sc_.controller.normal == NormalSource::kMeasuredForce) {
       cin_.normal.head(space_) = sensors_.normal_estimate();
@@ -346,7 +353,7 @@ Status Simulator::finish_step(double t1) noexcept {
     // runs on what they report
     st = evaluate_mode(t1, end_q_, end_dq_, false, t_dist, st_.now, true);
     if (st == Status::kOk) {
-      sensors_.sample(tool_sensor_.measure(st_.now.force, pd_.R));
+      sensors_.sample(tool_sensor_.measure(st_.now.force, pd_.R), st_.now.q, st_.now.dq);
       if (control_instant(st_.k))
         st = evaluate_mode(t1, end_q_, end_dq_, true, t_dist, st_.now, true);
     }

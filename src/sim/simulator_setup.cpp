@@ -107,7 +107,10 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
                                             surface_.get());
                         })),
       sensors_(sc.sensor, sc.simulation.dt, plant_->task_dim(), plant_->dof(),
-               sc.controller.normal, sc.controller.normal_min_force) {
+               sc.controller.normal, sc.controller.normal_min_force,
+               sc.simulation.control_period > 0.0
+                   ? std::llround(sc.simulation.control_period / sc.simulation.dt)
+                   : 1) {
   const std::string& src = sc.source;
   dt_ = sc.simulation.dt;
   n_steps_ = std::llround(sc.simulation.duration / dt_);
@@ -116,6 +119,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   if (sc.simulation.control_period > 0.0 && control_every_ < 1) control_every_ = 1;
   constraint_ = contact_->is_constraint();
   sensing_ = sc.sensor.active() || sc.controller.normal == NormalSource::kMeasuredForce;
+  joints_sampled_ = sc.sensor.joints_sampled();
 
   const int n = plant_->dof(), m = plant_->task_dim();
   space_ = position_rows(m);
@@ -267,7 +271,7 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
     }
     st_.contact_mode = std::abs(sq_.distance) <= kOnSurfaceTol;
   }
-  sensors_.reset(sq_.normal);  // the estimate has the surface's rows
+  sensors_.reset(sq_.normal, q, dq);  // the estimate has the surface's rows
   const Status st = evaluate_mode(0.0, q, dq, true, 0.5 * dt_, st_.now, false);
   if (st != Status::kOk) {
     throw ScenarioError(
@@ -336,7 +340,7 @@ void Simulator::set_failure(Status st, const char* where) noexcept {
 }
 
 Simulator::Snapshot Simulator::snapshot() const {
-  Snapshot s{st_, {}, sensors_.state(), sensors_.delay_line()};
+  Snapshot s{st_, {}, sensors_.state(), sensors_.delay_line(), sensors_.joint_lines()};
   controller_->save(s.controller);
   return s;
 }
@@ -344,7 +348,7 @@ Simulator::Snapshot Simulator::snapshot() const {
 void Simulator::restore(const Snapshot& s) noexcept {
   st_ = s.state;  // fixed-size members only: no allocation
   controller_->load(s.controller);
-  sensors_.restore(s.sensors, s.delay_line);
+  sensors_.restore(s.sensors, s.delay_line, s.joint_lines);
   failure_.clear();
 }
 

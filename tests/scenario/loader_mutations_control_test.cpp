@@ -268,7 +268,8 @@ const Mutation kControlMutations[] = {
     // sensor (needs simulation.dt = 1e-4: Nyquist 5000 Hz)
     {"sensor_scalar", "sensor", "*", "sensor: 0.1\n", "sensor",
      "expected a map with any of force_noise, force_bias, force_cutoff, force_delay, "
-     "position_noise, velocity_noise, seed, found 0.1"},
+     "position_noise, velocity_noise, seed, force_bias_drift, force_range, velocity_delay, "
+     "velocity_cutoff, encoder_counts, found 0.1"},
     {"sensor_list", "sensor", "*", "sensor: [0.1]\n", "sensor", "found a list of 1 item"},
     {"sensor_null", "sensor", "*", "sensor:\n", "sensor", "found nothing (null)"},
     {"sensor_misspelt", "sensor", "sensor:", "sensors:", "sensors",
@@ -285,7 +286,30 @@ const Mutation kControlMutations[] = {
      "sensor.force_noise", "found a list of 2 items"},
     {"force_noise_misspelt", "sensor", "force_noise:", "force_nosie:", "sensor.force_nosie",
      "unknown key, expected one of force_noise, force_bias, force_cutoff, force_delay, "
-     "position_noise, velocity_noise, seed (did you mean 'force_noise'?)"},
+     "position_noise, velocity_noise, seed, force_bias_drift, force_range, velocity_delay, "
+     "velocity_cutoff, encoder_counts (did you mean 'force_noise'?)"},
+    // realism II
+    {"velocity_delay_not_multiple", "sensor", "seed: 1",
+     "velocity_delay: 1.5e-4", "sensor.velocity_delay",
+     "expected 0 or a positive integer multiple of simulation.dt = 0.0001 (s), found 1.5e-4"},
+    {"velocity_delay_negative", "sensor", "seed: 1",
+     "velocity_delay: -1e-4", "sensor.velocity_delay",
+     "expected a number >= 0 (s), found -1e-4"},
+    {"velocity_cutoff_at_nyquist", "sensor", "seed: 1",
+     "velocity_cutoff: 5000", "sensor.velocity_cutoff",
+     "expected a number in [0, 1/(2 simulation.dt)) = [0, 5000) (Hz), found 5000"},
+    {"encoder_counts_too_few", "sensor", "seed: 1",
+     "encoder_counts: 2", "sensor.encoder_counts",
+     "expected a whole number of counts per revolution >= 4, found 2"},
+    {"encoder_counts_fraction", "sensor", "seed: 1",
+     "encoder_counts: 1.5e4", "sensor.encoder_counts",
+     "expected a whole number of counts per revolution >= 4, found 1.5e4"},
+    {"force_range_zero", "sensor", "seed: 1",
+     "force_range: 0", "sensor.force_range",
+     "expected a number > 0 (N), found 0"},
+    {"force_bias_drift_short", "sensor", "seed: 1",
+     "force_bias_drift: [0.1]", "sensor.force_bias_drift",
+     "expected a list of 2 numbers (N/s), found a list of 1 item"},
     {"force_bias_scalar", "sensor", "force_bias: [0.0, 0.0]", "force_bias: 0.1",
      "sensor.force_bias", "expected a list of 2 numbers (N), found 0.1"},
     {"force_bias_short", "sensor", "force_bias: [0.0, 0.0]", "force_bias: [0.1]",

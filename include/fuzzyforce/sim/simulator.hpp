@@ -110,6 +110,7 @@ class Simulator {
     ControllerState controller;  ///< the controller's internal state (integrals, filters)
     Sensors::State sensors;
     std::vector<VectorW> delay_line;  ///< the force delay line (sensor.force_delay)
+    std::vector<VectorQ> joint_lines;  ///< the encoder's and the velocity's lines
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s) noexcept;
@@ -184,6 +185,7 @@ class Simulator {
   long n_steps_ = 0;
   long control_every_ = 0;  // 0: continuous
   bool sensing_ = false;    // the controller reads the sensors (not the true state)
+  bool joints_sampled_ = false;  // ... and its joint signals are sampled and held (sensing.hpp)
   bool constraint_ = false; // contact_->is_constraint(), asked once
   int space_ = 0;           // position rows of the task = the surface's dimension
   bool planar_2x2_ = false; // 2 joints and 2 task rows: the fixed-size paths of the step

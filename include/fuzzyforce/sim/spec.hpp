@@ -44,12 +44,29 @@ struct SensorSpec {
   double position_noise = 0.0;               ///< rad, per measured joint position
   double velocity_noise = 0.0;               ///< rad/s, per measured joint velocity
   unsigned long long seed = 1;
+  /// Realism II (docs/robustness.md). N/s per component: the bias grows by this every second.
+  std::vector<double> force_bias_drift{0.0, 0.0};
+  double force_range = 0.0;      ///< N, the measured force saturates at +-force_range (0: none)
+  double velocity_delay = 0.0;   ///< s, transport delay of the measured joint velocities
+  double velocity_cutoff = 0.0;  ///< Hz, first-order low-pass of the measured velocities (0: none)
+  /// Encoder counts per revolution (0: exact positions): positions quantised to 2 pi / counts
+  /// (rad; the same step in m for a prismatic joint), velocities then the difference of the
+  /// quantised positions over one control period.
+  unsigned long long encoder_counts = 0;
+  /// True when the joint signals are sampled at the step boundary and held (an encoder, a
+  /// velocity delay or a velocity filter); otherwise the controller reads the plant's state at
+  /// each evaluation, with the noise of the last boundary added.
+  bool joints_sampled() const noexcept {
+    return encoder_counts > 0 || velocity_delay > 0.0 || velocity_cutoff > 0.0;
+  }
   /// True when any imperfection is set.
   bool active() const noexcept {
     bool biased = false;
     for (double b : force_bias) biased = biased || b != 0.0;
+    for (double b : force_bias_drift) biased = biased || b != 0.0;
     return force_noise > 0.0 || biased || force_cutoff > 0.0 || force_delay > 0.0 ||
-           position_noise > 0.0 || velocity_noise > 0.0;
+           position_noise > 0.0 || velocity_noise > 0.0 || force_range > 0.0 ||
+           joints_sampled();
   }
 };
 
