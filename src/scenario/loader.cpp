@@ -288,6 +288,25 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
   return spec;
 }
 
+// a time that is held as whole steps (a control period, a delay line): 0 or a multiple of dt
+double read_steps(const Reader& r, const Field& field, double dt, double fallback) {
+  const double v = r.number_or(field, non_negative("s"), fallback);
+  if (v > 0.0 && !is_multiple(v, dt)) {
+    r.expected(field,
+               fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)", show(dt)));
+  }
+  return v;
+}
+
+// a first-order low-pass discretised with dt: 0 (off) or below the Nyquist frequency
+double read_cutoff(const Reader& r, const Field& field, double dt, double fallback) {
+  const double nyquist = 1.0 / (2.0 * dt);
+  return r.number_or(field,
+                     between(0.0, false, nyquist, true, "Hz",
+                             fmt::format("in [0, 1/(2 simulation.dt)) = [0, {})", show(nyquist))),
+                     fallback);
+}
+
 SimulationSpec read_simulation(const Reader& r, const Field& f) {
   r.require_map(f,
                 "a map with duration, dt and optionally integrator, control_period, "
@@ -306,12 +325,7 @@ SimulationSpec read_simulation(const Reader& r, const Field& f) {
                           ? IntegratorType::kRk4
                           : IntegratorType::kSemiImplicitEuler;
   }
-  const Field period = r.child(f, "control_period");
-  spec.control_period = r.number_or(period, non_negative("s"), spec.control_period);
-  if (spec.control_period > 0.0 && !is_multiple(spec.control_period, spec.dt)) {
-    r.expected(period, fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)",
-                                   show(spec.dt)));
-  }
+  spec.control_period = read_steps(r, r.child(f, "control_period"), spec.dt, spec.control_period);
   spec.max_penetration =
       r.number_or(r.child(f, "max_penetration"), positive("m"), spec.max_penetration);
   spec.max_kinetic_energy =
@@ -332,20 +346,9 @@ SensorSpec read_sensor(const Reader& r, const Field& f, const SimulationSpec& si
   spec.force_noise = r.number_or(r.child(f, "force_noise"), non_negative("N"), spec.force_noise);
   const Field bias = r.child(f, "force_bias");
   if (bias.node) spec.force_bias = r.numbers(bias, kTaskDim, schema::any_number("N"));
-  // a first-order low-pass discretised with dt: 0 (off) or below the Nyquist frequency
-  const double nyquist = 1.0 / (2.0 * sim.dt);
-  spec.force_cutoff =
-      r.number_or(r.child(f, "force_cutoff"),
-                  between(0.0, false, nyquist, true, "Hz",
-                          fmt::format("in [0, 1/(2 simulation.dt)) = [0, {})", show(nyquist))),
-                  spec.force_cutoff);
+  spec.force_cutoff = read_cutoff(r, r.child(f, "force_cutoff"), sim.dt, spec.force_cutoff);
   // the delay line holds whole steps
-  const Field delay = r.child(f, "force_delay");
-  spec.force_delay = r.number_or(delay, non_negative("s"), spec.force_delay);
-  if (spec.force_delay > 0.0 && !is_multiple(spec.force_delay, sim.dt)) {
-    r.expected(delay, fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)",
-                                  show(sim.dt)));
-  }
+  spec.force_delay = read_steps(r, r.child(f, "force_delay"), sim.dt, spec.force_delay);
   spec.position_noise =
       r.number_or(r.child(f, "position_noise"), non_negative("rad"), spec.position_noise);
   spec.velocity_noise =
@@ -356,17 +359,9 @@ SensorSpec read_sensor(const Reader& r, const Field& f, const SimulationSpec& si
   const Field drift = r.child(f, "force_bias_drift");
   if (drift.node) spec.force_bias_drift = r.numbers(drift, kTaskDim, schema::any_number("N/s"));
   spec.force_range = r.number_or(r.child(f, "force_range"), positive("N"), spec.force_range);
-  const Field vdelay = r.child(f, "velocity_delay");
-  spec.velocity_delay = r.number_or(vdelay, non_negative("s"), spec.velocity_delay);
-  if (spec.velocity_delay > 0.0 && !is_multiple(spec.velocity_delay, sim.dt)) {
-    r.expected(vdelay, fmt::format("0 or a positive integer multiple of simulation.dt = {} (s)",
-                                   show(sim.dt)));
-  }
+  spec.velocity_delay = read_steps(r, r.child(f, "velocity_delay"), sim.dt, spec.velocity_delay);
   spec.velocity_cutoff =
-      r.number_or(r.child(f, "velocity_cutoff"),
-                  between(0.0, false, nyquist, true, "Hz",
-                          fmt::format("in [0, 1/(2 simulation.dt)) = [0, {})", show(nyquist))),
-                  spec.velocity_cutoff);
+      read_cutoff(r, r.child(f, "velocity_cutoff"), sim.dt, spec.velocity_cutoff);
   const Field counts = r.child(f, "encoder_counts");
   if (counts.node) {
     spec.encoder_counts = r.unsigned_integer(counts, "a whole number of counts per revolution >= 4");
