@@ -44,8 +44,23 @@ void print_summary(const Scenario& sc, const Metrics& m) {
     if (k == "steps" || k == "wall_time_s") continue;
     fmt::print("  {:<40} {:.6g}\n", k, v);
   }
+  if (m.phases) {
+    std::string phases;
+    for (int i = 1; i < kPhaseCount; ++i) {
+      const double t = m.phase_s[static_cast<std::size_t>(i)];
+      if (t > 0.0) phases += fmt::format("{}{} {:.4g}", phases.empty() ? "" : ", ",
+                                         kPhaseNames[static_cast<std::size_t>(i)], t);
+    }
+    fmt::print("  {:<40} {}\n", "phase_s", phases);
+  }
   fmt::print("  {:<40} {}\n", "status", m.status);
-  if (!m.ok) fmt::print("  {:<40} {}\n", "failure", m.failure);
+  if (!m.safety_stop_reason.empty()) {
+    fmt::print("  {:<40} {}\n", "safety_stop_reason", m.safety_stop_reason);
+  }
+  if (!m.ok && !m.failure.empty()) fmt::print("  {:<40} {}\n", "failure", m.failure);
+  for (const auto& w : m.warnings) {
+    if (w.rfind("no contact", 0) == 0) fmt::print("  {:<40} {}\n", "warning", w);
+  }
 }
 
 // refuse to overwrite earlier results unless --force; create the folder
@@ -79,6 +94,14 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   for (const auto& w : m.warnings) fmt::print(stderr, "warning: {}\n", w);
   print_summary(sc, m);
   if (!out.empty()) fmt::print("wrote {}/timeseries.csv and {}/metrics.json\n", out, out);
+  if (m.status == "safety_stop") {
+    fmt::print(stderr, "error: {}: safety stop: {}\n", path, m.safety_stop_reason);
+    return kExitSafetyStop;
+  }
+  if (m.status == "no_contact") {
+    fmt::print(stderr, "error: {}: no contact: {}\n", path, m.failure);
+    return kExitNoContact;
+  }
   if (!m.ok) {
     fmt::print(stderr, "error: {}: run failed: {}\n", path, m.failure);
     return kExitFailed;

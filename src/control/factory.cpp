@@ -76,13 +76,19 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
   if (auto* u = dynamic_cast<UnidirectionalController*>(c.get())) {
     u->set_torque_limits(torque_limits);
   }
-  c->set_singularity_handling(spec.singular_threshold, spec.singular_damping);
-  c->set_null_space(spec.null_space.stiffness, spec.null_space.damping, q_rest);
-  c->set_orientation(spec.orientation.stiffness, spec.orientation.damping);
-  if (spec.payload_compensation && payload) {
-    c->set_payload_compensation(payload->mass, payload->com, payload->gravity);
-  }
+  configure_task_space(*c, spec, q_rest, payload);
   return c;
+}
+
+void configure_task_space(TaskSpaceController& c, const ControllerSpec& spec,
+                          const std::vector<double>& q_rest,
+                          const std::optional<NominalPayload>& payload) {
+  c.set_singularity_handling(spec.singular_threshold, spec.singular_damping);
+  c.set_null_space(spec.null_space.stiffness, spec.null_space.damping, q_rest);
+  c.set_orientation(spec.orientation.stiffness, spec.orientation.damping);
+  if (spec.payload_compensation && payload) {
+    c.set_payload_compensation(payload->mass, payload->com, payload->gravity);
+  }
 }
 
 }  // namespace fuzzyforce

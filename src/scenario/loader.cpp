@@ -16,6 +16,7 @@
 #include "fuzzyforce/control/registry.hpp"
 #include "fuzzyforce/geometry/build.hpp"
 #include "fuzzyforce/geometry/registry.hpp"
+#include "fuzzyforce/scenario/detail/phases.hpp"
 #include "fuzzyforce/scenario/detail/robot.hpp"
 #include "fuzzyforce/scenario/detail/trajectory.hpp"
 #include "fuzzyforce/schema/reader.hpp"
@@ -273,14 +274,25 @@ ControllerSpec read_controller(const Reader& r, const Field& f) {
   return spec;
 }
 
+// initial.standoff: required with at: standoff (m, > 0), refused otherwise
+void read_standoff(const Reader& r, const Field& f, bool at_standoff, InitialSpec& spec) {
+  const Field d = r.child(f, "standoff");
+  if (at_standoff) {
+    spec.standoff = r.number(d, positive("m"));
+  } else if (d.node) {
+    r.expected(d, "standoff only with at: standoff (set initial.at=standoff too)",
+               "standoff with at: reference");
+  }
+}
+
 InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
-  r.require_map(f, "a map with at, elbow, velocity, q_rest (or q, dq)");
-  r.check_keys(f, {"at", "elbow", "velocity", "q_rest", "q", "dq"});
+  r.require_map(f, "a map with at, standoff, elbow, velocity, q_rest (or q, dq)");
+  r.check_keys(f, {"at", "standoff", "elbow", "velocity", "q_rest", "q", "dq"});
   InitialSpec spec;
   const Field q = r.child(f, "q");
   const Field dq = r.child(f, "dq");
   if (q.node) {
-    for (std::string_view key : {"at", "elbow", "velocity", "q_rest"}) {
+    for (std::string_view key : {"at", "standoff", "elbow", "velocity", "q_rest"}) {
       const Field other = r.child(f, key);
       if (other.node) {
         r.expected(other,
@@ -296,7 +308,7 @@ InitialSpec read_initial(const Reader& r, const Field& f, std::size_t dof) {
   }
   if (dq.node) r.expected(dq, "dq only together with an explicit q", "dq without q");
   const Field at = r.child(f, "at");
-  if (at.node) r.choice(at, {"reference"});
+  read_standoff(r, f, at.node && r.choice(at, {"reference", "standoff"}) == 1, spec);
   const Field elbow = r.child(f, "elbow");
   if (elbow.node) spec.elbow_positive = r.choice(elbow, {"positive", "negative"}) == 0;
   const Field velocity = r.child(f, "velocity");
@@ -409,7 +421,8 @@ Scenario build(const Reader& r, const schema::TreeNode& root_node) {
   const Field root{&root_node, "", root_node.where};
   r.check_keys(
       root, {"name", "robot", "plant", "surface", "contact", "trajectory", "force", "disturbances",
-             "controller", "sensor", "actuators", "initial", "simulation", "output", "metrics"});
+             "controller", "sensor", "actuators", "initial", "phases", "safety", "simulation",
+             "output", "metrics"});
   Scenario s;
   s.source = r.source();
   s.name = r.text(r.child(root, "name"), "a scenario name (a non-empty string)");
@@ -432,6 +445,10 @@ Scenario build(const Reader& r, const schema::TreeNode& root_node) {
   s.simulation = read_simulation(r, r.child(root, "simulation"));
   const Field sensor = r.child(root, "sensor");
   if (sensor.node) s.sensor = read_sensor(r, sensor, s.simulation);
+  const Field phases = r.child(root, "phases");
+  if (phases.node) s.phases = detail::read_phases(r, phases, s.simulation);
+  const Field safety = r.child(root, "safety");
+  if (safety.node) s.safety = detail::read_safety(r, safety);
   s.output = read_output(r, r.child(root, "output"), s.simulation);
   s.metrics = read_metrics(r, r.child(root, "metrics"), s.simulation);
   return s;

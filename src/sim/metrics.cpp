@@ -10,11 +10,26 @@
 
 namespace fuzzyforce {
 
+namespace {
+
+// first_contact_peak_N: the window after the ramp reached force.desired, s
+constexpr double kFirstContactWindow = 0.5;
+
+// the scenario's law is in charge (no supervisor, or its ramp and track)
+bool law_phase(int phase) noexcept {
+  return phase == 0 || phase == static_cast<int>(Phase::kRamp) ||
+         phase == static_cast<int>(Phase::kTrack);
+}
+
+}  // namespace
+
 MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
                                        double t_disturbance)
     : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance) {}
 
 void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
+  any_contact_ = any_contact_ || s.fn > 0.0;
+  if (s.phase != 0) add_phase(s, dt);
   if (s.t < from_ - 1e-12) return;
   const double fn = s.fn;
   const bool contact = fn > 0.0;
@@ -24,8 +39,6 @@ void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   const double tau = s.tau.cwiseAbs().maxCoeff();
   if (n_ == 0) {
     min_fn_ = max_fn_ = fn;
-    dm_min_ = dm_max_ = s.ctrl.d_m;
-    km_min_ = km_max_ = s.ctrl.k_m;
     max_pen_ = s.delta;
   }
   ++n_;
@@ -43,10 +56,18 @@ void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   sum_te2_ += te2;
   max_pe_ = std::max(max_pe_, pe);
   max_tau_ = std::max(max_tau_, tau);
-  dm_min_ = std::min(dm_min_, s.ctrl.d_m);
-  dm_max_ = std::max(dm_max_, s.ctrl.d_m);
-  km_min_ = std::min(km_min_, s.ctrl.k_m);
-  km_max_ = std::max(km_max_, s.ctrl.k_m);
+  // the law's gains (the supervisor's guarded move has none)
+  if (law_phase(s.phase)) {
+    if (!have_gains_) {
+      dm_min_ = dm_max_ = s.ctrl.d_m;
+      km_min_ = km_max_ = s.ctrl.k_m;
+      have_gains_ = true;
+    }
+    dm_min_ = std::min(dm_min_, s.ctrl.d_m);
+    dm_max_ = std::max(dm_max_, s.ctrl.d_m);
+    km_min_ = std::min(km_min_, s.ctrl.k_m);
+    km_max_ = std::max(km_max_, s.ctrl.k_m);
+  }
   max_pen_ = std::max(max_pen_, s.delta);
   max_te_ = std::max(max_te_, std::sqrt(te2));
   max_rot_ = std::max(max_rot_, s.ctrl.rot_err);
@@ -57,8 +78,35 @@ void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   }
 }
 
+void MetricsAccumulator::add_phase(const SimSample& s, double dt) noexcept {
+  const int ph = s.phase;
+  phases_ = true;
+  if (ph > 0 && ph < kPhaseCount) phase_s_[static_cast<std::size_t>(ph)] += dt;
+  if (ph == static_cast<int>(Phase::kRamp) && t_contact_ < 0.0) t_contact_ = s.t;
+  if (ph == static_cast<int>(Phase::kTrack) && t_tracking_ < 0.0) t_tracking_ = s.t;
+  if (ph == static_cast<int>(Phase::kApproach) && prev_phase_ == static_cast<int>(Phase::kBrake)) {
+    ++reapproaches_;
+  }
+  prev_phase_ = ph;
+  if (t_contact_ >= 0.0 && (t_tracking_ < 0.0 || s.t <= t_tracking_ + kFirstContactWindow)) {
+    peak_ = std::max(peak_, s.fn);
+  }
+}
+
 Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   Metrics m;
+  m.phases = phases_;
+  if (t_contact_ >= 0.0) {
+    m.first_contact_s = t_contact_;
+    m.first_contact_peak_N = peak_;
+  }
+  m.reapproaches = reapproaches_;
+  m.phase_s = phase_s_;
+  if (!any_contact_) {
+    m.warnings.push_back(
+        "no contact: the normal force never rose above 0 N in the whole run (check the start, "
+        "the surface and the reference)");
+  }
   const double n = n_ > 0 ? static_cast<double>(n_) : 1.0;
   m.min_normal_force_N = min_fn_;
   m.max_normal_force_N = max_fn_;
@@ -86,7 +134,7 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   return m;
 }
 
-std::vector<std::pair<std::string, double>> Metrics::numeric() const {
+std::vector<std::pair<std::string, double>> Metrics::base_numeric() const {
   return {{"min_normal_force_N", min_normal_force_N},
           {"max_normal_force_N", max_normal_force_N},
           {"contact_lost_s", contact_lost_s},
@@ -112,6 +160,16 @@ std::vector<std::pair<std::string, double>> Metrics::numeric() const {
           {"wall_time_s", wall_time_s}};
 }
 
+std::vector<std::pair<std::string, double>> Metrics::numeric() const {
+  std::vector<std::pair<std::string, double>> out = base_numeric();
+  if (!phases) return out;
+  // the supervisor's, after steps and wall_time_s
+  out.insert(out.end(), {{"first_contact_s", first_contact_s},
+                         {"first_contact_peak_N", first_contact_peak_N},
+                         {"reapproaches", static_cast<double>(reapproaches)}});
+  return out;
+}
+
 namespace {
 
 std::string json_number(double v) {
@@ -124,11 +182,29 @@ std::string json_number(double v) {
 std::string Metrics::to_json() const {
   std::string out = "{\n";
   for (const auto& [k, v] : numeric()) {
-    if (k == "separations" || k == "steps") {
+    if (k == "separations" || k == "steps" || k == "reapproaches") {
       out += fmt::format("  \"{}\": {},\n", k, static_cast<long long>(v));
     } else {
       out += fmt::format("  \"{}\": {},\n", k, json_number(v));
     }
+  }
+  if (phases) {
+    out += "  \"phase_s\": {";
+    for (int i = 1; i < kPhaseCount; ++i) {
+      out += fmt::format("{}\"{}\": {}", i > 1 ? ", " : "", kPhaseNames[static_cast<std::size_t>(i)],
+                         json_number(phase_s[static_cast<std::size_t>(i)]));
+    }
+    out += "},\n";
+  }
+  if (!warnings.empty()) {
+    out += "  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings.size(); ++i) {
+      out += fmt::format("{}{}", i ? ", " : "", json_literal(warnings[i]));
+    }
+    out += "],\n";
+  }
+  if (!safety_stop_reason.empty()) {
+    out += fmt::format("  \"safety_stop_reason\": {},\n", json_literal(safety_stop_reason));
   }
   out += fmt::format("  \"status\": {},\n", json_literal(status));
   out += fmt::format("  \"failure\": {}\n}}\n", json_literal(failure));

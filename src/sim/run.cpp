@@ -23,12 +23,13 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   for (const auto& d : sc.disturbances) t_dist = std::min(t_dist, d.start);
   MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, t_dist);
 
+  const bool phase = sc.phases.enabled;  // the phase column only when phases are on
   std::unique_ptr<TimeseriesRecorder> rec;
   const long every = std::max(1L, std::lround(sc.output.sample_period / sc.simulation.dt));
   if (!opt.out_dir.empty()) {
     rec = std::make_unique<TimeseriesRecorder>(opt.out_dir + "/timeseries.csv", sim.plant().dof(),
                                                sim.plant().task_dim(),
-                                               sim.controller().strength_names(), 4096);
+                                               sim.controller().strength_names(), 4096, phase);
     rec->push(sim.sample());
   }
   // the in-memory rows: the recorder's, sized for every sample of the whole run
@@ -37,11 +38,11 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   const auto keep = [&] {
     const std::size_t at = opt.table->values.size();
     opt.table->values.resize(at + opt.table->columns.size());
-    timeseries_row(sim.sample(), n_strengths, spatial, opt.table->values.data() + at);
+    timeseries_row(sim.sample(), n_strengths, spatial, opt.table->values.data() + at, phase);
   };
   if (opt.table) {
     opt.table->columns = timeseries_columns(sim.plant().dof(), sim.plant().task_dim(),
-                                            sim.controller().strength_names());
+                                            sim.controller().strength_names(), phase);
     opt.table->values.clear();
     opt.table->values.reserve(opt.table->columns.size() *
                               static_cast<std::size_t>(sim.total_steps() / every + 2));
@@ -61,11 +62,21 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   Metrics m = acc.finish(sim.step_index(), wall);
-  m.warnings = sim.warnings();
+  m.warnings.insert(m.warnings.begin(), sim.warnings().begin(), sim.warnings().end());
   if (st != Status::kOk) {
     m.ok = false;
     m.status = "failed";
     m.failure = sim.failure();
+  } else if (const Supervisor* sup = sim.supervisor(); sup && sup->status() != "ok") {
+    // the supervisor ended the task: safety_stop or no_contact, never a silent ok
+    m.ok = false;
+    m.status = std::string(sup->status());
+    if (sup->state().outcome == TaskOutcome::kSafetyStop) {
+      m.safety_stop_reason = sup->reason();
+    } else {
+      m.failure = sup->reason();
+      m.warnings.push_back(m.failure);
+    }
   }
   if (rec) {
     rec->close();

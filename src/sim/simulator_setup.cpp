@@ -14,6 +14,7 @@
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
+#include "guarded_move.hpp"
 
 namespace fuzzyforce {
 
@@ -169,6 +170,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
         src, sc.surface.type, surface_->dim(), space_));
   }
   controller_->activate();
+  setup_supervisor(payload_of(sc.robot));
 
   // the whole reference must stay inside the arm's workspace: checked every millisecond (and at
   // the end) by inverse kinematics, before anything runs; an iterative solver starts from the
@@ -206,6 +208,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   }
   if (sc.initial.at_reference) {
     trajectory_.evaluate(0.0, r);
+    to_standoff(r.x);
     q = rest;
     bool reached = false;
     if (pose_) {
@@ -229,6 +232,15 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
     }
   }
   start(q, dq);
+}
+
+void Simulator::to_standoff(VectorX& x) noexcept {
+  // initial.at standoff: the start point moves off the surface along its outward normal at the
+  // reference's closest surface point; the posture is then found exactly as for at: reference
+  if (!(sc_.initial.standoff > 0.0)) return;
+  surface_->query(x, sq_);
+  x += sq_.distance * sq_.normal;  // onto the surface (distance > 0 inside the solid)
+  x += sc_.initial.standoff * sq_.normal;
 }
 
 Eigen::Matrix3d Simulator::desired_rotation(const VectorX& normal) const noexcept {
@@ -268,7 +280,13 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
     st_.contact_mode = std::abs(sq_.distance) <= kOnSurfaceTol;
   }
   sensors_.reset(sq_.normal);  // the estimate has the surface's rows
-  const Status st = evaluate_mode(0.0, q, dq, true, 0.5 * dt_, st_.now, false);
+  begin_supervisor(x0);
+  Status st = evaluate_mode(0.0, q, dq, true, 0.5 * dt_, st_.now, false);
+  if (st == Status::kOk && sup_) {
+    end_q_ = q;  // what a phase change at t = 0 evaluates again
+    end_dq_ = dq;
+    st = supervise_step(0.0, 0.5 * dt_);
+  }
   if (st != Status::kOk) {
     throw ScenarioError(
         fmt::format("{}: initial: the start state cannot be simulated ({})", src, to_string(st)));
@@ -337,12 +355,14 @@ void Simulator::set_failure(Status st, const char* where) noexcept {
 
 Simulator::Snapshot Simulator::snapshot() const {
   Snapshot s{st_, {}, sensors_.state(), sensors_.delay_line()};
+  if (sup_) s.state.sup = sup_->state();
   controller_->save(s.controller);
   return s;
 }
 
 void Simulator::restore(const Snapshot& s) noexcept {
   st_ = s.state;  // fixed-size members only: no allocation
+  if (sup_) sup_->set_state(s.state.sup);
   controller_->load(s.controller);
   sensors_.restore(s.sensors, s.delay_line);
   failure_.clear();

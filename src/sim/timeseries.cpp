@@ -23,7 +23,8 @@ std::string task_axis_name(int i) {
 }
 
 std::vector<std::string> timeseries_columns(int dof, int task_dim,
-                                            const std::vector<std::string>& strength_names) {
+                                            const std::vector<std::string>& strength_names,
+                                            bool phase) {
   if (task_dim != 2 && task_dim != 3 && task_dim != 6) {
     throw std::invalid_argument("timeseries: expected a task of 2, 3 or 6 rows, got " +
                                 std::to_string(task_dim));
@@ -52,6 +53,7 @@ std::vector<std::string> timeseries_columns(int dof, int task_dim,
     add_axes(c, "n", "", 3);
     c.push_back("rot_err");
   }
+  if (phase) c.push_back("phase");
   return c;
 }
 
@@ -69,11 +71,12 @@ std::vector<std::size_t> flag_columns(const std::vector<std::string>& cols) {
 
 TimeseriesRecorder::TimeseriesRecorder(std::string path, int dof, int task_dim,
                                        std::vector<std::string> strength_names,
-                                       std::size_t capacity)
+                                       std::size_t capacity, bool phase)
     : n_strengths_(strength_names.size()),
       spatial_(task_dim != 2),
-      out_(std::move(path), timeseries_columns(dof, task_dim, strength_names), capacity,
-           flag_columns(timeseries_columns(dof, task_dim, strength_names))) {
+      phase_(phase),
+      out_(std::move(path), timeseries_columns(dof, task_dim, strength_names, phase), capacity,
+           flag_columns(timeseries_columns(dof, task_dim, strength_names, phase))) {
   if (n_strengths_ > static_cast<std::size_t>(kMaxRuleStrengths)) {
     throw std::runtime_error("recorder: too many rule strengths");
   }
@@ -81,12 +84,12 @@ TimeseriesRecorder::TimeseriesRecorder(std::string path, int dof, int task_dim,
 }
 
 bool TimeseriesRecorder::push(const SimSample& s) noexcept {
-  timeseries_row(s, n_strengths_, spatial_, row_.data());
+  timeseries_row(s, n_strengths_, spatial_, row_.data(), phase_);
   return out_.push(row_.data());
 }
 
 void timeseries_row(const SimSample& s, std::size_t n_strengths, bool spatial,
-                    double* row) noexcept {
+                    double* row, bool phase) noexcept {
   // in the order of timeseries_columns
   std::size_t c = 0;
   auto put = [&](double v) noexcept { row[c++] = v; };
@@ -126,6 +129,7 @@ void timeseries_row(const SimSample& s, std::size_t n_strengths, bool spatial,
     for (Eigen::Index i = 0; i < p; ++i) put(s.normal[i]);
     put(s.ctrl.rot_err);
   }
+  if (phase) put(static_cast<double>(s.phase));
 }
 
 }  // namespace fuzzyforce

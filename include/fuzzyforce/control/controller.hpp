@@ -119,6 +119,10 @@ class Controller {
   /// Copy the internal state out / back in (snapshot and restore of a simulation).
   virtual void save(ControllerState& s) const noexcept { (void)s; }
   virtual void load(const ControllerState& s) noexcept { (void)s; }
+  /// The supervisor's hook (sim/supervisor.hpp): the desired normal force f_dm from now on (N),
+  /// e.g. a ramp from the force detected at contact. No allocation. The default ignores it (a
+  /// law of its own f_d); TaskSpaceController sets targets().f_dm.
+  virtual void set_force_target(double f_dm) noexcept { (void)f_dm; }
   /// One control update. \param[in] in measured state, force and reference. \param[out] out
   /// filled on kOk; on any other status out.tau is set to zero.
   virtual Status update(const ControlInput& in, ControlOutput& out) noexcept = 0;
@@ -138,6 +142,7 @@ class TaskSpaceController : public Controller {
   TaskSpaceController(std::shared_ptr<const RobotModel> nominal, const ForceTargets& targets, double m_m);
 
   const ForceTargets& targets() const noexcept { return targets_; }
+  void set_force_target(double f_dm) noexcept override { targets_.f_dm = f_dm; }
   double inertia() const noexcept { return m_m_; }
   /// Size of the model's joint space.
   int dof() const noexcept { return model_->dof(); }

@@ -38,4 +38,11 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             const std::optional<NominalPayload>& payload = {},
                                             const std::vector<double>& torque_limits = {});
 
+/// The keys every kind shares (singularity handling, null space, orientation, payload
+/// compensation) applied to `c`, as make_controller does; also for a law of the simulator's own
+/// (the task supervisor's guarded move). Configure-time.
+void configure_task_space(TaskSpaceController& c, const ControllerSpec& spec,
+                          const std::vector<double>& q_rest,
+                          const std::optional<NominalPayload>& payload);
+
 }  // namespace fuzzyforce

@@ -3,6 +3,8 @@
 /// Run metrics, accumulated at every step (not only at output samples) over t >= metrics.from.
 /// The key names are a contract (docs/outputs.md).
 
+#include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,13 +39,26 @@ struct Metrics {
   double friction_work_J = 0.0;  ///< work the friction force did on the tool (<= 0: it dissipates)
   long steps = 0;
   double wall_time_s = 0.0;
+  // the task supervisor's metrics (phases on: `phases` true), over the whole run, not only
+  // t >= metrics.from
+  bool phases = false;
+  double first_contact_s = std::numeric_limits<double>::quiet_NaN();  ///< ramp's start (NaN: none)
+  /// largest fn from first contact until 0.5 s after the ramp reached force.desired, N
+  double first_contact_peak_N = std::numeric_limits<double>::quiet_NaN();
+  long reapproaches = 0;  ///< approaches after a loss
+  std::array<double, kPhaseCount> phase_s{};  ///< time in each Phase, s (index: the Phase)
   bool ok = true;
-  std::string status = "ok";  ///< ok | failed
-  std::string failure;        ///< why, when failed
-  std::vector<std::string> warnings;  ///< load-time warnings of the simulator (not in the JSON)
+  std::string status = "ok";  ///< ok | failed | safety_stop | no_contact (docs/outputs.md)
+  std::string failure;        ///< why, when failed or no_contact
+  std::string safety_stop_reason;  ///< the limit, its value, its bound and the time (safety_stop)
+  /// the simulator's load-time warnings, then the run's (no contact); in the JSON when any
+  std::vector<std::string> warnings;
 
-  /// (key, value) pairs of the numeric metrics in their contract order.
+  /// (key, value) pairs of the numeric metrics in their contract order (with phases: then
+  /// first_contact_s, first_contact_peak_N, reapproaches).
   std::vector<std::pair<std::string, double>> numeric() const;
+  /// numeric() without the supervisor's keys.
+  std::vector<std::pair<std::string, double>> base_numeric() const;
   /// metrics.json text.
   std::string to_json() const;
 };
@@ -58,6 +73,7 @@ class MetricsAccumulator {
   long separations() const noexcept { return separations_; }
 
  private:
+  void add_phase(const SimSample& s, double dt) noexcept;
   double from_, f_dm_, f_max_, t_dist_;
   long n_ = 0;
   bool prev_contact_ = true;
@@ -68,6 +84,12 @@ class MetricsAccumulator {
   double max_te_ = 0.0, max_rot_ = 0.0, friction_work_ = 0.0;
   long separations_ = 0;
   bool any_dist_ = false;
+  // the phases (the whole run) and whether the contact ever closed
+  bool phases_ = false, any_contact_ = false, have_gains_ = false;
+  int prev_phase_ = 0;
+  double t_contact_ = -1.0, t_tracking_ = -1.0, peak_ = 0.0;
+  long reapproaches_ = 0;
+  std::array<double, kPhaseCount> phase_s_{};
 };
 
 }  // namespace fuzzyforce

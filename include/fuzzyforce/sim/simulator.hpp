@@ -35,9 +35,12 @@
 #include "fuzzyforce/model/robot_model.hpp"
 #include "fuzzyforce/sim/sensing.hpp"
 #include "fuzzyforce/sim/spec.hpp"
+#include "fuzzyforce/sim/supervisor.hpp"
 #include "fuzzyforce/trajectory/trajectory.hpp"
 
 namespace fuzzyforce {
+
+class GuardedMove;
 
 /// Everything known at one instant of the simulation (one integrator stage or a step boundary).
 struct SimSample {
@@ -62,6 +65,7 @@ struct SimSample {
   int loop_iterations = 0;     ///< secant iterations of the algebraic loop (rigid models)
   double loop_residual = 0.0;  ///< |constraint acceleration residual| at the solution, m/s^2
   double friction_power = 0.0; ///< power of the friction force on the tool, f_t^T v_t, W (<= 0)
+  int phase = 0;               ///< the task supervisor's Phase (sim/supervisor.hpp), 0 without
 };
 
 /// A SimSample sized for `dof` joints and a task of `task_dim` axes: x, ref and tangents have
@@ -104,6 +108,10 @@ class Simulator {
     bool held_saturated = false;
     SimSample now;
     double last_control_t = 0.0;  ///< time of the last control instant (advance's dt)
+    // the task supervisor (phases, safety; unused without it)
+    Supervisor::State sup;
+    VectorX hold_x;              ///< the pose a frozen phase (hold, stop) holds, m
+    ControllerState held_law;    ///< the law's state saved when the force fell below on_loss
   };
   struct Snapshot {
     State state;
@@ -133,6 +141,8 @@ class Simulator {
   /// One-line load-time warnings (dt too large for the contact or the impedance), each naming
   /// the key and the largest safe value.
   const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+  /// The task supervisor (scenario keys phases, safety); null without them.
+  const Supervisor* supervisor() const noexcept { return sup_.get(); }
   /// Count of contact openings and impacts located inside steps (rigid_unilateral).
   long openings() const noexcept { return st_.openings; }
   long impacts() const noexcept { return st_.impacts; }
@@ -171,6 +181,16 @@ class Simulator {
   double stiffness_ratio() const noexcept;
   double apparent_mass() const noexcept;
   void start(const VectorQ& q, const VectorQ& dq);
+  /// initial.at standoff: x (a point on or near the surface) moved to standoff off it along
+  /// the outward normal; unchanged for at: reference.
+  void to_standoff(VectorX& x) noexcept;
+  // the task supervisor: the law of this stage with its input adjusted (supervisor.hpp), the
+  // observation of a control instant, and its events at a step's end
+  void setup_supervisor(const std::optional<NominalPayload>& payload);
+  void begin_supervisor(const VectorX& x0);
+  Controller* supervise(double t) noexcept;
+  SupervisorObservation observation(const SimSample& s) const noexcept;
+  Status supervise_step(double t1, double t_dist) noexcept;
 
   Scenario sc_;
   std::shared_ptr<const RobotModel> plant_;
@@ -209,6 +229,9 @@ class Simulator {
   VectorQ end_q_, end_dq_;
   std::string failure_;
   std::vector<std::string> warnings_;
+  std::unique_ptr<Supervisor> sup_;    // null without phases and safety: the step is as before
+  std::unique_ptr<GuardedMove> guard_; // the supervisor's own law
+  Eigen::Vector3d payload_w_ = Eigen::Vector3d::Zero();  // the weight the law removes, N
 };
 
 }  // namespace fuzzyforce

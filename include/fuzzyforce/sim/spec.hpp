@@ -67,6 +67,47 @@ struct InitialSpec {
   /// where the inverse kinematics of `at_reference` starts, rad, one per joint (empty: zeros);
   /// an iterative solver (urdf arms) ends near it, a closed form (planar_2link) ignores it
   std::vector<double> q_rest;
+  /// at: standoff: the distance (m, > 0) off the surface along its outward normal over the
+  /// reference's start point, the posture found as for at: reference; 0: on the reference
+  double standoff = 0.0;
+};
+
+/// phases (sim/supervisor.hpp, docs/scenario.md): the task supervisor's phases. Without the key
+/// (enabled false) a run is exactly as without a supervisor.
+struct PhasesSpec {
+  bool enabled = false;
+  struct Approach {
+    double speed = 0.01;          ///< m/s along -n
+    double detect_force = 1.0;    ///< N, measured normal force that counts as contact
+    double timeout = 4.0;         ///< s, per approach; past it the run ends no_contact
+    double slow_distance = 0.0;   ///< m, distance to the surface below which slow_speed holds (0: none)
+    double slow_speed = 0.0;      ///< m/s, > 0 with slow_distance
+  } approach;
+  struct Ramp {
+    double rate = 40.0;  ///< N/s, from the detected force to force.desired
+  } ramp;
+  struct OnLoss {
+    double detect_below = 0.5;  ///< N
+    double hold = 0.005;        ///< s below detect_below while tracking that is a loss
+    bool reapproach = true;     ///< false: the law stays in charge (the loss is only counted)
+  } on_loss;
+  struct Retract {
+    bool enabled = false;
+    double at = 0.0;         ///< s
+    double speed = 0.05;     ///< m/s along +n
+    double distance = 0.02;  ///< m
+  } retract;
+};
+
+/// safety: limits checked at every control instant; past any, the arm brakes to rest and holds
+/// and the run ends safety_stop. 0: that limit is off.
+struct SafetySpec {
+  double max_force = 0.0;       ///< N, measured normal force
+  double max_tool_speed = 0.0;  ///< m/s, |velocity of the tool point|
+  double max_force_rate = 0.0;  ///< N/s, |d f_n / dt| of the measured normal force
+  bool enabled() const noexcept {
+    return max_force > 0.0 || max_tool_speed > 0.0 || max_force_rate > 0.0;
+  }
 };
 
 enum class IntegratorType { kRk4, kSemiImplicitEuler };
@@ -110,6 +151,8 @@ struct Scenario {
   SensorSpec sensor;
   ActuatorSpec actuators;
   InitialSpec initial;
+  PhasesSpec phases;
+  SafetySpec safety;
   SimulationSpec simulation;
   OutputSpec output;
   MetricsSpec metrics;

@@ -6,7 +6,8 @@
 /// controller's rule strengths, then the diagnostics delta,fm_meas,fdx,fdy,ex,ey,damped,saturated.
 /// A spatial task (position or pose) has x,y,z for every position axis, the moment at the
 /// force sensor tx,ty,tz after fx,fy,fz, and the surface normal nx,ny,nz and the orientation
-/// error rot_err (rad, 0 unless a pose) at the end.
+/// error rot_err (rad, 0 unless a pose) at the end. A supervised run (scenario key phases) has
+/// one column more at the very end, phase (the Phase number of sim/supervisor.hpp).
 
 #include <string>
 #include <vector>
@@ -21,14 +22,16 @@ std::string task_axis_name(int i);
 
 /// The columns of timeseries.csv for `dof` joints, a task of `task_dim` rows (2 planar, 3
 /// position, 6 pose; others throw std::invalid_argument) and the controller's rule strengths.
+/// `phase`: the supervisor's phase column at the end.
 std::vector<std::string> timeseries_columns(int dof, int task_dim,
-                                            const std::vector<std::string>& strength_names);
+                                            const std::vector<std::string>& strength_names,
+                                            bool phase = false);
 
 /// One row of timeseries.csv for `s` into `row` (timeseries_columns(...).size() values, in
 /// that order), `n_strengths` rule strengths; `spatial` for a task of 3 or 6 rows. The flag
 /// columns (contact, damped, saturated) are 0 or 1. noexcept, no heap.
 void timeseries_row(const SimSample& s, std::size_t n_strengths, bool spatial,
-                    double* row) noexcept;
+                    double* row, bool phase = false) noexcept;
 
 /// The rows of timeseries.csv kept in memory instead of (or besides) the file: the same columns
 /// and the same doubles the file holds (its numbers read back to them exactly).
@@ -43,7 +46,8 @@ class TimeseriesRecorder {
  public:
   /// Throws std::runtime_error when the file cannot be created.
   TimeseriesRecorder(std::string path, int dof, int task_dim,
-                     std::vector<std::string> strength_names, std::size_t capacity);
+                     std::vector<std::string> strength_names, std::size_t capacity,
+                     bool phase = false);
   /// Buffer one row; false when the buffer is full (flush() and push again).
   bool push(const SimSample& s) noexcept;
   bool full() const noexcept { return out_.full(); }
@@ -54,6 +58,7 @@ class TimeseriesRecorder {
  private:
   std::size_t n_strengths_;
   bool spatial_;
+  bool phase_;
   Recorder out_;
   std::vector<double> row_;
 };
