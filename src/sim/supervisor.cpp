@@ -190,7 +190,7 @@ std::string Supervisor::reason() const {
   if (st_.outcome == TaskOutcome::kNoContact) {
     return fmt::format(
         "phases.approach.timeout: no contact (measured normal force >= {:.4g} N) within {:.4g} s "
-        "of the approach, at t = {:.4g} s",
+        "of the approach, at t = {:.6g} s",
         ph_.approach.detect_force, ph_.approach.timeout, st_.timeout_t);
   }
   if (st_.outcome != TaskOutcome::kSafetyStop) return {};
@@ -198,7 +198,7 @@ std::string Supervisor::reason() const {
   const char* unit = "N";
   if (st_.limit == SafetyLimit::kMaxToolSpeed) name = "max_tool_speed", unit = "m/s";
   if (st_.limit == SafetyLimit::kMaxForceRate) name = "max_force_rate", unit = "N/s";
-  return fmt::format("{}: {:.4g} {} > {:.4g} {} at t = {:.4g} s", name, st_.limit_value, unit,
+  return fmt::format("{}: {:.6g} {} > {:.6g} {} at t = {:.6g} s", name, st_.limit_value, unit,
                      st_.limit_bound, unit, st_.limit_t);
 }
 
