@@ -452,5 +452,51 @@ INSTANTIATE_TEST_SUITE_P(EverySpatialScenario, SpatialStepAllocation,
                            return n;
                          });
 
+
+// the task supervisor's step (sim/supervisor.hpp): from a standoff through the approach, the
+// contact, the ramp, tracking, a pulse that opens the contact, the brake and the re-approach,
+// and the retract, on the planar 2-link arm (joint space) and the Panda (operational space),
+// under continuous and sampled control, allocates nothing
+class SupervisedStepAllocation : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SupervisedStepAllocation, EveryPhaseAllocatesNothing) {
+  const std::string file = std::string(FF_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml";
+  for (const char* period : {"0.0", "1.0e-3"}) {
+    const std::vector<Override> o{
+        {"initial.at", "standoff"},
+        {"initial.standoff", "0.002"},
+        {"phases", "{approach: {speed: 0.01}, retract: {at: 1.3, speed: 0.05, distance: 0.005}}"},
+        {"safety", "{max_force: 1.0e4}"},
+        {"disturbances", "[{start: 0.8, duration: 0.05, magnitude: 30.0, direction: outward_normal}]"},
+        {"simulation.duration", "1.5"},
+        {"simulation.control_period", period},
+        {"metrics.from", "0"}};
+    Simulator sim(load_scenario(file, o));
+    std::array<bool, kPhaseCount> seen{};
+    long failed_at = -1;
+    AllocationCounter counter;
+    while (sim.step_index() < sim.total_steps()) {
+      if (sim.step() != Status::kOk) {
+        failed_at = sim.step_index();
+        break;
+      }
+      seen[static_cast<std::size_t>(sim.sample().phase)] = true;
+    }
+    counter.stop();
+    ASSERT_EQ(failed_at, -1) << sim.failure();
+    EXPECT_EQ(counter.new_calls(), 0) << GetParam() << " " << period;
+    EXPECT_EQ(counter.malloc_calls(), 0) << GetParam() << " " << period;
+    for (Phase p : {Phase::kApproach, Phase::kRamp, Phase::kTrack, Phase::kBrake, Phase::kRetract,
+                    Phase::kHold}) {
+      EXPECT_TRUE(seen[static_cast<std::size_t>(p)])
+          << GetParam() << " " << period << ": never in " << kPhaseNames[static_cast<std::size_t>(p)];
+    }
+    EXPECT_GE(sim.supervisor()->state().reapproaches, 1) << GetParam() << " " << period;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoLinkAndPanda, SupervisedStepAllocation,
+                         ::testing::Values("huang2003-fuzzy", "panda-plane-circle"));
+
 }  // namespace
 }  // namespace fuzzyforce
