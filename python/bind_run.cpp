@@ -10,21 +10,32 @@
 
 namespace fuzzyforce::python {
 
-namespace {
-
 py::dict metrics_dict(const Metrics& m) {
   py::dict d;
   for (const auto& [k, v] : m.numeric()) {
-    if (k == "separations" || k == "steps") {
+    if (k == "separations" || k == "steps" || k == "reapproaches") {
       d[py::str(k)] = py::int_(static_cast<long long>(v));
     } else {
       d[py::str(k)] = py::float_(v);
     }
   }
+  // the keys metrics.json holds only when they apply (docs/outputs.md)
+  if (m.phases) {
+    py::dict phases;
+    for (int i = 1; i < kPhaseCount; ++i) {
+      phases[py::str(std::string(kPhaseNames[static_cast<std::size_t>(i)]))] =
+          py::float_(m.phase_s[static_cast<std::size_t>(i)]);
+    }
+    d["phase_s"] = phases;
+  }
+  if (!m.warnings.empty()) d["warnings"] = m.warnings;
+  if (!m.safety_stop_reason.empty()) d["safety_stop_reason"] = m.safety_stop_reason;
   d["status"] = m.status;
   d["failure"] = m.failure;
   return d;
 }
+
+namespace {
 
 /// A finished run: metrics (the keys of metrics.json), status, and the timeseries.
 struct PyResult {
@@ -93,7 +104,8 @@ void bind_run(py::module_& m) {
       .def_readonly("metrics", &PyResult::metrics,
                     "dict of the metrics.json keys (docs/outputs.md), numbers as float, "
                     "separations and steps as int, status and failure as str")
-      .def_readonly("status", &PyResult::status, "'ok' or 'failed'")
+      .def_readonly("status", &PyResult::status,
+                    "'ok', 'failed', 'safety_stop' or 'no_contact' (docs/outputs.md)")
       .def_readonly("failure", &PyResult::failure, "why the run failed ('' when ok)")
       .def_readonly("warnings", &PyResult::warnings, "load-time warnings (dt too coarse, ...)")
       .def_readonly("columns", &PyResult::columns, "the timeseries.csv columns, in order")

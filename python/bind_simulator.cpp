@@ -1,6 +1,8 @@
 // fuzzyforce.ControlInput, State, Simulator: the library's Simulator stepped from Python, with
 // the scenario's controller or one written in Python.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "bindings.hpp"
@@ -16,6 +18,7 @@ struct PyState {
   double t = 0.0, fn = 0.0, delta = 0.0;
   long step = 0;
   bool contact = false, saturated = false;
+  std::string phase;  ///< the task supervisor's phase name ("none" without phases and safety)
   Array q, dq, x, xdot, force, normal, tau, x_d;
 };
 
@@ -28,6 +31,7 @@ PyState state_of(const Simulator& s) {
   st.step = s.step_index();
   st.contact = a.fn > 0.0;
   st.saturated = a.saturated;
+  st.phase = std::string(kPhaseNames[static_cast<std::size_t>(a.phase)]);
   st.q = vector_array(a.q);
   st.dq = vector_array(a.dq);
   st.x = vector_array(a.x);
@@ -53,6 +57,7 @@ class PySimulator {
     }
     if (slot_) slot_->rethrow();
     start_ = sim_->snapshot();
+    reset_metrics();
   }
 
   void step() {
@@ -60,6 +65,7 @@ class PySimulator {
     {
       py::gil_scoped_release nogil;
       st = sim_->step();
+      if (st == Status::kOk) acc_->add(sim_->sample(), sim_->dt());
     }
     check(st);
   }
@@ -71,7 +77,7 @@ class PySimulator {
     Status st = Status::kOk;
     {
       py::gil_scoped_release nogil;
-      st = step_until(*sim_, n, nullptr);
+      st = step_until(*sim_, n, acc_.get());
     }
     check(st);
   }
@@ -80,6 +86,7 @@ class PySimulator {
     // the simulator and a built-in controller's state (the snapshot holds both); a Python
     // controller's own state through its reset()
     sim_->restore(start_);
+    reset_metrics();
     failed_ = false;
     if (slot_) {
       slot_->error.reset();
@@ -91,8 +98,30 @@ class PySimulator {
   const Simulator& sim() const { return *sim_; }
   const PyScenario& scenario() const { return p_; }
   long calls() const { return slot_ ? slot_->calls : 0; }
+  /// The metrics of the steps so far, as run()'s (metrics.json's keys; wall_time_s 0), with the
+  /// task supervisor's status.
+  py::dict metrics() const {
+    Metrics m = acc_->finish(sim_->step_index(), 0.0);
+    if (const Supervisor* sup = sim_->supervisor(); sup && sup->status() != "ok") {
+      m.ok = false;
+      m.status = std::string(sup->status());
+      if (sup->state().outcome == TaskOutcome::kSafetyStop) {
+        m.safety_stop_reason = sup->reason();
+      } else {
+        m.failure = sup->reason();
+      }
+    }
+    return metrics_dict(m);
+  }
 
  private:
+  void reset_metrics() {
+    double t_dist = std::numeric_limits<double>::infinity();
+    for (const auto& d : p_.sc.disturbances) t_dist = std::min(t_dist, d.start);
+    acc_ = std::make_unique<MetricsAccumulator>(p_.sc.metrics.from, p_.sc.force.desired,
+                                                p_.sc.force.max, t_dist);
+    acc_->add(sim_->sample(), 0.0);
+  }
   void check(Status st) {
     if (slot_) slot_->rethrow();
     if (st != Status::kOk) {
@@ -105,6 +134,7 @@ class PySimulator {
   std::shared_ptr<PythonControllerSlot> slot_;
   std::unique_ptr<Simulator> sim_;
   Simulator::Snapshot start_;
+  std::unique_ptr<MetricsAccumulator> acc_;
   bool failed_ = false;
 };
 
@@ -144,6 +174,9 @@ void bind_simulator(py::module_& m) {
       .def_readonly("delta", &PyState::delta, "signed distance into the solid, m")
       .def_readonly("tau", &PyState::tau, "applied joint torques, N m")
       .def_readonly("saturated", &PyState::saturated, "a torque limit clipped the controller")
+      .def_readonly("phase", &PyState::phase,
+                    "the task supervisor's phase: none (no phases, safety), approach, ramp, "
+                    "track, brake, retract, hold or stop")
       .def("__repr__", [](const PyState& s) {
         return fmt::format("<fuzzyforce.State t={:.6g} fn={:.6g} contact={}>", s.t, s.fn,
                            s.contact);
@@ -183,6 +216,38 @@ and reset it in an optional f.reset()). An exception in f stops the run and is r
       .def_property_readonly("controller_calls", &PySimulator::calls,
                              "How often a Python controller was called.")
       .def_property_readonly("warnings", [](const PySimulator& s) { return s.sim().warnings(); })
+      .def_property_readonly(
+          "phase",
+          [](const PySimulator& s) {
+            return std::string(kPhaseNames[static_cast<std::size_t>(s.sim().sample().phase)]);
+          },
+          "The task supervisor's phase now (State.phase).")
+      .def_property_readonly(
+          "status",
+          [](const PySimulator& s) {
+            const Supervisor* sup = s.sim().supervisor();
+            return std::string(sup ? sup->status() : "ok");
+          },
+          "'ok', 'safety_stop' or 'no_contact': how the task supervisor has ended the task so far")
+      .def_property_readonly(
+          "safety_stop_reason",
+          [](const PySimulator& s) {
+            const Supervisor* sup = s.sim().supervisor();
+            return sup && sup->state().outcome == TaskOutcome::kSafetyStop ? sup->reason()
+                                                                             : std::string();
+          },
+          "The limit, its value, its bound and the time ('' unless safety_stop).")
+      .def_property_readonly(
+          "reapproaches",
+          [](const PySimulator& s) {
+            const Supervisor* sup = s.sim().supervisor();
+            return sup ? sup->state().reapproaches : 0L;
+          },
+          "Approaches after a loss so far.")
+      .def_property_readonly("metrics", &PySimulator::metrics,
+                             "dict of the metrics so far, as Result.metrics (docs/outputs.md: "
+                             "first_contact_s, first_contact_peak_N, reapproaches, phase_s with "
+                             "phases)")
       .def_property_readonly("scenario", &PySimulator::scenario);
 }
 

@@ -20,6 +20,8 @@
 #include "fuzzyforce/core/types.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 
+#include "fuzzyforce/sim/metrics.hpp"
+
 namespace fuzzyforce::python {
 
 namespace py = pybind11;
@@ -65,6 +67,9 @@ std::vector<Override> overrides_of(const py::object& set);
 
 /// A dict of columns as a pandas.DataFrame (ImportError without pandas).
 py::object to_pandas(const py::dict& columns);
+/// metrics.json as a dict (docs/outputs.md): the numbers, the supervisor's keys when they apply,
+/// status and failure (bind_run.cpp).
+py::dict metrics_dict(const Metrics& m);
 
 // ---- scenarios (bind_scenario.cpp)
 

@@ -139,3 +139,28 @@ def test_controller_state_hooks(ff):
     assert c.advanced == pytest.approx(c.last_t, abs=1e-12) and c.last_t > 0.008
     sim.reset()
     assert c.resets == 2 and c.advanced == 0.0
+
+
+def test_supervisor_phase_and_metrics(ff):
+    """The task supervisor through Simulator: the phase now, the status and the new metrics,
+    equal to run()'s (docs/outputs.md)."""
+    sets = {"contact.stiffness": 1e5, "initial.at": "standoff", "initial.standoff": 0.02,
+            "phases": "{}", "disturbances": "[]", "simulation.duration": 2.6, "metrics.from": 0}
+    path = source_path("scenarios", "panda-plane-circle.yaml")
+    sim = ff.Simulator(path, set=sets)
+    assert sim.phase == "approach" and sim.state.phase == "approach"
+    sim.run(until=1.0)
+    assert sim.phase == "approach" and sim.metrics["phase_s"]["approach"] > 0.99
+    sim.run()
+    assert sim.phase == "track" and sim.status == "ok"
+    m, r = sim.metrics, ff.run(path, set=sets)
+    for k in ("first_contact_s", "first_contact_peak_N", "reapproaches", "phase_s"):
+        assert m[k] == r.metrics[k], k
+    assert 1.99 < m["first_contact_s"] < 2.01 and m["first_contact_peak_N"] < 12.0
+    assert "phase" in r.columns
+    stopped = ff.Simulator(path, set=dict(sets, safety="{max_force: 8.0}"))
+    stopped.run()
+    assert stopped.status == "safety_stop" and stopped.phase == "stop"
+    assert stopped.safety_stop_reason.startswith("max_force: 8")
+    sim.reset()
+    assert sim.phase == "approach" and sim.metrics["phase_s"]["approach"] == 0.0
