@@ -102,15 +102,7 @@ class PySimulator {
   /// task supervisor's status.
   py::dict metrics() const {
     Metrics m = acc_->finish(sim_->step_index(), 0.0);
-    if (const Supervisor* sup = sim_->supervisor(); sup && sup->status() != "ok") {
-      m.ok = false;
-      m.status = std::string(sup->status());
-      if (sup->state().outcome == TaskOutcome::kSafetyStop) {
-        m.safety_stop_reason = sup->reason();
-      } else {
-        m.failure = sup->reason();
-      }
-    }
+    add_supervisor_outcome(*sim_, m);
     return metrics_dict(m);
   }
 

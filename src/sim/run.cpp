@@ -11,6 +11,20 @@
 
 namespace fuzzyforce {
 
+void add_supervisor_outcome(const Simulator& sim, Metrics& m) {
+  // the supervisor ended the task: safety_stop or no_contact, never a silent ok
+  const Supervisor* sup = sim.supervisor();
+  if (sup == nullptr || sup->state().outcome == TaskOutcome::kOk) return;
+  m.ok = false;
+  m.status = std::string(sup->status());
+  if (sup->state().outcome == TaskOutcome::kSafetyStop) {
+    m.safety_stop_reason = sup->reason();
+  } else {
+    m.failure = sup->reason();
+    m.warnings.push_back(m.failure);
+  }
+}
+
 Metrics run_scenario(const Scenario& sc, const RunOptions& opt) {
   return run_scenario(sc, opt, nullptr);
 }
@@ -67,16 +81,8 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
     m.ok = false;
     m.status = "failed";
     m.failure = sim.failure();
-  } else if (const Supervisor* sup = sim.supervisor(); sup && sup->status() != "ok") {
-    // the supervisor ended the task: safety_stop or no_contact, never a silent ok
-    m.ok = false;
-    m.status = std::string(sup->status());
-    if (sup->state().outcome == TaskOutcome::kSafetyStop) {
-      m.safety_stop_reason = sup->reason();
-    } else {
-      m.failure = sup->reason();
-      m.warnings.push_back(m.failure);
-    }
+  } else {
+    add_supervisor_outcome(sim, m);
   }
   if (rec) {
     rec->close();

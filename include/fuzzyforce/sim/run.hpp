@@ -51,6 +51,11 @@ struct RunOptions {
 /// Throws ScenarioError for a scenario that cannot be built and std::runtime_error for I/O.
 Metrics run_scenario(const Scenario& scenario, const RunOptions& options = {});
 
+/// The task supervisor's end of a run that did not fail numerically (status safety_stop with
+/// safety_stop_reason, or no_contact with failure and a warning); nothing without a supervisor
+/// or when it let the task run.
+void add_supervisor_outcome(const Simulator& sim, Metrics& m);
+
 /// Same with a controller of the caller's in place of the scenario's (Simulator's two-argument
 /// constructor; null: the scenario's own).
 Metrics run_scenario(const Scenario& scenario, const RunOptions& options,
