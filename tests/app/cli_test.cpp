@@ -42,6 +42,25 @@ int count_lines(const std::string& s) {
   return n;
 }
 
+// the task supervisor's statuses have their own exit codes (docs/outputs.md): 3 safety_stop,
+// 4 no_contact, distinct from bad input (2) and a failed run (1); the summary names the limit
+TEST(Cli, SupervisedRunsEndWithTheirOwnExitCodes) {
+  const std::string base = "run " + scenario("panda-plane-reapproach.yaml") +
+                           " --set simulation.duration=2.5 --set phases.retract.at=2.4";
+  const Result ok = run(base);
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("first_contact_peak_N"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("phase_s"), std::string::npos) << ok.out;
+  const Result stop = run(base + " --set safety.max_force=5");
+  EXPECT_EQ(stop.code, 3) << stop.out;
+  EXPECT_NE(stop.out.find("safety_stop_reason                       max_force: 5."),
+            std::string::npos)
+      << stop.out;
+  const Result none = run(base + " --set phases.approach.timeout=1");
+  EXPECT_EQ(none.code, 4) << none.out;
+  EXPECT_NE(none.out.find("no contact"), std::string::npos) << none.out;
+}
+
 // both runs start in an empty folder of their own, which must still be empty afterwards
 TEST(Cli, RunPrintsASummaryAndWritesNoFilesWithoutOut) {
   const fs::path cwd = fs::temp_directory_path() / "ff_cli_nofiles";
