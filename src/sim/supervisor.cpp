@@ -12,7 +12,6 @@ Supervisor::Supervisor(const PhasesSpec& phases, const SafetySpec& safety,
                        double f_desired) noexcept
     : ph_(phases), safety_(safety), f_desired_(f_desired) {
   st_.phase = ph_.enabled ? Phase::kApproach : Phase::kTrack;
-  st_.approached = ph_.enabled;
 }
 
 void Supervisor::enter(Phase p, double t, double rho, double rate) noexcept {

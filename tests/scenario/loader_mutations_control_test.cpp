@@ -153,13 +153,13 @@ const Mutation kControlMutations[] = {
      "controller.singular_dampng", "(did you mean 'singular_damping'?)"},
     // initial
     {"initial_list", "initial", "*", "initial: [reference]\n", "initial",
-     "expected a map with at, elbow, velocity, q_rest (or q, dq), found a list of 1 item"},
+     "expected a map with at, standoff, elbow, velocity, q_rest (or q, dq), found a list of 1 item"},
     {"initial_at_bad", "initial", "at: reference", "at: elsewhere", "initial.at",
-     "expected one of reference, found 'elsewhere'"},
+     "expected one of reference, standoff, found 'elsewhere'"},
     {"initial_elbow_bad", "initial", "elbow: positive", "elbow: up", "initial.elbow",
      "expected one of positive, negative, found 'up'"},
     {"initial_elbow_misspelt", "initial", "elbow:", "elbw:", "initial.elbw",
-     "unknown key, expected one of at, elbow, velocity, q_rest, q, dq (did you mean 'elbow'?)"},
+     "unknown key, expected one of at, standoff, elbow, velocity, q_rest, q, dq (did you mean 'elbow'?)"},
     {"initial_velocity_bad", "initial", "velocity: zero", "velocity: moving", "initial.velocity",
      "expected one of zero, found 'moving'"},
     {"initial_q_with_at", "initial", "  elbow: positive\n  velocity: zero\n", "  q: [0.1, 0.2]\n",
@@ -272,7 +272,7 @@ const Mutation kControlMutations[] = {
     {"sensor_null", "sensor", "*", "sensor:\n", "sensor", "found nothing (null)"},
     {"sensor_misspelt", "sensor", "sensor:", "sensors:", "sensors",
      "unknown key, expected one of name, robot, plant, surface, contact, trajectory, force, "
-     "disturbances, controller, sensor, actuators, initial, simulation, output, metrics (did you "
+     "disturbances, controller, sensor, actuators, initial, phases, safety, simulation, output, metrics (did you "
      "mean 'sensor'?)"},
     {"force_noise_negative", "sensor", "force_noise: 0.0", "force_noise: -0.1",
      "sensor.force_noise", "expected a number >= 0 (N), found -0.1"},

@@ -20,7 +20,7 @@ const Mutation kModelMutations[] = {
     {"name_empty", "", "name: test", "name: ''", "name", "found the string ''"},
     {"name_misspelt", "", "name: test", "nme: test", "nme",
      "unknown key, expected one of name, robot, plant, surface, contact, trajectory, force, "
-     "disturbances, controller, sensor, actuators, initial, simulation, output, metrics (did you "
+     "disturbances, controller, sensor, actuators, initial, phases, safety, simulation, output, metrics (did you "
      "mean 'name'?)"},
     {"top_unknown", "", "name: test", "name: test\ncolour: red", "colour",
      "unknown key, expected one of name, robot", 1},

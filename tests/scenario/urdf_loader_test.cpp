@@ -419,7 +419,7 @@ const Bad kBad[] = {
      "initial.q_rest: expected either at: reference (with elbow, velocity) or an explicit q (with "
      "dq), found q_rest together with q"},
     {"q_rest_misspelt", "q_rest:", "q_rst:", kInitialLine,
-     "initial.q_rst: unknown key, expected one of at, elbow, velocity, q_rest, q, dq (did you mean "
+     "initial.q_rst: unknown key, expected one of at, standoff, elbow, velocity, q_rest, q, dq (did you mean "
      "'q_rest'?)"},
     {"q_rest_panda_short", "q_rest: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]", "q_rest: [0, 0]",
      kInitialLine, "initial.q_rest: expected a list of 7 numbers (rad), found a list of 2 items",

@@ -79,7 +79,6 @@ class Supervisor {
     double t_below = -1.0;    ///< track: since when f_n < detect_below (-1: not below)
     double fn_prev = 0.0, t_prev = -1.0;  ///< the last observation, for the force rate
     long reapproaches = 0;
-    bool approached = false;  ///< an approach has begun (the next one is a re-approach)
     bool retracted = false;
     TaskOutcome outcome = TaskOutcome::kOk;
     SafetyLimit limit = SafetyLimit::kNone;
