@@ -21,4 +21,25 @@ Status GuardedMove::update(const ControlInput& in, ControlOutput& out) noexcept 
   return torque_from_task_acceleration(in, zero_, 0.0, 0.0, out);
 }
 
+SupervisedLaw::SupervisedLaw(Controller& law, GuardedMove& guard, const Supervisor& sup,
+                             const VectorX& hold_x, int space, const ControlInput& prototype)
+    : law_(law), guard_(guard), sup_(sup), hold_x_(hold_x), space_(space), in_(prototype) {}
+
+Status SupervisedLaw::update(const ControlInput& in, ControlOutput& out) noexcept {
+  const SupervisorCommand c = sup_.command(in.t);
+  in_ = in;  // fixed-size members: no allocation
+  const auto n = in.normal.head(space_);
+  if (c.frozen) {
+    in_.x_d.head(space_) = hold_x_;
+    in_.v_d.setZero();
+    in_.a_d.setZero();
+  } else {
+    in_.x_d.head(space_) += c.offset * n;
+    in_.v_d.head(space_) += c.offset_rate * n;
+  }
+  if (!c.law) return guard_.update(in_, out);
+  law_.set_force_target(c.f_d);
+  return law_.update(in_, out);
+}
+
 }  // namespace fuzzyforce

@@ -55,15 +55,13 @@ Status Simulator::control_sized(SimSample& s) noexcept {
       cin_.normal.head(space_) = sensors_.normal_estimate();
     }
   }
-  Controller* law = controller_.get();
-  if (sup_) law = supervise(s.t);
   if (pose_) cin_.R_d = desired_rotation(cin_.normal);
   // the plant's evaluation at s (evaluate) is the controller's own model at its input when the
   // nominal model is the plant and the controller reads the true state: shared, not recomputed
   const bool same_state =
       !sensing_ || (detail::same_bits(cin_.q, s.q) && detail::same_bits(cin_.dq, s.dq));
   cin_.model_data = nominal_ == plant_ && same_state ? &pd_ : nullptr;
-  const Status st = law->update(cin_, s.ctrl);
+  const Status st = law_->update(cin_, s.ctrl);
   assign<N>(s.tau, s.ctrl.tau);
   s.saturated = saturate(tau_limits_, s.tau);
   assign<N>(st_.held_tau, s.tau);
@@ -341,7 +339,7 @@ Status Simulator::finish_step(double t1) noexcept {
   if (control_instant(st_.k)) {
     // a controller's internal state moves forward to this control instant (under the task
     // supervisor only while its law is in charge: held, never wound up, in free space)
-    if (!sup_ || sup_->law_active()) controller_->advance(t1 - st_.last_control_t);
+    law_->advance(t1 - st_.last_control_t);
     st_.last_control_t = t1;
   }
   if (sensing_) {

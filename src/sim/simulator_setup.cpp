@@ -170,6 +170,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
         src, sc.surface.type, surface_->dim(), space_));
   }
   controller_->activate();
+  law_ = controller_.get();
   setup_supervisor(payload_of(sc.robot));
 
   // the whole reference must stay inside the arm's workspace: checked every millisecond (and at

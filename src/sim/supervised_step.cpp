@@ -14,6 +14,8 @@ void Simulator::setup_supervisor(const std::optional<NominalPayload>& payload) {
   guard_ = std::make_unique<GuardedMove>(nominal_, make_force_targets(sc_.force));
   configure_task_space(*guard_, sc_.controller, sc_.initial.q_rest, payload);
   guard_->activate();
+  law_box_ = std::make_unique<SupervisedLaw>(*controller_, *guard_, *sup_, st_.hold_x, space_, cin_);
+  law_ = law_box_.get();
   // the supervisor's measured normal force is the law's: without the weight it removes
   if (payload && sc_.controller.payload_compensation) payload_w_ = payload->mass * payload->gravity;
   st_.hold_x = VectorX::Zero(space_);
@@ -30,22 +32,6 @@ void Simulator::begin_supervisor(const VectorX& x0) {
   sup_->begin(o);
   st_.hold_x = x0;
   st_.now.phase = static_cast<int>(sup_->phase());
-}
-
-Controller* Simulator::supervise(double t) noexcept {
-  const SupervisorCommand c = sup_->command(t);
-  const auto n = cin_.normal.head(space_);
-  if (c.frozen) {
-    cin_.x_d.head(space_) = st_.hold_x;
-    cin_.v_d.setZero();
-    cin_.a_d.setZero();
-  } else {
-    cin_.x_d.head(space_) += c.offset * n;
-    cin_.v_d.head(space_) += c.offset_rate * n;
-  }
-  if (!c.law) return guard_.get();
-  controller_->set_force_target(c.f_d);
-  return controller_.get();
 }
 
 SupervisorObservation Simulator::observation(const SimSample& s) const noexcept {

@@ -41,6 +41,7 @@
 namespace fuzzyforce {
 
 class GuardedMove;
+class SupervisedLaw;
 
 /// Everything known at one instant of the simulation (one integrator stage or a step boundary).
 struct SimSample {
@@ -184,11 +185,10 @@ class Simulator {
   /// initial.at standoff: x (a point on or near the surface) moved to standoff off it along
   /// the outward normal; unchanged for at: reference.
   void to_standoff(VectorX& x) noexcept;
-  // the task supervisor: the law of this stage with its input adjusted (supervisor.hpp), the
-  // observation of a control instant, and its events at a step's end
+  // the task supervisor: its parts, its start, the observation of a control instant, and its
+  // events at a step's end
   void setup_supervisor(const std::optional<NominalPayload>& payload);
   void begin_supervisor(const VectorX& x0);
-  Controller* supervise(double t) noexcept;
   SupervisorObservation observation(const SimSample& s) const noexcept;
   Status supervise_step(double t1, double t_dist) noexcept;
 
@@ -231,6 +231,8 @@ class Simulator {
   std::vector<std::string> warnings_;
   std::unique_ptr<Supervisor> sup_;    // null without phases and safety: the step is as before
   std::unique_ptr<GuardedMove> guard_; // the supervisor's own law
+  std::unique_ptr<SupervisedLaw> law_box_;  // the scenario's law or guard_, as the phase says
+  Controller* law_ = nullptr;  // what the step calls: controller_, or law_box_ when supervised
   Eigen::Vector3d payload_w_ = Eigen::Vector3d::Zero();  // the weight the law removes, N
 };
 
