@@ -2,7 +2,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -11,16 +10,13 @@
 #include "fuzzyforce/model/planar_2link.hpp"
 #include "fuzzyforce/model/serial_chain.hpp"
 
+#include "text.hpp"
+
 namespace fuzzyforce {
 
 namespace {
 
-// shortest round-trip text (fmt is not a dependency of the model layer)
-std::string show(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+using model_text::show;
 
 const std::vector<double>& sized(const std::vector<double>& v, std::size_t n, const char* key) {
   if (v.size() != n) {
@@ -72,6 +68,7 @@ UrdfChainOptions urdf_chain_options(const RobotSpec& spec) {
   opt.tool.R = rpy_rotation(rpy[0], rpy[1], rpy[2]);
   const std::vector<double>& g = sized(spec.gravity, 3, "gravity");
   opt.gravity = {g[0], g[1], g[2]};
+  opt.joint_dynamics = spec.joint_dynamics;
   if (spec.payload) {
     const PayloadSpec& p = *spec.payload;
     if (!(std::isfinite(p.mass) && p.mass > 0.0)) {

@@ -201,6 +201,13 @@ void SerialChain::compute(const VectorQ& q, const VectorQ& dq, RobotData& data) 
     const Spatial F = Ic * S;
     for (int j = 0; j <= i; ++j) data.M(i, j) = data.M(j, i) = dot(p.S[j], F);
   }
+  // the joints' own damping and (regularized) Coulomb friction oppose their motion
+  if (d_.joint_dynamics) {
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& j = d_.joints[static_cast<std::size_t>(i)];
+      data.c[i] += j.damping * dq[i] + j.friction * std::tanh(dq[i] / kJointFrictionSpeed);
+    }
+  }
 
   // the tool point: Jacobian columns [S.v + S.w x p; S.w], dJ/dt dq from the tool body's
   // classical acceleration with qdd = 0: a_p = a_O + dw x p + w x v_p

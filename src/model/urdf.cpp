@@ -6,7 +6,6 @@
 #include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -18,9 +17,13 @@
 
 #include "fuzzyforce/core/error.hpp"
 
+#include "text.hpp"
+
 namespace fuzzyforce {
 
 namespace {
+
+using model_text::show;
 
 Transform to_transform(const urdf::Pose& p) {
   const Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
@@ -201,11 +204,6 @@ std::string xacro_command(const std::string& file) {
 std::string inertial_problem(const urdf::Link& link) {
   if (!link.inertial) return {};
   const urdf::Inertial& in = *link.inertial;
-  const auto show = [](double v) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
-  };
   const std::string name = "link '" + link.name + "': ";
   if (!(std::isfinite(in.mass) && in.mass >= 0.0)) {
     return name + "expected a mass >= 0 (kg), found " + show(in.mass);
@@ -232,6 +230,19 @@ std::string inertial_problem(const urdf::Link& link) {
            " (no rigid body has them)";
   }
   return {};
+}
+
+// what is wrong with the position range of a revolute or prismatic joint's <limit>, or "": a
+// range with lower >= upper (urdfdom reads an absent bound as 0) lets the joint no motion, which
+// is not what such a file means; the line says which type it wants
+std::string range_problem(const urdf::Joint& joint) {
+  const urdf::JointLimits& l = *joint.limits;
+  if (std::isfinite(l.lower) && std::isfinite(l.upper) && l.lower < l.upper) return {};
+  const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
+  return "joint '" + joint.name + "' on the path from base to tip: expected lower < upper in its <limit> (" +
+         (prismatic ? "m" : "rad") + "), found lower = " + show(l.lower) + ", upper = " + show(l.upper) +
+         " (an absent bound reads as 0): a joint that cannot move is type fixed" +
+         (prismatic ? "" : ", a revolute joint without position limits is type continuous");
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -308,11 +319,6 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   // a mimic joint is not an independent coordinate: reading it as one would be silently wrong
   if (first_mimic != nullptr) {
     const urdf::JointMimic& m = *first_mimic->mimic;
-    const auto show = [](double v) {
-      char buffer[32];
-      const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-      return std::string(buffer, result.ptr);
-    };
     fail(source, keys.robot, "", "",
          "joint '" + first_mimic->name +
              "' on the path from base to tip: expected an independent joint, found a mimic of joint '" +
@@ -324,6 +330,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   d.name = model->getName();
   d.task = opt.task;
   d.gravity = opt.gravity;
+  d.joint_dynamics = opt.joint_dynamics;
   Transform X;  // the current link's frame in the current body's frame
   BodyInertia* body = nullptr;  // nullptr: still the fixed base
   for (const auto& joint : path) {
@@ -346,13 +353,30 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
         j.X_tree = X;
         j.axis = {joint->axis.x, joint->axis.y, joint->axis.z};
         j.body = child;
-        if (joint->limits && joint->type != urdf::Joint::CONTINUOUS) {
+        if (joint->limits) {
+          // a continuous joint has no position limits (urdfdom leaves them 0); its velocity and
+          // effort limits stand
           const urdf::JointLimits& l = *joint->limits;
-          j.limits.lower = l.lower;
-          j.limits.upper = l.upper;
+          if (joint->type != urdf::Joint::CONTINUOUS) {
+            if (const std::string problem = range_problem(*joint); !problem.empty()) {
+              fail(source, keys.robot, "", "", problem);
+            }
+            j.limits.lower = l.lower;
+            j.limits.upper = l.upper;
+          }
           if (l.velocity > 0.0) j.limits.velocity = l.velocity;
           if (l.effort > 0.0) j.limits.effort = l.effort;
-          if (!(l.lower < l.upper)) j.limits.lower = -JointLimits::kInf, j.limits.upper = JointLimits::kInf;
+        }
+        if (joint->dynamics) {
+          const urdf::JointDynamics& dyn = *joint->dynamics;
+          if (!(std::isfinite(dyn.damping) && dyn.damping >= 0.0 && std::isfinite(dyn.friction) &&
+                dyn.friction >= 0.0)) {
+            fail(source, keys.robot, "", "",
+                 "joint '" + joint->name + "': expected <dynamics> damping >= 0 and friction >= 0, found damping = " +
+                     show(dyn.damping) + ", friction = " + show(dyn.friction));
+          }
+          j.damping = dyn.damping;
+          j.friction = dyn.friction;
         }
         d.joints.push_back(j);
         body = &d.joints.back().body;

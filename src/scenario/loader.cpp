@@ -51,12 +51,18 @@ bool is_multiple(double value, double step) {
 // dimension of the task space the points, directions and forces of the scenario live in
 constexpr std::size_t kTaskDim = detail::kPlanarTaskDim;
 
-ActuatorSpec read_actuators(const Reader& r, const Field& f, std::size_t joints) {
+// `plant`: the arm whose actuators these are (its URDF's effort limits for torque_limits: urdf)
+ActuatorSpec read_actuators(const Reader& r, const Field& f, std::size_t joints,
+                            const RobotSpec& plant) {
   r.require_map(f, "a map with torque_limits");
   r.check_keys(f, {"torque_limits"});
   ActuatorSpec spec;
   const Field limits = r.child(f, "torque_limits");
-  if (limits.node) spec.torque_limits = r.numbers(limits, joints, positive("N m"));
+  if (limits.node && limits.node->kind == schema::TreeNode::Kind::kScalar) {
+    detail::read_torque_limits(r, limits, detail::urdf_joints(plant), plant.file, spec);
+  } else if (limits.node) {
+    spec.torque_limits = r.numbers(limits, joints, positive("N m"));
+  }
   return spec;
 }
 
@@ -427,8 +433,14 @@ Scenario build(const Reader& r, const schema::TreeNode& root_node) {
   s.controller = read_controller(r, r.child(root, "controller"));
   const Field initial = r.child(root, "initial");
   if (initial.node) s.initial = read_initial(r, initial, dof);
+  // a start or rest posture outside the plant's joint limits is refused before anything runs
+  if (initial.node && s.plant.type == "urdf") {
+    const std::vector<ChainJoint> joints = detail::urdf_joints(s.plant);
+    detail::check_joint_ranges(r, r.child(initial, "q_rest"), s.initial.q_rest, joints, s.plant.file);
+    detail::check_joint_ranges(r, r.child(initial, "q"), s.initial.q, joints, s.plant.file);
+  }
   const Field actuators = r.child(root, "actuators");
-  if (actuators.node) s.actuators = read_actuators(r, actuators, dof);
+  if (actuators.node) s.actuators = read_actuators(r, actuators, dof, s.plant);
   s.simulation = read_simulation(r, r.child(root, "simulation"));
   const Field sensor = r.child(root, "sensor");
   if (sensor.node) s.sensor = read_sensor(r, sensor, s.simulation);

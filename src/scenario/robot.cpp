@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -15,6 +16,7 @@
 #include "fuzzyforce/model/build.hpp"
 #include "fuzzyforce/model/serial_chain.hpp"
 #include "fuzzyforce/model/urdf.hpp"
+#include "fuzzyforce/sim/start.hpp"
 
 namespace fuzzyforce::detail {
 
@@ -69,7 +71,8 @@ void read_arm(const Reader& r, const Field& f, bool partial, RobotSpec& spec) {
 const KeySet kPlanarKeys{"planar_2link",
                          {"type", "link_lengths", "masses", "com", "inertias", "gravity"}};
 const KeySet kUrdfKeys{"urdf", {"type", "file", "base", "tip", "task", "tool", "payload", "gravity"}};
-const std::vector<std::string_view> kUrdfPlantKeys{"file", "tool", "payload", "gravity"};
+const std::vector<std::string_view> kUrdfPlantKeys{"file", "tool", "payload", "gravity",
+                                                   "joint_dynamics"};
 const std::vector<std::string_view> kTasks{"planar", "position", "pose"};
 // largest URDF read (the shipped ones are below 30 kB; a URDF refers to its meshes by name)
 constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{16} << 20;
@@ -104,10 +107,28 @@ std::string read_urdf_file(const Reader& r, const Field& f) {
   return path;
 }
 
-// tool: {xyz, rpy}; `partial` (plant): keys left out keep spec's values, else their defaults
+// tool: {xyz, rpy, approach_axis}; `partial` (plant): keys left out keep spec's values, else
+// their defaults; the approach axis is the task's (robot's), not the plant's
 void read_tool(const Reader& r, const Field& f, bool partial, RobotSpec& spec) {
-  r.require_map(f, "a map with xyz (m) and rpy (rad), the tool frame in the tip link's frame");
-  r.check_keys(f, {"xyz", "rpy"});
+  r.require_map(f, partial ? "a map with xyz (m) and rpy (rad), the tool frame in the tip link's frame"
+                           : "a map with xyz (m) and rpy (rad), the tool frame in the tip "
+                             "link's frame, and approach_axis (x, y, z, -x, -y, -z)");
+  if (partial) {
+    r.check_keys(f, {"xyz", "rpy"});
+  } else {
+    r.check_keys(f, {"xyz", "rpy", "approach_axis"});
+  }
+  const Field axis = r.child(f, "approach_axis");
+  if (axis.node) {
+    std::vector<std::string_view> axes;
+    for (const std::string& a : approach_axes()) axes.push_back(a);
+    spec.approach_axis = approach_axes()[r.choice(axis, axes)];
+    if (spec.task != TaskKind::kPose) {
+      r.expected(axis, "no approach_axis: only a pose task holds a tool axis along the normal",
+                 fmt::format("approach_axis: {} with robot.task: {}", spec.approach_axis,
+                             kTasks[static_cast<std::size_t>(spec.task)]));
+    }
+  }
   if (!partial) spec.tool_xyz = spec.tool_rpy = {0.0, 0.0, 0.0};
   const Field xyz = r.child(f, "xyz");
   if (xyz.node) spec.tool_xyz = r.numbers(xyz, 3, any_number("m"));
@@ -292,7 +313,21 @@ RobotSpec read_urdf_plant(const Reader& r, const Field& f, const RobotSpec& robo
   if (payload.node) read_payload(r, payload, spec);
   const Field gravity = r.child(f, "gravity");
   if (gravity.node) spec.gravity = r.numbers(gravity, 3, any_number("m/s^2"));
+  const Field dynamics = r.child(f, "joint_dynamics");
+  if (dynamics.node) spec.joint_dynamics = r.choice(dynamics, {"none", "urdf"}) == 1;
   const std::size_t n = check_urdf(r, fields, spec);
+  if (spec.joint_dynamics) {
+    // the key would do nothing on a chain without <dynamics>: said, not ignored
+    bool any = false;
+    for (const ChainJoint& j : urdf_joints(spec)) any = any || j.damping > 0.0 || j.friction > 0.0;
+    if (!any) {
+      r.expected(dynamics,
+                 "none, or urdf with <dynamics damping friction> on a joint of the chain (the "
+                 "joint damping and friction to apply)",
+                 fmt::format("urdf, and no joint from '{}' to '{}' in '{}' has damping or friction",
+                             spec.base, spec.tip, spec.file));
+    }
+  }
   if (n != dof) {
     r.expected(fields.file,
                fmt::format("a URDF whose chain robot.base -> robot.tip ('{}' -> '{}') has {} "
@@ -301,6 +336,45 @@ RobotSpec read_urdf_plant(const Reader& r, const Field& f, const RobotSpec& robo
                fmt::format("{} in '{}'", n, spec.file));
   }
   return spec;
+}
+
+std::vector<ChainJoint> urdf_joints(const RobotSpec& spec) {
+  if (spec.type != "urdf") return {};
+  return read_urdf_chain(spec.file, urdf_chain_options(spec)).joints;
+}
+
+void check_joint_ranges(const Reader& r, const Field& list, const std::vector<double>& values,
+                        const std::vector<ChainJoint>& joints, const std::string& file) {
+  if (!list.node || joints.size() != values.size()) return;
+  const std::vector<Field> items = r.items(list, "a list");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const JointLimits& l = joints[i].limits;
+    if (values[i] >= l.lower && values[i] <= l.upper) continue;
+    r.expected(items[i],
+               fmt::format("a value within joint '{}''s limits [{}, {}] {} (its <limit> in '{}')",
+                           joints[i].name, show(l.lower), show(l.upper),
+                           joints[i].prismatic ? "m" : "rad", file),
+               show(values[i]));
+  }
+}
+
+void read_torque_limits(const Reader& r, const Field& f, const std::vector<ChainJoint>& joints,
+                        const std::string& file, ActuatorSpec& spec) {
+  const std::size_t n = joints.empty() ? kPlanarLinks : joints.size();
+  const std::string list = fmt::format(
+      "a list of {} number{} > 0 (N m), or urdf (the effort limits of a URDF arm's joints)", n,
+      n == 1 ? "" : "s");
+  if (f.node->kind != TreeNode::Kind::kScalar || f.node->text != "urdf") r.expected(f, list);
+  if (joints.empty()) r.expected(f, list, "urdf, for an arm of robot.type planar_2link");
+  spec.torque_limits.clear();
+  for (const ChainJoint& j : joints) {
+    if (!std::isfinite(j.limits.effort)) {
+      r.expected(f, list,
+                 fmt::format("urdf, and joint '{}' has no effort limit in '{}'", j.name, file));
+    }
+    spec.torque_limits.push_back(j.limits.effort);
+  }
+  spec.from_urdf = true;
 }
 
 // plant: the true arm (paper Remark 3), robot with the given keys replaced

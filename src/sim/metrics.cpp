@@ -14,7 +14,21 @@ MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
                                        double t_disturbance)
     : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance) {}
 
+void MetricsAccumulator::set_joint_speed_limits(const RobotModel& plant) {
+  const int n = plant.dof();
+  inv_speed_limit_ = VectorQ::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    const double v = plant.joint_limits(i).velocity;
+    if (std::isfinite(v) && v > 0.0) inv_speed_limit_[i] = 1.0 / v;
+  }
+}
+
 void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
+  // the joint speeds against their limits over the whole run
+  if (inv_speed_limit_.size() == s.dq.size() && s.dq.size() > 0) {
+    max_speed_ratio_ =
+        std::max(max_speed_ratio_, s.dq.cwiseAbs().cwiseProduct(inv_speed_limit_).maxCoeff());
+  }
   if (s.t < from_ - 1e-12) return;
   const double fn = s.fn;
   const bool contact = fn > 0.0;
@@ -81,6 +95,7 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.max_tangential_error_m = max_te_;
   m.max_orientation_error_rad = max_rot_;
   m.friction_work_J = friction_work_;
+  m.max_joint_speed_ratio = max_speed_ratio_;
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;
@@ -108,6 +123,7 @@ std::vector<std::pair<std::string, double>> Metrics::numeric() const {
           {"max_tangential_error_m", max_tangential_error_m},
           {"max_orientation_error_rad", max_orientation_error_rad},
           {"friction_work_J", friction_work_J},
+          {"max_joint_speed_ratio", max_joint_speed_ratio},
           {"steps", static_cast<double>(steps)},
           {"wall_time_s", wall_time_s}};
 }

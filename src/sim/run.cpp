@@ -22,6 +22,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   double t_dist = std::numeric_limits<double>::infinity();
   for (const auto& d : sc.disturbances) t_dist = std::min(t_dist, d.start);
   MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, t_dist);
+  acc.set_joint_speed_limits(sim.plant());
 
   std::unique_ptr<TimeseriesRecorder> rec;
   const long every = std::max(1L, std::lround(sc.output.sample_period / sc.simulation.dt));

@@ -14,6 +14,7 @@
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/sim/build.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
+#include "fuzzyforce/sim/start.hpp"
 
 namespace fuzzyforce {
 
@@ -43,6 +44,22 @@ std::string tuple(const Vec& v) {
     out += fmt::format("{:.6g}", v[i]);
   }
   return out + ")";
+}
+
+// when the tool frame at x with the `given` approach axis is out of reach: the first other axis
+// (of approach_axes()) whose frame along the inward normal `normal` a posture reaches, or ""
+// (`R_rest` the tool frame the approach frame's x axis is kept near)
+std::string reaching_axis(const RobotModel& plant, const VectorX& x, const VectorX& normal,
+                          const Eigen::Matrix3d& R_rest, const VectorQ& rest,
+                          const std::string& given) {
+  const Eigen::Vector3d z = -normal.head<3>().normalized();
+  for (const std::string& axis : approach_axes()) {
+    if (axis == given) continue;
+    const Eigen::Matrix3d Q = approach_rotation(axis);
+    const Eigen::Matrix3d R = normal_frame(z, (R_rest * Q.transpose()).col(0)) * Q;
+    if (find_posture_pose(plant, x.head<3>(), R, rest).reached) return axis;
+  }
+  return {};
 }
 
 // the payload a robot spec holds at its tool, with its gravity (none for a planar arm)
@@ -184,43 +201,54 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   for (long i = 0; i <= samples; ++i) {
     const double t = T * static_cast<double>(i) / static_cast<double>(samples);
     trajectory_.evaluate(t, r);
-    if (!plant_->inverse_kinematics(r.x, sc.initial.elbow_positive, q)) {
+    if (plant_->inverse_kinematics(r.x, sc.initial.elbow_positive, q)) continue;
+    // the continuation lost the reference: every start of the multi-start search
+    const Posture found = find_posture(*plant_, r.x, sc.initial.elbow_positive, rest);
+    if (!found.reached) {
       throw ScenarioError(fmt::format(
-          "{}: trajectory: the reference leaves the arm's workspace at t = {:.4g} s, point {} m",
-          src, t, tuple(r.x)));
+          "{}: trajectory: the reference leaves the arm's workspace at t = {:.4g} s, point {} m: "
+          "{}; move or shrink the reference (trajectory, surface)",
+          src, t, tuple(r.x), posture_residual(*plant_, found, false)));
     }
+    q = found.q;
   }
 
   // start state
+  // the approach frame R Q^T has the approach axis as its z
+  approach_z_ = sc.robot.approach_axis == "z";
+  approach_ = approach_rotation(sc.robot.approach_axis);
+  Eigen::Matrix3d R_start = Eigen::Matrix3d::Identity();
   if (pose_) {
-    // R_d keeps the tool x axis near the one of the rest posture (or of the given start)
+    // R_d keeps the approach frame's x axis near the one of the rest posture (or of the given
+    // start)
     Eigen::Vector3d p;
-    Eigen::Matrix3d R;
     if (sc.initial.at_reference) {
-      plant_->tool_frame(rest, p, R);
+      plant_->tool_frame(rest, p, R_start);
     } else {
       for (int i = 0; i < n; ++i) q[i] = sc.initial.q[static_cast<size_t>(i)];
-      plant_->tool_frame(q, p, R);
+      plant_->tool_frame(q, p, R_start);
     }
-    tool_x_ref_ = R.col(0);
+    tool_x_ref_ = approach_z_ ? Eigen::Vector3d(R_start.col(0))
+                              : Eigen::Vector3d((R_start * approach_.transpose()).col(0));
   }
   if (sc.initial.at_reference) {
     trajectory_.evaluate(0.0, r);
-    q = rest;
-    bool reached = false;
     if (pose_) {
       // the tool on the reference with its axis along the inward normal there
       surface_->query(r.x, sq_);
       VectorX n_task = VectorX::Zero(m);
       n_task.head(space_) = sq_.normal;
-      reached = plant_->inverse_kinematics_pose(r.x.head<3>(), desired_rotation(n_task), rest, q);
+      const Eigen::Matrix3d R = desired_rotation(n_task);
+      const Posture found = find_posture_pose(*plant_, r.x.head<3>(), R, rest);
+      // out of reach: which other approach axis would reach is part of the message
+      q = found.reached ? found.q
+                        : reach_start(*plant_, r.x, &R, sc.initial.elbow_positive, rest, src,
+                                      fixed_orientation_
+                                          ? std::string()
+                                          : reaching_axis(*plant_, r.x, n_task, R_start, rest,
+                                                          sc.robot.approach_axis));
     } else {
-      reached = plant_->inverse_kinematics_rest(r.x, sc.initial.elbow_positive, rest, q);
-    }
-    if (!reached) {
-      throw ScenarioError(fmt::format(
-          "{}: initial.at: the reference at t = 0, {} m, is out of reach of the arm{}", src,
-          tuple(r.x), pose_ ? " with the tool along the surface normal" : ""));
+      q = reach_start(*plant_, r.x, nullptr, sc.initial.elbow_positive, rest, src);
     }
   } else {
     for (int i = 0; i < n; ++i) q[i] = sc.initial.q[static_cast<size_t>(i)];
@@ -232,22 +260,12 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
 }
 
 Eigen::Matrix3d Simulator::desired_rotation(const VectorX& normal) const noexcept {
-  // trajectory.orientation fixed: the given frame; normal (the default): the tool z axis along
-  // the inward normal, its x axis the reference axis made orthogonal
+  // trajectory.orientation fixed: the given frame; normal (the default): the tool's approach
+  // axis (z unless robot.tool.approach_axis says otherwise) along the inward normal, the
+  // approach frame's x axis the reference axis made orthogonal
   if (fixed_orientation_) return fixed_R_;
-  const Eigen::Vector3d z = -normal.head<3>().normalized();
-  Eigen::Vector3d x = tool_x_ref_ - tool_x_ref_.dot(z) * z;
-  if (x.norm() < 1e-6) {
-    // the reference axis along the normal: any orthogonal axis, chosen deterministically
-    const Eigen::Vector3d a = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    x = a - a.dot(z) * z;
-  }
-  x.normalize();
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return R;
+  const Eigen::Matrix3d R = normal_frame(-normal.head<3>().normalized(), tool_x_ref_);
+  return approach_z_ ? R : Eigen::Matrix3d(R * approach_);
 }
 
 void Simulator::start(const VectorQ& q, const VectorQ& dq) {
@@ -266,6 +284,19 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
           src, to_string(cm), std::abs(sq_.distance), sq_.distance > 0 ? "inside" : "outside"));
     }
     st_.contact_mode = std::abs(sq_.distance) <= kOnSurfaceTol;
+  }
+  // a compliant contact takes any depth, but a start deeper than the fault bound fails at the
+  // first step as a "penetration beyond bound" of unknown cause: said here, with what to change
+  if (!contact_->is_constraint() && sq_.distance > sc_.simulation.max_penetration) {
+    throw ScenarioError(fmt::format(
+        "{}: initial: the tool starts {:.4g} mm inside the workpiece at t = 0, deeper than "
+        "simulation.max_penetration = {:.4g} mm allows; start on or outside the surface: {}",
+        src, 1e3 * sq_.distance, 1e3 * sc_.simulation.max_penetration,
+        sc_.initial.at_reference
+            ? "the start is the reference at t = 0, so put the trajectory on the surface "
+              "(trajectory.project: true, or its points on the part) or move the surface"
+            : "give an initial.q whose tool is outside the part, or use initial.at: reference "
+              "with a trajectory on the surface"));
   }
   sensors_.reset(sq_.normal);  // the estimate has the surface's rows
   const Status st = evaluate_mode(0.0, q, dq, true, 0.5 * dt_, st_.now, false);

@@ -373,7 +373,9 @@ const Mutation kControlMutations[] = {
     {"actuators_misspelt", "actuators", "actuators:", "actuator:", "actuator",
      "(did you mean 'actuators'?)"},
     {"torque_limits_scalar", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: 20",
-     "actuators.torque_limits", "expected a list of 2 numbers > 0 (N m), found 20"},
+     "actuators.torque_limits",
+     "expected a list of 2 numbers > 0 (N m), or urdf (the effort limits of a URDF arm's joints), "
+     "found 20"},
     {"torque_limits_short", "actuators", "torque_limits: [20.0, 20.0]", "torque_limits: [20]",
      "actuators.torque_limits", "expected a list of 2 numbers > 0 (N m), found a list of 1 item"},
     {"torque_limits_long", "actuators", "torque_limits: [20.0, 20.0]",

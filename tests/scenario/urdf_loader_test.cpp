@@ -82,9 +82,17 @@ const Arm kPlanar{"planar_2link.urdf", "base", "tool", 2, {1.2, 0.0, 0.0}, 1e-12
 const Arm kUr5e{"ur5e.urdf", "base_link", "tool0", 6, {-0.8172, -0.2329, 0.0628}, 1e-4};
 const Arm kPanda{"panda.urdf", "panda_link0", "panda_link8", 7, {0.088, 0.0, 0.926}, 1e-12};
 
-std::string zeros(int n) {
+// a rest posture inside every shipped arm's joint limits: 0.1 rad, but -0.1 at the fourth joint
+// (the Panda's joint 4 ranges over [-3.0718, -0.0698])
+std::vector<double> rest_values(int n) {
+  std::vector<double> q(static_cast<std::size_t>(n), 0.1);
+  if (n > 3) q[3] = -0.1;
+  return q;
+}
+
+std::string rest_list(int n) {
   std::string s = "[";
-  for (int i = 0; i < n; ++i) s += i ? ", 0.1" : "0.1";
+  for (double v : rest_values(n)) s += fmt::format("{}{}", s.size() > 1 ? ", " : "", v);
   return s + "]";
 }
 
@@ -120,7 +128,7 @@ initial:
   q_rest: {}
 simulation: {{duration: 1.0, dt: 1.0e-4}}
 )",
-                     arm.file, arm.base, arm.tip, task, zeros(arm.dof));
+                     arm.file, arm.base, arm.tip, task, rest_list(arm.dof));
 }
 
 constexpr int kInitialLine = 28;  // `q_rest:` in scenario_text
@@ -164,7 +172,7 @@ TEST_P(ShippedArm, LoadsThroughAScenarioAndBuilds) {
     ASSERT_TRUE(s.robot.payload.has_value());
     EXPECT_EQ(s.robot.payload->mass, 0.5);
     EXPECT_EQ(s.robot.payload->com, (std::vector<double>{0.0, 0.0, 0.01}));
-    EXPECT_EQ(s.initial.q_rest, std::vector<double>(static_cast<std::size_t>(arm.dof), 0.1));
+    EXPECT_EQ(s.initial.q_rest, rest_values(arm.dof));
     EXPECT_FALSE(s.plant_given);
     EXPECT_EQ(s.plant.file, s.robot.file);
 
@@ -194,7 +202,7 @@ TEST(UrdfLoader, OptionalKeysTakeTheirDefaults) {
                       "1.0e-3, 0, 0, 0]}\n",
                       "");
   text = replace_once(text, "  gravity: [0, -9.81, 0]\n", "");
-  text = replace_once(text, "  q_rest: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]\n", "");
+  text = replace_once(text, "  q_rest: [0.1, 0.1, 0.1, -0.1, 0.1, 0.1, 0.1]\n", "");
   folder.write("scenario.yaml", text);
   const Scenario s = load_scenario(folder.scenario());
   EXPECT_EQ(s.robot.task, TaskKind::kPose);
@@ -354,13 +362,13 @@ const Bad kBad[] = {
     // tool
     {"tool_scalar", "tool: {xyz: [0, 0, 0], rpy: [0, 0, 0]}", "tool: 0.1", 8,
      "robot.tool: expected a map with xyz (m) and rpy (rad), the tool frame in the tip link's "
-     "frame, found 0.1"},
+     "frame, and approach_axis (x, y, z, -x, -y, -z), found 0.1"},
     {"tool_xyz_short", "xyz: [0, 0, 0]", "xyz: [0, 0]", 8,
      "robot.tool.xyz: expected a list of 3 numbers (m), found a list of 2 items"},
     {"tool_rpy_string", "rpy: [0, 0, 0]", "rpy: [0, 0, up]", 8,
      "robot.tool.rpy[2]: expected a number (rad), found 'up'"},
     {"tool_unknown_key", "rpy: [0, 0, 0]", "rpi: [0, 0, 0]", 8,
-     "robot.tool.rpi: unknown key, expected one of xyz, rpy (did you mean 'rpy'?)"},
+     "robot.tool.rpi: unknown key, expected one of xyz, rpy, approach_axis (did you mean 'rpy'?)"},
     // payload
     {"payload_mass_missing", "mass: 0.5, ", "", 9,
      "robot.payload.mass: expected a number > 0 (kg), found nothing (missing key)"},
@@ -421,7 +429,7 @@ const Bad kBad[] = {
     {"q_rest_misspelt", "q_rest:", "q_rst:", kInitialLine,
      "initial.q_rst: unknown key, expected one of at, elbow, velocity, q_rest, q, dq (did you mean "
      "'q_rest'?)"},
-    {"q_rest_panda_short", "q_rest: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]", "q_rest: [0, 0]",
+    {"q_rest_panda_short", "q_rest: [0.1, 0.1, 0.1, -0.1, 0.1, 0.1, 0.1]", "q_rest: [0, 0]",
      kInitialLine, "initial.q_rest: expected a list of 7 numbers (rad), found a list of 2 items",
      &kPanda},
 };
@@ -498,7 +506,7 @@ TEST(UrdfLoader, PlantErrors) {
   const std::string text = scenario_text(kPanda, "pose");
   const int plant_line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   const std::string src = folder.scenario() + ":" + std::to_string(plant_line + 1) + ": ";
-  const std::string keys = "file, tool, payload, gravity";
+  const std::string keys = "file, tool, payload, gravity, joint_dynamics";
   EXPECT_EQ(error_of(folder, text + "plant:\n  base: panda_link1\n"),
             src + "plant.base: unknown key, expected one of " + keys +
                 " (the plant always has robot.type, robot.base, robot.tip and robot.task)");
@@ -521,7 +529,7 @@ TEST(UrdfLoader, PlantErrors) {
   std::string chain = replace_once(text, "arms/panda.urdf", "arms/chain3.urdf");
   chain = replace_once(chain, "base: panda_link0", "base: l0");
   chain = replace_once(chain, "tip: panda_link8", "tip: l3");
-  chain = replace_once(chain, "q_rest: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]", "q_rest: [0, 0, 0]");
+  chain = replace_once(chain, "q_rest: [0.1, 0.1, 0.1, -0.1, 0.1, 0.1, 0.1]", "q_rest: [0, 0, 0]");
   EXPECT_EQ(error_of(folder, chain + "plant:\n  file: arms/chain3_fixed.urdf\n"),
             src + "plant.file: expected a URDF whose chain robot.base -> robot.tip ('l0' -> 'l3') "
                   "has 3 moving joints like robot.file's, found 2 in '" +

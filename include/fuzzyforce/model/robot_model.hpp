@@ -10,6 +10,7 @@
 /// call (one virtual call per integrator stage), allocates nothing and never throws.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 
 #include "fuzzyforce/core/types.hpp"
@@ -19,7 +20,9 @@ namespace fuzzyforce {
 /// Everything the controllers and the simulator need at one state (q, dq).
 struct RobotData {
   MatrixQ M;        ///< inertia matrix M(q) (dof x dof), kg m^2
-  VectorQ c;        ///< Coriolis and centrifugal torques C(q, dq) dq (dof), N m
+  /// Coriolis and centrifugal torques C(q, dq) dq (dof), N m; a plant with joint dynamics adds
+  /// its joints' damping and friction torques (ChainDescription::joint_dynamics)
+  VectorQ c;
   VectorQ g;        ///< gravity torques G(q) (dof), N m
   VectorX x;        ///< tool position phi(q), m: 2 rows for a planar task, else 3
   /// tool rotation in the base frame (a planar arm turns about the base z axis), the R of
@@ -28,6 +31,15 @@ struct RobotData {
   VectorX xdot;     ///< task velocity J dq (task_dim): m/s, and rad/s for a pose's angular rows
   MatrixXQ J;       ///< end-effector Jacobian (task_dim x dof)
   VectorX Jdot_dq;  ///< dJ/dt dq (task_dim), m/s^2
+};
+
+/// Limits of a joint (URDF `limit`); infinite where not given (a continuous joint has no
+/// position limits, the planar arm none at all).
+struct JointLimits {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lower = -kInf, upper = kInf;  ///< rad or m
+  double velocity = kInf;              ///< rad/s or m/s, > 0
+  double effort = kInf;                ///< N m or N, > 0
 };
 
 /// An arm: n revolute or prismatic joints, an end-effector point in a 2-D or 3-D task space.
@@ -74,6 +86,11 @@ class RobotModel {
   virtual double kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept = 0;
   /// Potential energy in the gravity field (zero at the base), J.
   virtual double potential_energy(const VectorQ& q) const noexcept = 0;
+  /// The limits of joint i (0 <= i < dof()); unlimited by default (the planar arm).
+  virtual JointLimits joint_limits(int i) const noexcept {
+    (void)i;
+    return {};
+  }
   /// Short name ("planar_2link").
   virtual const char* type_name() const noexcept = 0;
 };

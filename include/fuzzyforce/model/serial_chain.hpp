@@ -59,14 +59,6 @@ struct BodyInertia {
   BodyInertia operator+(const BodyInertia& o) const;
 };
 
-/// Limits of a joint as read (URDF `limit`); infinite where not given.
-struct JointLimits {
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
-  double lower = -kInf, upper = kInf;  ///< rad or m
-  double velocity = kInf;              ///< rad/s or m/s
-  double effort = kInf;                ///< N m or N
-};
-
 /// One moving joint and the body it moves.
 struct ChainJoint {
   std::string name;
@@ -75,7 +67,13 @@ struct ChainJoint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the joint frame
   BodyInertia body;                               ///< in the joint frame (fixed links merged)
   JointLimits limits;
+  double damping = 0.0;   ///< URDF `dynamics damping`, N m s/rad (N s/m), >= 0
+  double friction = 0.0;  ///< URDF `dynamics friction` (Coulomb), N m (N), >= 0
 };
+
+/// The speed below which a joint's Coulomb friction is regularized: F tanh(dq / kJointFrictionSpeed),
+/// rad/s (m/s for a prismatic joint).
+inline constexpr double kJointFrictionSpeed = 1e-2;
 
 /// Everything that defines a chain (what model/urdf.hpp reads).
 struct ChainDescription {
@@ -84,6 +82,11 @@ struct ChainDescription {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};     ///< m/s^2, base frame
   TaskKind task = TaskKind::kPosition;
   std::string name = "serial_chain";
+  /// The joints' damping and friction act (plant.joint_dynamics: urdf): RobotData::c then holds
+  /// C(q, dq) dq + D dq + F tanh(dq / kJointFrictionSpeed), the torques that oppose the motion,
+  /// with D and F the diagonal of the joints' `damping` and `friction`. Off by default (a
+  /// controller's nominal model never has them).
+  bool joint_dynamics = false;
 };
 
 /// How messages name the settings of a chain's robot. The defaults are the scenario's keys; a
@@ -126,6 +129,9 @@ class SerialChain final : public RobotModel {
   void tool_frame(const VectorQ& q, Eigen::Vector3d& p, Eigen::Matrix3d& R) const noexcept override;
   double kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept override;
   double potential_energy(const VectorQ& q) const noexcept override;
+  JointLimits joint_limits(int i) const noexcept override {
+    return d_.joints[static_cast<std::size_t>(i)].limits;
+  }
   const char* type_name() const noexcept override { return "urdf"; }
 
   const ChainDescription& description() const noexcept { return d_; }

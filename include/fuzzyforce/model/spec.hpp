@@ -44,7 +44,13 @@ struct RobotSpec {
   TaskKind task = TaskKind::kPosition;  ///< which tool coordinates the task uses (required key)
   std::vector<double> tool_xyz{0.0, 0.0, 0.0};  ///< m, tool centre point in the tip link's frame
   std::vector<double> tool_rpy{0.0, 0.0, 0.0};  ///< rad, URDF roll-pitch-yaw of the tool frame
+  /// robot.tool.approach_axis: the tool axis a pose task holds along the inward surface normal,
+  /// one of "x", "y", "z", "-x", "-y", "-z" (the tool frame's own axes)
+  std::string approach_axis = "z";
   std::optional<PayloadSpec> payload;           ///< none by default
+  /// plant.joint_dynamics: urdf: the URDF's joint damping and Coulomb friction act on this arm
+  /// (a plant only; off by default)
+  bool joint_dynamics = false;
 };
 
 /// The gravity a urdf robot gets when the scenario gives none, m/s^2 (base frame, z up).

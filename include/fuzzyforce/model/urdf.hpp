@@ -25,6 +25,8 @@ struct UrdfChainOptions {
   std::optional<BodyInertia> payload;   ///< in the tool frame
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   RobotKeys keys;  ///< how the messages name the file, the links and the robot
+  /// the joints' `<dynamics damping friction>` act in the chain (ChainDescription::joint_dynamics)
+  bool joint_dynamics = false;
 };
 
 /// Read `file`. Throws a SpecError (core/error.hpp; source FILE, subject the key as
@@ -34,7 +36,9 @@ struct UrdfChainOptions {
 /// (urdfdom's own reasons, logged through console_bridge and captured for the call, joined by
 /// "; "); an unknown link, a base that is not an ancestor of the tip; more than kMaxDof moving
 /// joints from base to tip (counted, named, the mimic and fixed ones among them named); a
-/// mimic joint, an unsupported joint type (floating, planar) on the path; a link on the path
+/// mimic joint, an unsupported joint type (floating, planar) on the path; a revolute or
+/// prismatic joint on the path whose <limit> has lower >= upper (an absent bound reads as 0),
+/// a negative <dynamics> damping or friction; a link on the path
 /// with a negative mass or an inertia whose principal moments are negative or break the
 /// triangle inequality (named as the link). KEY is the name options.keys give the setting
 /// (robot.base, ...). Parses are serialized (console_bridge's handler is process-wide).

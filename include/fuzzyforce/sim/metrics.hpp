@@ -35,6 +35,10 @@ struct Metrics {
   double max_tangential_error_m = 0.0;    ///< largest |T^T (r_d - r)|
   double max_orientation_error_rad = 0.0; ///< largest angle of R_d R^T (a pose task; else 0)
   double friction_work_J = 0.0;  ///< work the friction force did on the tool (<= 0: it dissipates)
+  /// largest |dq_i| / velocity_i over the joints with a velocity limit (URDF `limit velocity`)
+  /// and over the whole run, not only the metrics window (a limit holds from the start); 0 for
+  /// an arm without velocity limits. Above 1: the run moved a joint faster than its limit.
+  double max_joint_speed_ratio = 0.0;
   long steps = 0;
   double wall_time_s = 0.0;
   bool ok = true;
@@ -52,6 +56,9 @@ struct Metrics {
 class MetricsAccumulator {
  public:
   MetricsAccumulator(double from, double f_dm, double f_max, double t_disturbance);
+  /// Take the joints' velocity limits of `plant` for max_joint_speed_ratio (without this call
+  /// it stays 0). Configure-time.
+  void set_joint_speed_limits(const RobotModel& plant);
   /// \param[in] s the state at the end of a step. \param[in] dt the step.
   void add(const SimSample& s, double dt) noexcept;
   Metrics finish(long steps, double wall_time_s) const;
@@ -68,6 +75,8 @@ class MetricsAccumulator {
   double max_te_ = 0.0, max_rot_ = 0.0, friction_work_ = 0.0;
   long separations_ = 0;
   bool any_dist_ = false;
+  VectorQ inv_speed_limit_;  ///< 1 / velocity limit per joint (0: none); empty: not set
+  double max_speed_ratio_ = 0.0;
 };
 
 }  // namespace fuzzyforce

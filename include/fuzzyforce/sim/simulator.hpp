@@ -195,6 +195,9 @@ class Simulator {
   Eigen::Vector3d tool_x_ref_ = Eigen::Vector3d::UnitX();  // the tool x axis R_d keeps near
   bool fixed_orientation_ = false;  // trajectory.orientation.mode fixed
   Eigen::Matrix3d fixed_R_ = Eigen::Matrix3d::Identity();
+  // Q with Q a = e_z for the approach axis a (robot.tool.approach_axis; identity for z)
+  Eigen::Matrix3d approach_ = Eigen::Matrix3d::Identity();
+  bool approach_z_ = true;
   Eigen::Matrix3d desired_rotation(const VectorX& normal) const noexcept;
   State st_;                // everything that evolves outside the sensors (snapshot/restore)
   SimSample stage_, probe_;

@@ -55,7 +55,10 @@ struct SensorSpec {
 
 /// actuators: torque saturation, N m per joint (empty: unlimited).
 struct ActuatorSpec {
+  /// N m (N for a prismatic joint), one per joint; `torque_limits: urdf` fills it with the
+  /// URDF's `effort` limits of the plant's chain (from_urdf is then set)
   std::vector<double> torque_limits;
+  bool from_urdf = false;
 };
 
 /// initial: the start state.
