@@ -18,6 +18,7 @@
 #include "fuzzyforce/report/robustness.hpp"
 #include "cmd_arena.hpp"
 #include "cmd_dynamics.hpp"
+#include "cmd_robot.hpp"
 #include "cmd_study.hpp"
 #include "cmd_sweep.hpp"
 #include "exit_codes.hpp"
@@ -249,6 +250,8 @@ int main(int argc, char** argv) {
 
   DynamicsCommand dyn;
   add_dynamics_command(app, dyn);
+  RobotCommand robot_opts;
+  add_robot_command(app, robot_opts);
 
   SweepCommands sweep_opts;
   add_sweep_commands(app, sweep_opts);
@@ -287,6 +290,7 @@ int main(int argc, char** argv) {
     if (*ctrls) return cmd_controllers();
     if (*view) return cmd_view(view_dir, view_out);
     if (*dyn.app) return run_dynamics(dyn);
+    if (*robot_opts.app) return run_robot(robot_opts);
   } catch (...) {
     return report_current_exception();
   }

@@ -17,40 +17,17 @@
 #include <vector>
 
 #include "fuzzyforce/model/planar_2link.hpp"
+#include "support/cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace fuzzyforce {
 namespace {
 
-struct Result {
-  int code;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using Result = testing::CliResult;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// runs the built binary with `args` (stdout and stderr kept apart)
-Result run(const std::string& args) {
-  static int counter = 0;
-  const fs::path err = fs::temp_directory_path() /
-                       ("ff_dynamics_cli_" + std::to_string(::getpid()) + "_" +
-                        std::to_string(counter++) + ".err");
-  const std::string cmd =
-      std::string(FF_BINARY_DIR) + "/fuzzyforce dynamics " + args + " 2>'" + err.string() + "'";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, read_all(err)};
-  fs::remove(err);
-  return r;
-}
+// runs `fuzzyforce dynamics ARGS`
+Result run(const std::string& args) { return testing::run_cli("dynamics " + args); }
 
 std::string robot(const std::string& name) {
   return std::string(FF_SOURCE_DIR) + "/robots/" + name;
@@ -140,7 +117,7 @@ const std::string kPlanarArgs =
 TEST(DynamicsCli, PlanarUrdfMatchesTheClosedForm) {
   for (const auto& [q1, q2, dq1, dq2] : std::vector<std::array<double, 4>>{
            {0.3, 1.1, 0.7, -0.4}, {1.2, -0.8, -1.5, 2.0}, {0.0, 0.0, 0.0, 0.0}, {2.5, 3.0, 1.0, 1.0}}) {
-    SCOPED_TRACE(testing::Message() << q1 << " " << q2 << " " << dq1 << " " << dq2);
+    SCOPED_TRACE(::testing::Message() << q1 << " " << q2 << " " << dq1 << " " << dq2);
     const Result r = run(kPlanarArgs + " --q " + std::to_string(q1) + "," + std::to_string(q2) +
                          " --dq " + std::to_string(dq1) + "," + std::to_string(dq2));
     // std::to_string rounds to 6 decimals: compare at the values the command was given
