@@ -76,10 +76,13 @@ VectorQ posture_seed(const RobotModel& model, const VectorQ& rest, int i) {
 }
 
 Posture find_posture(const RobotModel& model, const VectorX& x, bool elbow_positive,
-                     const VectorQ& rest) {
+                     const VectorQ& rest, bool toward_rest) {
   return search(
       model, rest,
-      [&](VectorQ& q) { return model.inverse_kinematics_rest(x, elbow_positive, rest, q); },
+      [&](VectorQ& q) {
+        return toward_rest ? model.inverse_kinematics_rest(x, elbow_positive, rest, q)
+                           : model.inverse_kinematics(x, elbow_positive, q);
+      },
       [&](const VectorQ& q, double& ep, double& ea) {
         VectorX at;
         model.forward_kinematics(q, at);

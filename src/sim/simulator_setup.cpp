@@ -203,7 +203,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
     trajectory_.evaluate(t, r);
     if (plant_->inverse_kinematics(r.x, sc.initial.elbow_positive, q)) continue;
     // the continuation lost the reference: every start of the multi-start search
-    const Posture found = find_posture(*plant_, r.x, sc.initial.elbow_positive, rest);
+    const Posture found = find_posture(*plant_, r.x, sc.initial.elbow_positive, rest, false);
     if (!found.reached) {
       throw ScenarioError(fmt::format(
           "{}: trajectory: the reference leaves the arm's workspace at t = {:.4g} s, point {} m: "

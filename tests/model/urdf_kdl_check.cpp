@@ -1,6 +1,7 @@
 // Independent check of SerialChain as read_urdf_chain builds it from a URDF, against Orocos KDL
 // loading the same text through kdl_parser (a chain from tree.getChain(base, tip)): for the
-// three shipped arms (robots/) and 20 random chains (tests/support/random_urdf.hpp: full
+// three shipped arms (robots/), four vendors' files as published (tests/data/vendors/) and 20
+// random chains (tests/support/random_urdf.hpp: full
 // inertias on rotated inertial frames, fixed joints with massive links, prismatic and
 // continuous joints, a fixed tip link at an offset), at seeded random states (q, dq):
 //   M (ChainDynParam::JntToMass), C dq (JntToCoriolis), G (JntToGravity, the same gravity),
@@ -65,7 +66,10 @@ std::string read_text(const std::string& file) {
   return ss.str();
 }
 
+// a shipped arm by its name (robots/NAME.urdf), or a file by its path in the source tree (the
+// vendors' descriptions under tests/data/vendors/)
 std::string robot_file(const std::string& name) {
+  if (name.find('/') != std::string::npos) return std::string(FF_SOURCE_DIR) + "/" + name;
   return std::string(FF_SOURCE_DIR) + "/robots/" + name + ".urdf";
 }
 
@@ -271,6 +275,29 @@ TEST(UrdfKdlCheck, Ur5eMatchesKdl) {
 
 TEST(UrdfKdlCheck, PandaMatchesKdl) {
   check_shipped("panda", "panda_link0", "panda_link8", {0.0, 0.0, -9.81}, 0x4bd10021);
+}
+
+// vendors' descriptions as they publish them (tests/data/vendors/*/SOURCE.md): example-robot-data's
+// Panda and UR5, iiwa_stack's iiwa 14 to its rotated iiwa_link_ee, Kinova's Gen3 (4 continuous
+// joints)
+TEST(UrdfKdlCheck, VendorPandaMatchesKdl) {
+  check_shipped("tests/data/vendors/panda/panda.urdf", "panda_link0", "panda_link8",
+                {0.0, 0.0, -9.81}, 0x4bd10031);
+}
+
+TEST(UrdfKdlCheck, VendorUr5MatchesKdl) {
+  check_shipped("tests/data/vendors/ur5/ur5_robot.urdf", "base_link", "tool0", {0.0, 0.0, -9.81},
+                0x4bd10041);
+}
+
+TEST(UrdfKdlCheck, VendorIiwa14MatchesKdl) {
+  check_shipped("tests/data/vendors/iiwa14/iiwa14.urdf", "iiwa_link_0", "iiwa_link_ee",
+                {0.0, 0.0, -9.81}, 0x4bd10051);
+}
+
+TEST(UrdfKdlCheck, VendorGen3MatchesKdl) {
+  check_shipped("tests/data/vendors/gen3/gen3.urdf", "base_link", "end_effector_link",
+                {0.0, 0.0, -9.81}, 0x4bd10061);
 }
 
 Eigen::Vector3d random_gravity(std::mt19937_64& rng) {

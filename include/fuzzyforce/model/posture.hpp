@@ -34,9 +34,11 @@ struct Posture {
 VectorQ posture_seed(const RobotModel& model, const VectorQ& rest, int i);
 
 /// The tool point at `x` (the task's position rows, dim 2 or 3): inverse_kinematics_rest from
-/// each start toward `rest` (dim dof), `elbow_positive` as the model reads it.
+/// each start toward `rest` (dim dof), `elbow_positive` as the model reads it; with
+/// `toward_rest` false, inverse_kinematics from each start (any solution: a reach check, which
+/// need not pay for the pull toward rest).
 Posture find_posture(const RobotModel& model, const VectorX& x, bool elbow_positive,
-                     const VectorQ& rest);
+                     const VectorQ& rest, bool toward_rest = true);
 
 /// The tool frame at position p with rotation R (a pose task): inverse_kinematics_pose from
 /// each start, pulled toward `rest` (dim dof).
