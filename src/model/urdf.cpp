@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -143,15 +144,9 @@ class UrdfdomLog final : public console_bridge::OutputHandler {
 
 // ---- xacro -------------------------------------------------------------------------------------
 
-// what shows that `xml` (named `source`) is an unexpanded xacro file, or "" when nothing does:
-// a name ending in .xacro, a xacro: element or attribute (outside comments); not the xacro
-// namespace alone, which xacro's own output keeps on <robot>
-std::string xacro_sign(const std::string& xml, const std::string& source) {
-  const auto ends_with = [](const std::string& s, const std::string& end) {
-    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
-  };
-  if (ends_with(source, ".xacro")) return "a file name ending in .xacro";
-  std::string text;  // without comments
+// the text without its XML comments
+std::string without_comments(const std::string& xml) {
+  std::string text;
   for (std::size_t pos = 0; pos < xml.size();) {
     const std::size_t open = xml.find("<!--", pos);
     text.append(xml, pos, open == std::string::npos ? std::string::npos : open - pos);
@@ -160,6 +155,61 @@ std::string xacro_sign(const std::string& xml, const std::string& source) {
     if (close == std::string::npos) break;
     pos = close + 3;
   }
+  return text;
+}
+
+// the value of the first `attr` attribute of the first <tag ...> in `block`, or ""
+std::string first_attribute(const std::string& block, const std::string& tag, const std::string& attr) {
+  const std::size_t at = block.find("<" + tag);
+  if (at == std::string::npos) return {};
+  const std::size_t end = block.find('>', at);
+  const std::size_t key = block.find(attr + "=", at);
+  if (key == std::string::npos || key > end || key + attr.size() + 1 >= block.size()) return {};
+  const char quote = block[key + attr.size() + 1];
+  if (quote != '"' && quote != '\'') return {};
+  const std::size_t close = block.find(quote, key + attr.size() + 2);
+  if (close == std::string::npos) return {};
+  return block.substr(key + attr.size() + 2, close - key - attr.size() - 2);
+}
+
+// joints whose parent and child links close a loop, "J1 (A -> B), ..." along it, or "": urdfdom
+// refuses such a file, but its links then hold each other alive (a leak of the library's,
+// tests/fuzz_regressions/urdf/leak-*), so a loop is refused before urdfdom reads the text. Each
+// <joint> element with a <parent link> and a <child link> is an edge child -> parent; a scan that
+// misses an edge cannot make a loop of a tree
+std::string joint_loop(const std::string& xml) {
+  const std::string text = without_comments(xml);
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: (parent, joint)
+  for (std::size_t at = text.find("<joint"); at != std::string::npos; at = text.find("<joint", at + 6)) {
+    const std::size_t close = text.find("</joint>", at);
+    const std::string block = text.substr(at, close == std::string::npos ? std::string::npos : close - at);
+    const std::string name = first_attribute(block, "joint", "name");
+    const std::string parent = first_attribute(block, "parent", "link");
+    const std::string child = first_attribute(block, "child", "link");
+    if (!parent.empty() && !child.empty()) parent_of.emplace(child, std::make_pair(parent, name));
+  }
+  for (const auto& [start, edge] : parent_of) {
+    std::string link = start, path;
+    for (std::size_t steps = 0; steps <= parent_of.size(); ++steps) {
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      path += (path.empty() ? "" : ", ") + up->second.second + " (" + up->second.first + " -> " + link + ")";
+      link = up->second.first;
+      if (link == start) return path;
+    }
+  }
+  return {};
+}
+
+// what shows that `xml` (named `source`) is an unexpanded xacro file, or "" when nothing does:
+// a name ending in .xacro, a xacro: element or attribute (outside comments); not the xacro
+// namespace alone, which xacro's own output keeps on <robot>
+std::string xacro_sign(const std::string& xml, const std::string& source) {
+  const auto ends_with = [](const std::string& s, const std::string& end) {
+    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+  };
+  if (ends_with(source, ".xacro")) return "a file name ending in .xacro";
+  const std::string text = without_comments(xml);
   const std::size_t element = text.find("<xacro:");
   if (element != std::string::npos) {
     const std::size_t end = text.find_first_of(" \t\r\n/>", element + 1);
@@ -266,6 +316,9 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   if (const std::string sign = xacro_sign(xml, source); !sign.empty()) {
     fail(source, "", "a URDF robot description (run `" + xacro_command(source) + "` first)",
          "unexpanded xacro (" + sign + ")");
+  }
+  if (const std::string loop = joint_loop(xml); !loop.empty()) {
+    fail(source, "", "a URDF robot description (its links a tree)", "joints that close a loop: " + loop);
   }
   // urdfdom reports through console_bridge; its reason becomes part of the one error line
   std::string reason;

@@ -125,6 +125,19 @@ TEST(UrdfErrors, EachParseHasItsOwnReason) {
   EXPECT_NE(first.find("does not specify limits"), std::string::npos) << first;
 }
 
+// a loop of joints (the fuzzer's find: urdfdom refuses it but leaks the links it linked up) is
+// refused before urdfdom reads it, naming the joints around the loop
+TEST(UrdfErrors, ALoopOfJointsIsRefusedNamingIt) {
+  Chain c;
+  c.extra = R"(  <joint name="back" type="fixed"><parent link="l3"/><child link="l0"/></joint>)" "\n";
+  EXPECT_EQ(refusal(c.text()),
+            "arm.urdf: expected a URDF robot description (its links a tree), found joints that "
+            "close a loop: back (l3 -> l0), f3 (l2 -> l3), j2 (l1 -> l2), j1 (l0 -> l1)");
+  // a loop in a comment is none
+  c.extra = "  <!-- " + c.extra + " -->\n";
+  EXPECT_NO_THROW(parse_urdf_chain(c.text(), "arm.urdf", options()));
+}
+
 // ---- xacro ---------------------------------------------------------------------------------------
 
 TEST(UrdfErrors, XacroFileByItsName) {
