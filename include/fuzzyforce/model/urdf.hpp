@@ -32,7 +32,8 @@ struct UrdfChainOptions {
 /// Read `file`. Throws a SpecError (core/error.hpp; source FILE, subject the key as
 /// options.keys name it, e.g. robot.tip) with one line `FILE: KEY: expected ..., found ...`
 /// for a missing file; an unexpanded xacro file (named .xacro, or with
-/// xacro: elements or attributes; the line gives the `xacro` command); a file urdfdom refuses
+/// xacro: elements or attributes; the line gives the `xacro` command); joints whose parent and
+/// child links close a loop (named, before urdfdom reads the text); a file urdfdom refuses
 /// (urdfdom's own reasons, logged through console_bridge and captured for the call, joined by
 /// "; "); an unknown link, a base that is not an ancestor of the tip; more than kMaxDof moving
 /// joints from base to tip (counted, named, the mimic and fixed ones among them named); a
