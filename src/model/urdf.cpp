@@ -6,10 +6,10 @@
 #include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -18,9 +18,13 @@
 
 #include "fuzzyforce/core/error.hpp"
 
+#include "text.hpp"
+
 namespace fuzzyforce {
 
 namespace {
+
+using model_text::show;
 
 Transform to_transform(const urdf::Pose& p) {
   const Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
@@ -140,15 +144,9 @@ class UrdfdomLog final : public console_bridge::OutputHandler {
 
 // ---- xacro -------------------------------------------------------------------------------------
 
-// what shows that `xml` (named `source`) is an unexpanded xacro file, or "" when nothing does:
-// a name ending in .xacro, a xacro: element or attribute (outside comments); not the xacro
-// namespace alone, which xacro's own output keeps on <robot>
-std::string xacro_sign(const std::string& xml, const std::string& source) {
-  const auto ends_with = [](const std::string& s, const std::string& end) {
-    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
-  };
-  if (ends_with(source, ".xacro")) return "a file name ending in .xacro";
-  std::string text;  // without comments
+// the text without its XML comments
+std::string without_comments(const std::string& xml) {
+  std::string text;
   for (std::size_t pos = 0; pos < xml.size();) {
     const std::size_t open = xml.find("<!--", pos);
     text.append(xml, pos, open == std::string::npos ? std::string::npos : open - pos);
@@ -157,6 +155,61 @@ std::string xacro_sign(const std::string& xml, const std::string& source) {
     if (close == std::string::npos) break;
     pos = close + 3;
   }
+  return text;
+}
+
+// the value of the first `attr` attribute of the first <tag ...> in `block`, or ""
+std::string first_attribute(const std::string& block, const std::string& tag, const std::string& attr) {
+  const std::size_t at = block.find("<" + tag);
+  if (at == std::string::npos) return {};
+  const std::size_t end = block.find('>', at);
+  const std::size_t key = block.find(attr + "=", at);
+  if (key == std::string::npos || key > end || key + attr.size() + 1 >= block.size()) return {};
+  const char quote = block[key + attr.size() + 1];
+  if (quote != '"' && quote != '\'') return {};
+  const std::size_t close = block.find(quote, key + attr.size() + 2);
+  if (close == std::string::npos) return {};
+  return block.substr(key + attr.size() + 2, close - key - attr.size() - 2);
+}
+
+// joints whose parent and child links close a loop, "J1 (A -> B), ..." along it, or "": urdfdom
+// refuses such a file, but its links then hold each other alive (a leak of the library's,
+// tests/fuzz_regressions/urdf/leak-*), so a loop is refused before urdfdom reads the text. Each
+// <joint> element with a <parent link> and a <child link> is an edge child -> parent; a scan that
+// misses an edge cannot make a loop of a tree
+std::string joint_loop(const std::string& xml) {
+  const std::string text = without_comments(xml);
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: (parent, joint)
+  for (std::size_t at = text.find("<joint"); at != std::string::npos; at = text.find("<joint", at + 6)) {
+    const std::size_t close = text.find("</joint>", at);
+    const std::string block = text.substr(at, close == std::string::npos ? std::string::npos : close - at);
+    const std::string name = first_attribute(block, "joint", "name");
+    const std::string parent = first_attribute(block, "parent", "link");
+    const std::string child = first_attribute(block, "child", "link");
+    if (!parent.empty() && !child.empty()) parent_of.emplace(child, std::make_pair(parent, name));
+  }
+  for (const auto& [start, edge] : parent_of) {
+    std::string link = start, path;
+    for (std::size_t steps = 0; steps <= parent_of.size(); ++steps) {
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      path += (path.empty() ? "" : ", ") + up->second.second + " (" + up->second.first + " -> " + link + ")";
+      link = up->second.first;
+      if (link == start) return path;
+    }
+  }
+  return {};
+}
+
+// what shows that `xml` (named `source`) is an unexpanded xacro file, or "" when nothing does:
+// a name ending in .xacro, a xacro: element or attribute (outside comments); not the xacro
+// namespace alone, which xacro's own output keeps on <robot>
+std::string xacro_sign(const std::string& xml, const std::string& source) {
+  const auto ends_with = [](const std::string& s, const std::string& end) {
+    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+  };
+  if (ends_with(source, ".xacro")) return "a file name ending in .xacro";
+  const std::string text = without_comments(xml);
   const std::size_t element = text.find("<xacro:");
   if (element != std::string::npos) {
     const std::size_t end = text.find_first_of(" \t\r\n/>", element + 1);
@@ -201,11 +254,6 @@ std::string xacro_command(const std::string& file) {
 std::string inertial_problem(const urdf::Link& link) {
   if (!link.inertial) return {};
   const urdf::Inertial& in = *link.inertial;
-  const auto show = [](double v) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
-  };
   const std::string name = "link '" + link.name + "': ";
   if (!(std::isfinite(in.mass) && in.mass >= 0.0)) {
     return name + "expected a mass >= 0 (kg), found " + show(in.mass);
@@ -234,6 +282,19 @@ std::string inertial_problem(const urdf::Link& link) {
   return {};
 }
 
+// what is wrong with the position range of a revolute or prismatic joint's <limit>, or "": a
+// range with lower >= upper (urdfdom reads an absent bound as 0) lets the joint no motion, which
+// is not what such a file means; the line says which type it wants
+std::string range_problem(const urdf::Joint& joint) {
+  const urdf::JointLimits& l = *joint.limits;
+  if (std::isfinite(l.lower) && std::isfinite(l.upper) && l.lower < l.upper) return {};
+  const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
+  return "joint '" + joint.name + "' on the path from base to tip: expected lower < upper in its <limit> (" +
+         (prismatic ? "m" : "rad") + "), found lower = " + show(l.lower) + ", upper = " + show(l.upper) +
+         " (an absent bound reads as 0): a joint that cannot move is type fixed" +
+         (prismatic ? "" : ", a revolute joint without position limits is type continuous");
+}
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -255,6 +316,9 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   if (const std::string sign = xacro_sign(xml, source); !sign.empty()) {
     fail(source, "", "a URDF robot description (run `" + xacro_command(source) + "` first)",
          "unexpanded xacro (" + sign + ")");
+  }
+  if (const std::string loop = joint_loop(xml); !loop.empty()) {
+    fail(source, "", "a URDF robot description (its links a tree)", "joints that close a loop: " + loop);
   }
   // urdfdom reports through console_bridge; its reason becomes part of the one error line
   std::string reason;
@@ -308,11 +372,6 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   // a mimic joint is not an independent coordinate: reading it as one would be silently wrong
   if (first_mimic != nullptr) {
     const urdf::JointMimic& m = *first_mimic->mimic;
-    const auto show = [](double v) {
-      char buffer[32];
-      const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-      return std::string(buffer, result.ptr);
-    };
     fail(source, keys.robot, "", "",
          "joint '" + first_mimic->name +
              "' on the path from base to tip: expected an independent joint, found a mimic of joint '" +
@@ -324,6 +383,7 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   d.name = model->getName();
   d.task = opt.task;
   d.gravity = opt.gravity;
+  d.joint_dynamics = opt.joint_dynamics;
   Transform X;  // the current link's frame in the current body's frame
   BodyInertia* body = nullptr;  // nullptr: still the fixed base
   for (const auto& joint : path) {
@@ -346,13 +406,30 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
         j.X_tree = X;
         j.axis = {joint->axis.x, joint->axis.y, joint->axis.z};
         j.body = child;
-        if (joint->limits && joint->type != urdf::Joint::CONTINUOUS) {
+        if (joint->limits) {
+          // a continuous joint has no position limits (urdfdom leaves them 0); its velocity and
+          // effort limits stand
           const urdf::JointLimits& l = *joint->limits;
-          j.limits.lower = l.lower;
-          j.limits.upper = l.upper;
+          if (joint->type != urdf::Joint::CONTINUOUS) {
+            if (const std::string problem = range_problem(*joint); !problem.empty()) {
+              fail(source, keys.robot, "", "", problem);
+            }
+            j.limits.lower = l.lower;
+            j.limits.upper = l.upper;
+          }
           if (l.velocity > 0.0) j.limits.velocity = l.velocity;
           if (l.effort > 0.0) j.limits.effort = l.effort;
-          if (!(l.lower < l.upper)) j.limits.lower = -JointLimits::kInf, j.limits.upper = JointLimits::kInf;
+        }
+        if (joint->dynamics) {
+          const urdf::JointDynamics& dyn = *joint->dynamics;
+          if (!(std::isfinite(dyn.damping) && dyn.damping >= 0.0 && std::isfinite(dyn.friction) &&
+                dyn.friction >= 0.0)) {
+            fail(source, keys.robot, "", "",
+                 "joint '" + joint->name + "': expected <dynamics> damping >= 0 and friction >= 0, found damping = " +
+                     show(dyn.damping) + ", friction = " + show(dyn.friction));
+          }
+          j.damping = dyn.damping;
+          j.friction = dyn.friction;
         }
         d.joints.push_back(j);
         body = &d.joints.back().body;

@@ -27,9 +27,23 @@ MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
                                        double t_disturbance)
     : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance) {}
 
+void MetricsAccumulator::set_joint_speed_limits(const RobotModel& plant) {
+  const int n = plant.dof();
+  inv_speed_limit_ = VectorQ::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    const double v = plant.joint_limits(i).velocity;
+    if (std::isfinite(v) && v > 0.0) inv_speed_limit_[i] = 1.0 / v;
+  }
+}
+
 void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   any_contact_ = any_contact_ || s.fn > 0.0;
   if (s.phase != 0) add_phase(s, dt);
+  // the joint speeds against their limits over the whole run
+  if (inv_speed_limit_.size() == s.dq.size() && s.dq.size() > 0) {
+    max_speed_ratio_ =
+        std::max(max_speed_ratio_, s.dq.cwiseAbs().cwiseProduct(inv_speed_limit_).maxCoeff());
+  }
   const double fn = s.fn;
   if (!any_sample_ || fn > peak_fn_) {
     peak_fn_ = fn;
@@ -137,6 +151,7 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.peak_force_N = peak_fn_;
   m.peak_force_t_s = peak_t_;
   m.metrics_from_s = from_;
+  m.max_joint_speed_ratio = max_speed_ratio_;
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;
@@ -167,6 +182,7 @@ std::vector<std::pair<std::string, double>> Metrics::base_numeric() const {
           {"peak_force_N", peak_force_N},
           {"peak_force_t_s", peak_force_t_s},
           {"metrics_from_s", metrics_from_s},
+          {"max_joint_speed_ratio", max_joint_speed_ratio},
           {"steps", static_cast<double>(steps)},
           {"wall_time_s", wall_time_s}};
 }

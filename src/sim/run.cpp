@@ -36,6 +36,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   double t_dist = std::numeric_limits<double>::infinity();
   for (const auto& d : sc.disturbances) t_dist = std::min(t_dist, d.start);
   MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, t_dist);
+  acc.set_joint_speed_limits(sim.plant());
 
   const bool phase = sc.phases.enabled;  // the phase column only when phases are on
   std::unique_ptr<TimeseriesRecorder> rec;

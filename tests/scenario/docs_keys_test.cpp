@@ -83,15 +83,24 @@ bool documented_column(const std::string& col, const std::set<std::string>& name
 
 TEST(DocsKeys, EveryMetricsKeyHasItsRowInOutputs) {
   const std::string doc = read(kSrc + "/docs/outputs.md");
-  const std::string metrics = section(doc, "## `metrics.json`", {"## `timeseries.csv`"});
+  const std::vector<std::string> headings{"## `timeseries.csv`", "## `metrics.json`",
+                                          "## The task supervisor's statuses and metrics"};
+  const std::string metrics = section(doc, headings[1], headings);
   ASSERT_FALSE(metrics.empty()) << "docs/outputs.md: no `metrics.json` section";
-  const auto names = backticked(metrics);
+  // the supervisor's keys have a section of their own
+  auto names = backticked(metrics);
+  for (const auto& n : backticked(section(doc, headings[2], headings))) names.insert(n);
   int checked = 0;
+  // every key metrics.json can hold: a supervised run's, with a warning and a safety stop
+  Metrics all;
+  all.phases = true;
+  all.warnings = {"a warning"};
+  all.safety_stop_reason = "max_force: 11 N > 10 N at t = 1 s";
   std::vector<std::string> keys;
-  for (const auto& [k, v] : Metrics{}.numeric()) keys.push_back(k);
+  for (const auto& [k, v] : all.numeric()) keys.push_back(k);
   // the text keys metrics.json writes after the numbers (Metrics::to_json)
-  const std::string json = Metrics{}.to_json();
-  const std::regex key("\"([a-z_0-9]+)\":");
+  const std::string json = all.to_json();
+  const std::regex key("\"([a-z_0-9]+)\": ");
   for (auto it = std::sregex_iterator(json.begin(), json.end(), key); it != std::sregex_iterator();
        ++it) {
     keys.push_back((*it)[1].str());
@@ -106,9 +115,12 @@ TEST(DocsKeys, EveryMetricsKeyHasItsRowInOutputs) {
 
 TEST(DocsKeys, EveryTimeseriesColumnHasItsRowInOutputs) {
   const std::string doc = read(kSrc + "/docs/outputs.md");
-  const std::string ts = section(doc, "## `timeseries.csv`", {"## `metrics.json`"});
+  const std::vector<std::string> headings{"## `timeseries.csv`", "## `metrics.json`",
+                                          "## The task supervisor's statuses and metrics"};
+  const std::string ts = section(doc, headings[0], headings);
   ASSERT_FALSE(ts.empty()) << "docs/outputs.md: no `timeseries.csv` section";
-  const auto names = backticked(ts);
+  auto names = backticked(ts);
+  for (const auto& n : backticked(section(doc, headings[2], headings))) names.insert(n);
   int checked = 0;
   // the planar arm, a 7-joint position task and a 6-joint pose task, with each controller's
   // rule strengths (Rule Set 2's three, Rule Set 1's nine)
@@ -118,7 +130,7 @@ TEST(DocsKeys, EveryTimeseriesColumnHasItsRowInOutputs) {
            {2, 2, {"r1", "r2", "r3", "r4", "r5", "r6", "r7", "r8", "r9"}},
            {7, 3, {"w1", "w2", "w3"}},
            {6, 6, {}}}) {
-    for (const auto& col : timeseries_columns(dof, dim, strengths)) {
+    for (const auto& col : timeseries_columns(dof, dim, strengths, /*phase=*/true)) {
       EXPECT_TRUE(documented_column(col, names))
           << "docs/outputs.md: timeseries.csv column `" << col << "` (dof " << dof << ", task "
           << dim << ") has no row";

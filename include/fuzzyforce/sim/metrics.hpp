@@ -41,6 +41,10 @@ struct Metrics {
   double peak_force_N = 0.0;     ///< largest fn of the whole run (from t = 0, not the window)
   double peak_force_t_s = 0.0;   ///< when peak_force_N happened (the first time, on a tie)
   double metrics_from_s = 0.0;   ///< the window's start (metrics.from)
+  /// largest |dq_i| / velocity_i over the joints with a velocity limit (URDF `limit velocity`)
+  /// and over the whole run, not only the metrics window (a limit holds from the start); 0 for
+  /// an arm without velocity limits. Above 1: the run moved a joint faster than its limit.
+  double max_joint_speed_ratio = 0.0;
   long steps = 0;
   double wall_time_s = 0.0;
   // the task supervisor's metrics (phases on: `phases` true), over the whole run, not only
@@ -71,6 +75,9 @@ struct Metrics {
 class MetricsAccumulator {
  public:
   MetricsAccumulator(double from, double f_dm, double f_max, double t_disturbance);
+  /// Take the joints' velocity limits of `plant` for max_joint_speed_ratio (without this call
+  /// it stays 0). Configure-time.
+  void set_joint_speed_limits(const RobotModel& plant);
   /// \param[in] s the state at the end of a step. \param[in] dt the step.
   void add(const SimSample& s, double dt) noexcept;
   Metrics finish(long steps, double wall_time_s) const;
@@ -96,6 +103,8 @@ class MetricsAccumulator {
   double t_contact_ = -1.0, t_tracking_ = -1.0, peak_ = 0.0;
   long reapproaches_ = 0;
   std::array<double, kPhaseCount> phase_s_{};
+  VectorQ inv_speed_limit_;  ///< 1 / velocity limit per joint (0: none); empty: not set
+  double max_speed_ratio_ = 0.0;
 };
 
 }  // namespace fuzzyforce
