@@ -29,16 +29,27 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-/// The text of `doc` from the heading `heading` (a whole line) up to the next heading that is
-/// one of `stops`, or to the end.
+/// Where a heading line starts that is `heading` itself or `heading` and words after a space
+/// ("### phases" finds "### phases and safety (the task supervisor)"), from `from`; npos if none.
+std::size_t heading_at(const std::string& doc, const std::string& heading, std::size_t from) {
+  for (std::size_t at = doc.find("\n" + heading, from); at != std::string::npos;
+       at = doc.find("\n" + heading, at + 1)) {
+    const std::size_t after = at + 1 + heading.size();
+    if (after >= doc.size() || doc[after] == '\n' || doc[after] == ' ') return at;
+  }
+  return std::string::npos;
+}
+
+/// The text of `doc` from the heading `heading` up to the next heading that is one of `stops`
+/// (headings as heading_at matches them), or to the end.
 std::string section(const std::string& doc, const std::string& heading,
                     const std::vector<std::string>& stops) {
-  const auto at = doc.find("\n" + heading + "\n");
+  const auto at = heading_at(doc, heading, 0);
   if (at == std::string::npos) return {};
   std::size_t end = std::string::npos;
   for (const auto& s : stops) {
     if (s == heading) continue;
-    const auto e = doc.find("\n" + s + "\n", at + 1);
+    const auto e = heading_at(doc, s, at + 1);
     if (e != std::string::npos && e < end) end = e;
   }
   return doc.substr(at, end == std::string::npos ? std::string::npos : end - at);
@@ -180,7 +191,9 @@ TEST(DocsKeys, EveryScenarioKeyHasItsRowInScenarioMd) {
   std::vector<std::string> headings;
   for (const auto& t : tops) headings.push_back("### " + t);
   auto names_of = [&](const std::string& top) {
-    return backticked(section(doc, "### " + top, headings));
+    // the task supervisor's two sections share one heading, "### phases and safety (...)"
+    return backticked(section(doc, "### " + (top == "safety" ? std::string("phases") : top),
+                              headings));
   };
   const auto top_names = backticked(section(doc, "### top level", headings));
   int checked = 0;
