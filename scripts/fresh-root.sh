@@ -29,7 +29,7 @@ grep -q "^FUZZYFORCE_PYTHON:BOOL=ON" /tmp/b-release/CMakeCache.txt || { echo "fr
 grep -q "viewer: node/npm not found" /tmp/configure.log && { echo "fresh-root: the viewer bundle is off (node or npm missing)"; exit 1; }
 grep "^-- bench: .* not found" /tmp/configure.log && { echo "fresh-root: a benchmark peer is left out (its package is missing)"; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B /tmp/b-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUZZYFORCE_BUILD_FUZZ=ON -DFUZZYFORCE_BUILD_TESTS=OFF > /tmp/configure-fuzz.log 2>&1 || { tail -n 30 /tmp/configure-fuzz.log; exit 1; }
-cmake -S . -B /tmp/b-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUZZYFORCE_SANITIZE=ON -DFUZZYFORCE_BUILD_TESTS=ON -DFUZZYFORCE_TEST_OPT=-O1 > /tmp/configure-asan.log 2>&1 || { tail -n 30 /tmp/configure-asan.log; exit 1; }
+CC=clang CXX=clang++ cmake -S . -B /tmp/b-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUZZYFORCE_SANITIZE=ON -DFUZZYFORCE_BUILD_TESTS=ON -DFUZZYFORCE_TEST_OPT=-O1 > /tmp/configure-asan.log 2>&1 || { tail -n 30 /tmp/configure-asan.log; exit 1; }
 for tool in gnuplot valgrind node npm clang++ ninja; do
   command -v "$tool" > /dev/null || { echo "fresh-root: $tool not installed by scripts/deps.sh"; exit 1; }
 done
