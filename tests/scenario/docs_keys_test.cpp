@@ -92,15 +92,25 @@ bool documented_column(const std::string& col, const std::set<std::string>& name
           col == prefix + "1");
 }
 
+// docs/outputs.md's sections, and the names one documents: its own and those of the task
+// supervisor's section (which holds the supervisor's keys and its column); empty when the doc has
+// no such section
+const std::vector<std::string> kOutputSections{"## `timeseries.csv`", "## `metrics.json`",
+                                               "## The task supervisor's statuses and metrics"};
+
+std::set<std::string> outputs_names(const std::string& doc, const std::string& heading) {
+  const std::string own = section(doc, heading, kOutputSections);
+  if (own.empty()) return {};
+  auto names = backticked(own);
+  for (const auto& n : backticked(section(doc, kOutputSections[2], kOutputSections))) {
+    names.insert(n);
+  }
+  return names;
+}
+
 TEST(DocsKeys, EveryMetricsKeyHasItsRowInOutputs) {
-  const std::string doc = read(kSrc + "/docs/outputs.md");
-  const std::vector<std::string> headings{"## `timeseries.csv`", "## `metrics.json`",
-                                          "## The task supervisor's statuses and metrics"};
-  const std::string metrics = section(doc, headings[1], headings);
-  ASSERT_FALSE(metrics.empty()) << "docs/outputs.md: no `metrics.json` section";
-  // the supervisor's keys have a section of their own
-  auto names = backticked(metrics);
-  for (const auto& n : backticked(section(doc, headings[2], headings))) names.insert(n);
+  const auto names = outputs_names(read(kSrc + "/docs/outputs.md"), kOutputSections[1]);
+  ASSERT_FALSE(names.empty()) << "docs/outputs.md: no `metrics.json` section";
   int checked = 0;
   // every key metrics.json can hold: a supervised run's, with a warning and a safety stop
   Metrics all;
@@ -125,13 +135,8 @@ TEST(DocsKeys, EveryMetricsKeyHasItsRowInOutputs) {
 }
 
 TEST(DocsKeys, EveryTimeseriesColumnHasItsRowInOutputs) {
-  const std::string doc = read(kSrc + "/docs/outputs.md");
-  const std::vector<std::string> headings{"## `timeseries.csv`", "## `metrics.json`",
-                                          "## The task supervisor's statuses and metrics"};
-  const std::string ts = section(doc, headings[0], headings);
-  ASSERT_FALSE(ts.empty()) << "docs/outputs.md: no `timeseries.csv` section";
-  auto names = backticked(ts);
-  for (const auto& n : backticked(section(doc, headings[2], headings))) names.insert(n);
+  const auto names = outputs_names(read(kSrc + "/docs/outputs.md"), kOutputSections[0]);
+  ASSERT_FALSE(names.empty()) << "docs/outputs.md: no `timeseries.csv` section";
   int checked = 0;
   // the planar arm, a 7-joint position task and a 6-joint pose task, with each controller's
   // rule strengths (Rule Set 2's three, Rule Set 1's nine)
