@@ -92,12 +92,9 @@ class PythonController final : public Controller {
   }
 
  private:
-  static std::string vec(const VectorQ& v) {
-    std::string out = "[";
-    for (Eigen::Index i = 0; i < v.size(); ++i) out += fmt::format("{}{:.6g}", i ? ", " : "", v[i]);
-    return out + "]";
-  }
-  static std::string vec(const VectorX& v) {
+  /// "[a, b, ...]" of a vector (joints or a wrench), 6 significant digits
+  template <class Vector>
+  static std::string vec(const Vector& v) {
     std::string out = "[";
     for (Eigen::Index i = 0; i < v.size(); ++i) out += fmt::format("{}{:.6g}", i ? ", " : "", v[i]);
     return out + "]";
