@@ -144,6 +144,8 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   PATTERN "detail.hpp" EXCLUDE
   REGEX "report/study\\.hpp$" EXCLUDE)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyforce/scenarios)
+# the arena's released tuned gains, found by `fuzzyforce arena` from any folder (shipped.hpp)
+install(DIRECTORY docs/arena/tuned/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyforce/arena/tuned)
 install(EXPORT fuzzyforceTargets NAMESPACE fuzzyforce::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyforce)
 include(CMakePackageConfigHelpers)

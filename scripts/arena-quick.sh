@@ -10,7 +10,18 @@ bin="${1:-build/fuzzyforce}"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 start=$(date +%s)
-"$bin" arena --quick --out "$out/arena" --jobs 2 > "$out/stdout.txt"
+# from another working folder, output not a terminal: the released tuned gains are still found
+# (no entry falls back to its defaults) and the one-line summary is printed
+bin="$(realpath "$bin")"
+(cd "$out" && "$bin" arena --quick --out arena --jobs 2 > stdout.txt 2> stderr.txt) ||
+  { cat "$out/stderr.txt" >&2; exit 1; }
+if grep -q "no tuned gains" "$out/stderr.txt"; then
+  echo "error: arena --quick from $out: an entry fell back to its defaults:" >&2
+  cat "$out/stderr.txt" >&2
+  exit 1
+fi
+grep -q "^arena: [0-9]* cells" "$out/stdout.txt" ||
+  { echo "error: arena --quick: no summary line on stdout" >&2; exit 1; }
 for f in arena.csv arena.json arena.md margin_paper_ideal.png margin_paper_realistic.png \
          approach_paper_realistic_rigid_unilateral.png; do
   [ -s "$out/arena/$f" ] || { echo "error: arena --quick: $f missing or empty" >&2; exit 1; }

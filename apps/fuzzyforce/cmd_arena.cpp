@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "exit_codes.hpp"
+#include "shipped.hpp"
 #include "fuzzyforce/arena/arena.hpp"
 #include "fuzzyforce/arena/tune.hpp"
 #include "fuzzyforce/io/recorder.hpp"
@@ -45,14 +46,6 @@ void add_arena_commands(CLI::App& app, ArenaCommands& c) {
 
 namespace {
 
-std::string scenario_dir(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("FUZZYFORCE_SCENARIOS")) return env;
-  std::error_code ec;
-  if (fs::exists("scenarios/huang2003-fuzzy.yaml", ec)) return "scenarios";
-  return FUZZYFORCE_SCENARIO_DIR;
-}
-
 int run_tune(const ArenaCommands& c) {
   arena::TuneOptions o;
   o.scenario = c.tune_scenario;
@@ -83,17 +76,18 @@ int run_arena_cmd(const ArenaCommands& c) {
   o.jobs = c.arena_jobs;
   o.quick = c.arena_quick;
   o.panda = !c.arena_no_panda;
-  o.scenario_dir = scenario_dir(c.arena_scenarios);
-  o.tuned_dir = c.arena_tuned.empty()
-                    ? (fs::path(o.scenario_dir).parent_path() / "docs" / "arena" / "tuned").string()
-                    : c.arena_tuned;
+  o.scenario_dir = cli::find_scenario_dir(c.arena_scenarios);
   if (!c.arena_tuned.empty() && !fs::is_directory(c.arena_tuned)) {
     throw std::invalid_argument(
         fmt::format("{}: --tuned: expected a folder of tuned fragments, found none", c.arena_tuned));
   }
+  o.tuned_dir = cli::find_tuned_dir(c.arena_tuned, o.scenario_dir);
   o.progress = isatty(fileno(stderr)) != 0 && isatty(fileno(stdout)) != 0;
-  const std::string text = arena::run_arena(o);
-  if (isatty(fileno(stdout)) != 0) fmt::print("{}", text);
+  const arena::ArenaRun r = arena::run_arena(o);
+  // the tables on a terminal; the warnings and the one-line summary always
+  if (isatty(fileno(stdout)) != 0) fmt::print("{}", r.table);
+  for (const std::string& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
+  fmt::print("{}", r.summary);
   return 0;
 }
 

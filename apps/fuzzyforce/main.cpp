@@ -22,6 +22,7 @@
 #include "cmd_study.hpp"
 #include "cmd_sweep.hpp"
 #include "exit_codes.hpp"
+#include "shipped.hpp"
 #include "fuzzyforce/contact/contact_model.hpp"
 #include "fuzzyforce/contact/registry.hpp"
 #include "fuzzyforce/control/registry.hpp"
@@ -152,16 +153,6 @@ StudyProgress terminal_progress(const std::string& command) {
   };
 }
 
-// the shipped scenarios: --scenarios, else $FUZZYFORCE_SCENARIOS, else ./scenarios, else the
-// source tree this binary was built from
-std::string find_scenario_dir(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("FUZZYFORCE_SCENARIOS")) return env;
-  std::error_code ec;
-  if (fs::exists("scenarios/huang2003-fuzzy.yaml", ec)) return "scenarios";
-  return FUZZYFORCE_SCENARIO_DIR;
-}
-
 int cmd_reproduce(const std::string& study, const std::string& out, const std::string& scenarios,
                   int jobs, bool no_figures, bool no_html, bool force, bool no_real_arms) {
   if (study != "huang2003") {
@@ -175,7 +166,7 @@ int cmd_reproduce(const std::string& study, const std::string& out, const std::s
   }
   ReproduceOptions opt;
   opt.out_dir = out;
-  opt.scenario_dir = find_scenario_dir(scenarios);
+  opt.scenario_dir = cli::find_scenario_dir(scenarios);
   opt.jobs = jobs;
   opt.figures = !no_figures;
   opt.real_arms = !no_real_arms;
@@ -226,7 +217,7 @@ int cmd_fll(const std::string& path) {
 int cmd_robustness(const std::string& out, const std::string& scenarios, int jobs) {
   RobustnessOptions opt;
   opt.out_file = out;
-  opt.scenario_dir = find_scenario_dir(scenarios);
+  opt.scenario_dir = cli::find_scenario_dir(scenarios);
   opt.jobs = jobs;
   opt.progress = terminal_progress("robustness");
   fmt::print("{}", robustness_study(opt));

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -70,26 +71,41 @@ std::vector<Variant> conditions(bool planar) {
            real}};
 }
 
-std::vector<ArenaController> arena_controllers(const std::string& tuned_dir) {
+std::vector<ArenaController> arena_controllers(const std::string& tuned_dir,
+                                               std::vector<std::string>* warnings) {
+  std::vector<ArenaController> refs{
+      {"impedance@paper", "impedance", "paper", default_controller("impedance")},
+      {"fuzzy_unidirectional@paper", "fuzzy_unidirectional", "paper",
+       default_controller("fuzzy_unidirectional")},
+      {"unidirectional@defaults", "unidirectional", "defaults",
+       default_controller("unidirectional")}};
   std::vector<ArenaController> out;
   for (const std::string& type : arena_controller_types()) {
-    const std::string file = (fs::path(tuned_dir) / (type + ".yaml")).string();
     std::error_code ec;
-    if (fs::exists(file, ec)) {
+    const std::string file =
+        tuned_dir.empty() ? std::string() : (fs::path(tuned_dir) / (type + ".yaml")).string();
+    if (!file.empty() && fs::exists(file, ec)) {
       out.push_back({type, type, "tuned", read_fragment_controller(file)});
-    } else {
-      out.push_back({type, type, "defaults", default_controller(type)});
+      continue;
     }
+    const std::string key = type + "@defaults";
+    if (warnings != nullptr) {
+      warnings->push_back(fmt::format(
+          "arena: {}: no tuned gains ({}); the entry runs at its defaults as {}", type,
+          file.empty() ? "no folder of tuned fragments found; pass --tuned DIR"
+                       : fmt::format("{} not found", file),
+          key));
+    }
+    const bool is_reference = std::any_of(refs.begin(), refs.end(),
+                                          [&](const ArenaController& r) { return r.key == key; });
+    if (!is_reference) out.push_back({key, type, "defaults", default_controller(type)});
   }
-  out.push_back({"impedance@paper", "impedance", "paper", default_controller("impedance")});
-  out.push_back({"fuzzy_unidirectional@paper", "fuzzy_unidirectional", "paper",
-                 default_controller("fuzzy_unidirectional")});
-  out.push_back({"unidirectional@defaults", "unidirectional", "defaults",
-                 default_controller("unidirectional")});
+  out.insert(out.end(), refs.begin(), refs.end());
   return out;
 }
 
-std::vector<CellDef> arena_cells(const ArenaOptions& opt) {
+std::vector<CellDef> arena_cells(const ArenaOptions& opt,
+                                 std::vector<std::string>* warnings) {
   struct Arm {
     std::string key, file;
     bool planar;
@@ -102,7 +118,7 @@ std::vector<CellDef> arena_cells(const ArenaOptions& opt) {
     // a Panda step costs about 10x a 2-link one: one contact model, both conditions
     arms.push_back({"panda", "panda-plane-circle.yaml", false, {"kv1e4"}});
   }
-  const std::vector<ArenaController> ctrls = arena_controllers(opt.tuned_dir);
+  const std::vector<ArenaController> ctrls = arena_controllers(opt.tuned_dir, warnings);
   std::vector<CellDef> cells;
   for (const Arm& arm : arms) {
     const std::string file = (fs::path(opt.scenario_dir) / arm.file).string();
@@ -318,9 +334,10 @@ std::string write_arena_outputs(const std::string& dir, const std::vector<std::s
                                 const std::vector<std::vector<std::string>>& rows, bool quick,
                                 double wall_s);
 
-std::string run_arena(const ArenaOptions& opt) {
+ArenaRun run_arena(const ArenaOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<CellDef> cells = arena_cells(opt);
+  ArenaRun result;
+  const std::vector<CellDef> cells = arena_cells(opt, &result.warnings);
   // every cell's scenario must load before anything runs
   std::uint64_t h = fnv(1469598103934665603ULL, "fuzzyforce arena 1");
   for (const CellDef& c : cells) {
@@ -384,10 +401,13 @@ std::string run_arena(const ArenaOptions& opt) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::string text = write_arena_outputs(opt.out_dir, header, rows, opt.quick,
-                                         summary.done_before > 0 ? -1.0 : wall);
-  return fmt::format("{}{} cells ({} computed now, {} resumed, {} failed) in {:.1f} s\n", text,
-                     rows.size(), summary.done_now, summary.done_before, summary.failed, wall);
+  result.table = write_arena_outputs(opt.out_dir, header, rows, opt.quick,
+                                     summary.done_before > 0 ? -1.0 : wall);
+  result.summary = fmt::format(
+      "arena: {} cells ({} computed now, {} resumed, {} failed) in {:.1f} s; wrote {}/arena.md, "
+      "arena.csv, arena.json\n",
+      rows.size(), summary.done_now, summary.done_before, summary.failed, wall, opt.out_dir);
+  return result;
 }
 
 }  // namespace fuzzyforce::arena

@@ -2,15 +2,18 @@
 // unidirectional/fuzzy ratio docs/controllers.md states
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "fuzzyforce/arena/arena.hpp"
+#include "fuzzyforce/arena/tune.hpp"
 #include "fuzzyforce/report/reproduce.hpp"
 #include "fuzzyforce/report/study.hpp"
 #include "fuzzyforce/sim/margin.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
+#include "support/sanitizers.hpp"
 #include <cmath>
 
 using namespace fuzzyforce;
@@ -57,6 +60,10 @@ TEST(ArenaReproduction, PaperMarginsEqualTheReproductions) {
     const Scenario base = load_scenario(kSrc + "/scenarios/" + file);
     for (const auto& v : huang2003_contact_variants(base.contact)) {
       if (v.key != "rigid_unilateral" && v.key != "kv1e4") continue;
+      // under the sanitizers the compliant variant only: it runs both paths (the arena's cell
+      // and the reproduction's search); the rigid model's cells run in the tests below
+      // (tests/support/sanitizers.hpp)
+      if (test::kUnderSanitizers && v.key == "rigid_unilateral") continue;
       Scenario sc = base;
       sc.contact = v.spec;
       for (auto& d : sc.disturbances) d.direction = huang2003::main_direction().dir;
@@ -126,4 +133,33 @@ TEST(ArenaApproach, StartsFiveMillimetresOffMovingInAtATenthOfAMetrePerSecond) {
   EXPECT_NEAR(r - 0.3, 5e-3, 1e-9);
   EXPECT_NEAR(s.normal.dot(s.xdot), -0.1, 1e-9);
   EXPECT_NEAR(s.fn, 0.0, 1e-12);
+}
+
+// an arena without tuned gains runs every type at its defaults, labelled so, never "tuned", and
+// says so once per type; the released folder leaves no type at its defaults
+TEST(ArenaEntries, WithoutTunedGainsEveryTypeRunsAtItsDefaultsAndSaysSo) {
+  std::vector<std::string> warnings;
+  const std::vector<ArenaController> none = arena_controllers("", &warnings);
+  const std::vector<std::string> types = arena_controller_types();
+  EXPECT_EQ(warnings.size(), types.size());
+  std::vector<std::string> keys;
+  for (const ArenaController& c : none) {
+    EXPECT_NE(c.gains, "tuned") << c.key;
+    EXPECT_NE(c.key.find('@'), std::string::npos) << c.key;
+    keys.push_back(c.key);
+  }
+  std::sort(keys.begin(), keys.end());
+  EXPECT_EQ(std::adjacent_find(keys.begin(), keys.end()), keys.end()) << "a key twice";
+  for (const std::string& t : types) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), t + "@defaults"), keys.end()) << t;
+  }
+  for (const std::string& w : warnings) EXPECT_NE(w.find("pass --tuned DIR"), std::string::npos) << w;
+
+  std::vector<std::string> released_warnings;
+  const std::vector<ArenaController> released =
+      arena_controllers(kSrc + "/docs/arena/tuned", &released_warnings);
+  EXPECT_TRUE(released_warnings.empty()) << released_warnings.front();
+  EXPECT_EQ(std::count_if(released.begin(), released.end(),
+                          [](const ArenaController& c) { return c.gains == "tuned"; }),
+            static_cast<long>(types.size()));
 }

@@ -68,14 +68,18 @@ struct CellDef {
 };
 
 /// The arena's entries: each type of arena_controller_types() with its tuned gains (from
-/// tuned_dir/TYPE.yaml; the defaults when the file is missing), then the references: the
-/// paper's impedance and fuzzy controllers at the printed gains and `unidirectional` at its
-/// defaults (the configuration docs/controllers.md's claims are made for). Throws ScenarioError
-/// for a tuned file that exists but cannot be read.
-std::vector<ArenaController> arena_controllers(const std::string& tuned_dir);
+/// tuned_dir/TYPE.yaml), then the references: the paper's impedance and fuzzy controllers at the
+/// printed gains and `unidirectional` at its defaults (the configuration docs/controllers.md's
+/// claims are made for). A type whose file is missing (or every type, for an empty tuned_dir)
+/// runs at its defaults as TYPE@defaults, never under the tuned label, and one line per such
+/// type is added to `warnings` (when not null); a reference of the same key stands for it.
+/// Throws ScenarioError for a tuned file that exists but cannot be read.
+std::vector<ArenaController> arena_controllers(const std::string& tuned_dir,
+                                               std::vector<std::string>* warnings = nullptr);
 
-/// Every cell of the grid `options` selects, in row order.
-std::vector<CellDef> arena_cells(const ArenaOptions& options);
+/// Every cell of the grid `options` selects, in row order; `warnings` as arena_controllers'.
+std::vector<CellDef> arena_cells(const ArenaOptions& options,
+                                 std::vector<std::string>* warnings = nullptr);
 
 /// What a cell measures (docs/arena/README.md defines each).
 struct CellResult {
@@ -128,10 +132,16 @@ CellResult run_cell(const CellDef& cell, const std::string& trace_path = {});
 /// The columns of arena.csv after index (header order).
 const std::vector<std::string>& cell_columns();
 
-/// Runs the arena, writes DIR/arena.csv, arena.json, arena.md and the figures; returns a short
-/// summary for the terminal. Throws std::invalid_argument / ScenarioError for bad input,
-/// std::runtime_error for I/O or gnuplot.
-std::string run_arena(const ArenaOptions& options);
+/// What run_arena tells its caller.
+struct ArenaRun {
+  std::string table;     ///< the ranking tables, for a terminal
+  std::string summary;   ///< one line: cells computed, resumed and failed, the time, the folder
+  std::vector<std::string> warnings;  ///< entries that fell back to their defaults
+};
+
+/// Runs the arena, writes DIR/arena.csv, arena.json, arena.md and the figures. Throws
+/// std::invalid_argument / ScenarioError for bad input, std::runtime_error for I/O or gnuplot.
+ArenaRun run_arena(const ArenaOptions& options);
 
 /// Builds arena.md from the rows of an arena.csv (header + rows): the report is a function of
 /// the numbers only. `wall_s` < 0: not stated.
