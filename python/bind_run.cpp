@@ -19,6 +19,10 @@ py::dict metrics_dict(const Metrics& m) {
       d[py::str(k)] = py::float_(v);
     }
   }
+  d["limit_cycle"] = py::bool_(m.limit_cycle);
+  d["limit_cycle_amplitude_N"] = py::float_(m.limit_cycle_amplitude_N);
+  d["limit_cycle_period_s"] = py::float_(m.limit_cycle_period_s);
+  d["limit_cycle_t_s"] = py::float_(m.limit_cycle_t_s);
   // the keys metrics.json holds only when they apply (docs/outputs.md)
   if (m.phases) {
     py::dict phases;

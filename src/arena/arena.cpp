@@ -224,6 +224,9 @@ void free_run(const Scenario& base, CellResult& r) {
   r.peak_force_N = mt.max_normal_force_N;
   r.peak_over_fmax_N = std::max(0.0, mt.max_normal_force_N - sc.force.max);
   r.over_max_s = mt.over_max_s;
+  r.limit_cycle = mt.limit_cycle;
+  r.limit_cycle_amplitude_N = mt.limit_cycle_amplitude_N;
+  r.limit_cycle_period_s = mt.limit_cycle_period_s;
   r.stability = stability(t, fn, sc.force.desired, sc.metrics.from, kStabilitySpan,
                           kStabilityTolerance, kStabilityGrowth, faulted);
 }
@@ -286,6 +289,7 @@ const std::vector<std::string>& cell_columns() {
       "margin_N", "opens_without_pulse", "margin_bracketed", "margin_runs",
       "separations", "contact_lost_s", "rms_force_error_N", "peak_force_N", "peak_over_fmax_N",
       "over_max_s", "stable", "early_envelope_N", "late_envelope_N",
+      "limit_cycle", "limit_cycle_amplitude_N", "limit_cycle_period_s",
       "pulse_separations", "pulse_contact_lost_s", "pulse_rms_force_error_N",
       "approach_contact", "approach_t_contact_s", "approach_peak_N", "approach_overshoot_N",
       "approach_overshoot_pct", "status", "failure"};
@@ -303,6 +307,7 @@ std::string row_line(std::size_t index, const CellDef& d, const CellResult& r) {
       fmt::format("{}", r.margin_runs), fmt::format("{}", r.separations), n(r.contact_lost_s),
       n(r.rms_force_error_N), n(r.peak_force_N), n(r.peak_over_fmax_N), n(r.over_max_s),
       b(r.stability.stable), n(r.stability.early_N), n(r.stability.late_N),
+      b(r.limit_cycle), n(r.limit_cycle_amplitude_N), n(r.limit_cycle_period_s),
       fmt::format("{}", r.pulse_separations), n(r.pulse_contact_lost_s),
       n(r.pulse_rms_force_error_N), b(r.approach.contact), n(r.approach.t_contact),
       n(r.approach.peak_N), n(r.approach.overshoot_N), n(r.approach.overshoot_pct),
@@ -357,6 +362,8 @@ ArenaRun run_arena(const ArenaOptions& opt) {
     header_line += header[i];
   }
 
+  // cells of another set of columns (another version's) are not resumed
+  h = fnv(h, header_line);
   RowJob job;
   job.info.sweep = opt.quick ? "fuzzyforce arena --quick" : "fuzzyforce arena";
   job.info.fingerprint = fmt::format("{:016x}", h);

@@ -333,6 +333,18 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
                                  num(t.num(r, "late_envelope_N"), 3),
                                  num(t.num(r, "early_envelope_N"), 3));
             });
+      table("Limit cycle (chatter within a second of the run with no pulse: a sustained "
+            "periodic oscillation of f_n or repeated separations; half peak-to-peak in N and "
+            "period in ms when there is one; not ranked: its separations and time out of contact "
+            "are)",
+            [&](const auto& r) {
+              if (t.at(r, "limit_cycle") != "1") return std::string("no");
+              const double period = t.num(r, "limit_cycle_period_s");
+              return period > 0.0 ? fmt::format("**yes**, {} N, {} ms",
+                                                num(t.num(r, "limit_cycle_amplitude_N"), 3),
+                                                num(1e3 * period, 3))
+                                  : std::string("**yes**, repeated separations");
+            });
       std::vector<std::string> fails;
       for (const auto& r : rows) {
         if (t.at(r, "arm") == arm && t.at(r, "condition") == cond && failed(t, r)) {
@@ -392,13 +404,14 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
         if (v > std::max(n - 3.0, 1.0 + 2.0 * n / 3.0)) bad.push_back(where);
       }
     }
-    long keep = 0, total = 0, stable = 0, failures = 0;
+    long keep = 0, total = 0, stable = 0, failures = 0, cycles = 0;
     double mmin = kInf, mmax = 0.0;
     for (const auto& r : rows) {
       if (t.at(r, "controller") != c) continue;
       ++total;
       if (t.at(r, "separations") == "0" && !failed(t, r)) ++keep;
       if (t.at(r, "stable") == "1") ++stable;
+      if (t.at(r, "limit_cycle") == "1") ++cycles;
       if (failed(t, r)) ++failures;
       const double m = t.num(r, "margin_N");
       if (std::isfinite(m)) {
@@ -407,9 +420,9 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
       }
     }
     md += fmt::format(
-        "- **{}**: keeps contact with no pulse in {} of {} cells, stable in {}, failed in {}; "
-        "margin {} to {} N.\n  Good at: {}.\n  Bad at: {}.\n",
-        c, keep, total, stable, failures, num(mmin), num(mmax),
+        "- **{}**: keeps contact with no pulse in {} of {} cells, stable in {}, a limit cycle "
+        "in {}, failed in {}; margin {} to {} N.\n  Good at: {}.\n  Bad at: {}.\n",
+        c, keep, total, stable, cycles, failures, num(mmin), num(mmax),
         good.empty() ? "nothing in the best third" : fmt::format("{}", fmt::join(good, "; ")),
         bad.empty() ? "nothing in the worst third" : fmt::format("{}", fmt::join(bad, "; ")));
   }

@@ -25,7 +25,7 @@ bool law_phase(int phase) noexcept {
 
 MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
                                        double t_disturbance)
-    : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance) {}
+    : from_(from), f_dm_(f_dm), f_max_(f_max), t_dist_(t_disturbance), limit_cycle_(f_dm) {}
 
 void MetricsAccumulator::set_joint_speed_limits(const RobotModel& plant) {
   const int n = plant.dof();
@@ -67,7 +67,9 @@ void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   if (fn >= f_max_) over_ += dt;
   if (s.saturated) sat_ += dt;
   if (s.ctrl.damped_inverse) damped_ += dt;
-  if (have_prev_ && prev_contact_ && !contact) ++separations_;
+  const bool separation = have_prev_ && prev_contact_ && !contact;
+  if (separation) ++separations_;
+  limit_cycle_.add(s.t, fn, separation, s.fdist.size() > 0 && s.fdist.squaredNorm() > 0.0);
   prev_contact_ = contact;
   have_prev_ = true;
   sum_fe2_ += (fn - f_dm_) * (fn - f_dm_);
@@ -154,6 +156,13 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.max_joint_speed_ratio = max_speed_ratio_;
   m.steps = steps;
   m.wall_time_s = wall_time_s;
+  const LimitCycle lc = limit_cycle_.finish();
+  m.limit_cycle = lc.limit_cycle;
+  if (lc.limit_cycle) {
+    m.limit_cycle_amplitude_N = lc.amplitude_N;
+    m.limit_cycle_period_s = lc.period_s;
+    m.limit_cycle_t_s = lc.t_s;
+  }
   return m;
 }
 
@@ -215,6 +224,10 @@ std::string Metrics::to_json() const {
       out += fmt::format("  \"{}\": {},\n", k, json_number(v));
     }
   }
+  out += fmt::format("  \"limit_cycle\": {},\n", limit_cycle ? "true" : "false");
+  out += fmt::format("  \"limit_cycle_amplitude_N\": {},\n", json_number(limit_cycle_amplitude_N));
+  out += fmt::format("  \"limit_cycle_period_s\": {},\n", json_number(limit_cycle_period_s));
+  out += fmt::format("  \"limit_cycle_t_s\": {},\n", json_number(limit_cycle_t_s));
   if (phases) {
     out += "  \"phase_s\": {";
     for (int i = 1; i < kPhaseCount; ++i) {

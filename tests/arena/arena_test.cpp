@@ -85,12 +85,16 @@ TEST(ArenaSpontaneousLoss, FuzzyLosesRigidUnilateralContactUnidirectionalDoesNot
   EXPECT_GT(fz.separations, 10);
   EXPECT_GT(fz.contact_lost_s, 0.1);
   EXPECT_TRUE(fz.opens_without_pulse);
+  // the chatter is a limit cycle (repeated separations within a second), which the growth
+  // detector does not see
+  EXPECT_TRUE(fz.limit_cycle);
   const CellResult ours =
       run_cell(cell(cells, "unidirectional@defaults", "rigid_unilateral", "realistic"));
   ASSERT_TRUE(ours.ok) << ours.failure;
   EXPECT_EQ(ours.separations, 0);
   EXPECT_EQ(ours.contact_lost_s, 0.0);
   EXPECT_FALSE(ours.opens_without_pulse);
+  EXPECT_FALSE(ours.limit_cycle);
   EXPECT_TRUE(ours.stability.stable);
 }
 

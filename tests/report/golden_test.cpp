@@ -35,6 +35,7 @@ void replay(const std::string& name) {
     ++compared;
   }
   EXPECT_EQ(golden["status"].as<std::string>(), "ok");
+  EXPECT_EQ(m.limit_cycle, golden["limit_cycle"].as<bool>()) << name;
   EXPECT_GE(compared, 16);
 }
 

@@ -96,6 +96,10 @@ struct CellResult {
   double peak_over_fmax_N = 0.0;     ///< max(0, peak - f_max)
   double over_max_s = 0.0;
   Stability stability;
+  /// chatter over the no-pulse run's last second (Metrics::limit_cycle, sim/limit_cycle.hpp)
+  bool limit_cycle = false;
+  double limit_cycle_amplitude_N = 0.0;
+  double limit_cycle_period_s = 0.0;
   // the printed pulse
   long pulse_separations = 0;
   double pulse_contact_lost_s = 0.0;

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "fuzzyforce/sim/limit_cycle.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 
 namespace fuzzyforce {
@@ -47,6 +48,13 @@ struct Metrics {
   double max_joint_speed_ratio = 0.0;
   long steps = 0;
   double wall_time_s = 0.0;
+  /// chatter after the transient (sim/limit_cycle.hpp): a sustained periodic oscillation of f_n
+  /// or repeated separations within a second of the window, away from disturbances; with the
+  /// first such second's half peak-to-peak, period and start (0, 0, NaN without one)
+  bool limit_cycle = false;
+  double limit_cycle_amplitude_N = 0.0;
+  double limit_cycle_period_s = 0.0;
+  double limit_cycle_t_s = std::numeric_limits<double>::quiet_NaN();  ///< its second's start
   // the task supervisor's metrics (phases on: `phases` true), over the whole run, not only
   // t >= metrics.from
   bool phases = false;
@@ -97,6 +105,7 @@ class MetricsAccumulator {
   bool any_dist_ = false;
   bool any_sample_ = false;  ///< of the whole run (n_ counts the window's)
   double peak_fn_ = 0.0, peak_t_ = 0.0;
+  LimitCycleDetector limit_cycle_;
   // the phases (the whole run) and whether the contact ever closed
   bool phases_ = false, any_contact_ = false, have_gains_ = false;
   int prev_phase_ = 0;
