@@ -12,6 +12,7 @@
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
+#include "support/sanitizers.hpp"
 
 namespace fuzzyforce {
 namespace {
@@ -190,8 +191,14 @@ TEST(SupervisedRun, EveryControllerKindOnEveryContactModelLandsUnderForceMax) {
   const ControllerSpec declared =
       load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/huang2003-rule-base.yaml").controller;
   std::vector<Landing> out;
+  std::size_t i = 0;
   for (const ControllerKind& kind : controller_kinds()) {
-    for (const auto& [name, contact] : contacts) {
+    const std::size_t kind_index = i++;
+    for (std::size_t j = 0; j < contacts.size(); ++j) {
+      // under the sanitizers, kind i on contact model i mod 3 only: every kind and every model
+      // (tests/support/sanitizers.hpp)
+      if (test::kUnderSanitizers && j != kind_index % contacts.size()) continue;
+      const auto& [name, contact] = contacts[j];
       const bool rule_base = kind.type == ControllerType::kFuzzyRuleBase;
       // the kind's default gains (its row's tuning start)
       const std::string block = kind.tune_start.empty() || rule_base
