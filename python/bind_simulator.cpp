@@ -138,7 +138,9 @@ void bind_simulator(py::module_& m) {
 
     t: s; q, dq: measured joints (dof); force: measured contact force on the robot (task rows,
     N); normal: outward unit surface normal; x_d, v_d, a_d: reference position, velocity,
-    acceleration; R_d: desired tool rotation (pose tasks).)")
+    acceleration; R_d: desired tool rotation (pose tasks); f_d: the desired normal force now, N
+    (force.desired, or under a task supervisor its ramp's value).)")
+      .def_property_readonly("f_d", [](const PyControlInput& c) { return c.f_d; })
       .def_property_readonly("t", [](const PyControlInput& c) { return c.in.t; })
       .def_property_readonly("q", [](const PyControlInput& c) { return vector_array(c.in.q); })
       .def_property_readonly("dq", [](const PyControlInput& c) { return vector_array(c.in.dq); })

@@ -98,6 +98,7 @@ struct PythonControllerSlot {
 /// What a Python controller is called with: a copy of the C++ ControlInput (numpy arrays).
 struct PyControlInput {
   ControlInput in;
+  double f_d = 0.0;  ///< the desired normal force now (force.desired, or the supervisor's ramp)
 };
 
 /// The C++ controller of `controller`: None gives nullptr (the scenario's own) and a null slot;

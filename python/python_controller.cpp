@@ -17,8 +17,8 @@ namespace {
 /// controllers its update allocates (the Python call does).
 class PythonController final : public Controller {
  public:
-  PythonController(py::object f, int dof, std::shared_ptr<PythonControllerSlot> slot)
-      : f_(std::move(f)), dof_(dof), slot_(std::move(slot)) {
+  PythonController(py::object f, int dof, double f_d, std::shared_ptr<PythonControllerSlot> slot)
+      : f_(std::move(f)), f_d0_(f_d), f_d_(f_d), dof_(dof), slot_(std::move(slot)) {
     if (py::hasattr(f_, "advance")) advance_ = f_.attr("advance");
     if (py::hasattr(f_, "reset")) reset_ = f_.attr("reset");
   }
@@ -30,6 +30,7 @@ class PythonController final : public Controller {
   }
 
   void activate() noexcept override {
+    f_d_ = f_d0_;
     if (!reset_ || slot_->error) return;
     py::gil_scoped_acquire gil;
     try {
@@ -47,13 +48,15 @@ class PythonController final : public Controller {
       keep(e);
     }
   }
+  /// the task supervisor's ramp: the callable reads it as ControlInput.f_d
+  void set_force_target(double f_dm) noexcept override { f_d_ = f_dm; }
   Status update(const ControlInput& in, ControlOutput& out) noexcept override {
     out.tau.setZero();
     if (slot_->error) return Status::kNonFinite;
     py::gil_scoped_acquire gil;
     try {
       ++slot_->calls;
-      const py::object r = f_(PyControlInput{in});
+      const py::object r = f_(PyControlInput{in, f_d_});
       const Array a = Array::ensure(r);
       if (!a || a.ndim() != 1 || a.shape(0) != dof_) {
         PyErr_Clear();  // Array::ensure's own conversion error, if any
@@ -125,6 +128,7 @@ class PythonController final : public Controller {
     if (!slot_->error) slot_->error.emplace(std::move(e));
   }
   py::object f_, advance_, reset_;
+  double f_d0_, f_d_;  ///< force.desired; the target now
   bool own_error_ = false;  ///< the exception in flight is fail()'s (its message says when)
   int dof_;
   std::shared_ptr<PythonControllerSlot> slot_;
@@ -148,7 +152,7 @@ std::unique_ptr<Controller> controller_of(const py::object& controller, const Sc
   }
   const int dof = make_robot(sc.robot)->dof();
   slot = std::make_shared<PythonControllerSlot>();
-  return std::make_unique<PythonController>(controller, dof, slot);
+  return std::make_unique<PythonController>(controller, dof, sc.force.desired, slot);
 }
 
 }  // namespace fuzzyforce::python

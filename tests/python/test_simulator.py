@@ -164,3 +164,41 @@ def test_supervisor_phase_and_metrics(ff):
     assert stopped.safety_stop_reason.startswith("max_force: 8")
     sim.reset()
     assert sim.phase == "approach" and sim.metrics["phase_s"]["approach"] == 0.0
+
+
+def test_python_controller_follows_the_supervisors_ramp(ff):
+    """Under a task supervisor a Python law reads the ramp's f_d (ControlInput.f_d): from the
+    detected force up to force.desired at ramp.rate, then force.desired; without phases,
+    force.desired throughout."""
+    sc = ff.load(source_path("scenarios", "huang2003-impedance.yaml"))
+    arm = ff.robot(sc)
+    m_m, d_m, k_m = 1.2, 15.0, 60.0
+    seen = []
+
+    def eq7(ci):
+        seen.append((ci.t, ci.f_d))
+        d = arm.compute(ci.q, ci.dq)
+        J, Jinv = d["J"], np.linalg.inv(d["J"])
+        e, e_dot = ci.x_d - d["x_task"], ci.v_d - d["J"] @ ci.dq
+        w = ci.a_d + (d_m * e_dot + k_m * e + ci.force - ci.f_d * ci.normal) / m_m
+        Mr = Jinv.T @ d["M"] @ Jinv
+        return J.T @ (Mr @ w + Jinv.T @ d["c"] - Mr @ d["Jdot_dq"] + Jinv.T @ d["g"] - ci.force)
+
+    rate = 40.0
+    sets = {"initial.at": "standoff", "initial.standoff": 0.005, "disturbances": "[]",
+            "phases": f"{{ramp: {{rate: {rate}}}}}", "simulation.duration": 1.5,
+            "simulation.control_period": 1e-3, "metrics.from": 0}
+    r = ff.run(sc, controller=eq7, set=sets)
+    assert r.status == "ok", r.failure
+    f_d = sc.desired_force
+    values = [v for _, v in seen]
+    # the law runs from the ramp on: its first target is the detected force, below f_d
+    assert 0.0 < values[0] < f_d
+    assert values[-1] == f_d
+    # non-decreasing, at most rate x the control period per update
+    steps = np.diff(values)
+    assert steps.min() >= 0.0 and steps.max() <= rate * 1e-3 + 1e-12
+    assert r.metrics["phase_s"]["ramp"] == pytest.approx((f_d - values[0]) / rate, abs=2e-3)
+    seen.clear()
+    plain = ff.run(sc, controller=eq7, set={"simulation.duration": 0.2, "metrics.from": 0})
+    assert plain.status == "ok" and {v for _, v in seen} == {f_d}
