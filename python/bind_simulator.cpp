@@ -112,6 +112,7 @@ class PySimulator {
     for (const auto& d : p_.sc.disturbances) t_dist = std::min(t_dist, d.start);
     acc_ = std::make_unique<MetricsAccumulator>(p_.sc.metrics.from, p_.sc.force.desired,
                                                 p_.sc.force.max, t_dist);
+    acc_->set_links(sim_->plant(), sim_->surface());  // as run_scenario's
     acc_->add(sim_->sample(), 0.0);
   }
   void check(Status st) {

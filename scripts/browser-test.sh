@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The HTML pages in a real browser (docs/viewer.md): headless Chromium (Debian's, installed here
 # when missing) driven by puppeteer-core (viewer/package-lock.json) opens the viewer page of the
-# paper's fuzzy run, of a 3-D run (Panda on a tilted plane, shortened), of a 100 s run at
+# paper's fuzzy run, of the four shipped 3-D runs and the supervised one (shortened), of a 100 s run at
 # dt = 1e-4 (load time), the report.html of a short reproduce, and the sweep.html of a small
 # margin sweep (written by `sweep`, and by `merge` from two shards); viewer/browser-test.mjs
 # checks them. Screenshots go to out/browser/; --update-screenshot (or UPDATE_SCREENSHOT=1 in the
@@ -42,9 +42,16 @@ mkdir -p "$out/scenarios"
 # the paper's fuzzy run as shipped
 "$bin" run scenarios/huang2003-fuzzy.yaml --out "$out/paper" > /dev/null
 "$bin" view "$out/paper" --out "$out/paper.html"
-# a 3-D run, shortened past the pulse at t = 2 s
-"$bin" run scenarios/panda-plane-circle.yaml --set simulation.duration=2.5 --out "$out/panda" > /dev/null
-"$bin" view "$out/panda" --out "$out/panda.html"
+# the four shipped 3-D scenarios as shipped (8 to 12 s; their pages measured: the workpiece's
+# share of the canvas, the path's pixels, the floor), and the supervised one cut to 4 s (its phase
+# bands: approach, ramp, track, then the retract moved to 3.5 s and the hold)
+for s in panda-plane-circle ur5e-sphere-polish panda-heightfield-raster ur5e-mesh-contour; do
+  "$bin" run scenarios/$s.yaml --out "$out/$s" > /dev/null
+  "$bin" view "$out/$s" --out "$out/$s.html"
+done
+"$bin" run scenarios/panda-plane-reapproach.yaml --set simulation.duration=4 --set phases.retract.at=3.5 \
+  --out "$out/panda-plane-reapproach" > /dev/null
+"$bin" view "$out/panda-plane-reapproach" --out "$out/panda-plane-reapproach.html"
 # a long run: 100 s at dt = 1e-4, a sample every step (1e6 rows); only its load time is reported
 "$bin" run scenarios/huang2003-fuzzy.yaml --set simulation.duration=100 --set output.sample_period=1.0e-4 \
   --out "$out/long" > /dev/null
@@ -84,9 +91,20 @@ cat > "$out/paper.json" <<JSON
 {"name": "paper", "file": "$out/paper.html", "kind": "run", "dof": 2,
  "screenshot": "${shot:-$out/paper-viewport.png}", "screenshot_frame": 0.2045}
 JSON
-cat > "$out/panda.json" <<JSON
-{"name": "panda", "file": "$out/panda.html", "kind": "run", "dof": 7}
+# the thresholds of the 3-D pages: docs/viewer.md "How it is tested" has the measurements
+scene3d() {  # NAME DOF MIN_WORKPIECE_SHARE MIN_PATH_PIXELS [PHASES]
+  local phases="${5:+, \"phases\": $5}"
+  cat > "$out/$1.json" <<JSON
+{"name": "$1", "file": "$out/$1.html", "kind": "run", "dof": $2, "scene3d": true,
+ "min_workpiece_share": $3, "min_path_pixels": $4$phases}
 JSON
+}
+scene3d panda-plane-circle 7 0.30 1000
+scene3d ur5e-sphere-polish 6 0.30 1000
+scene3d panda-heightfield-raster 7 0.30 1000
+scene3d ur5e-mesh-contour 6 0.30 1000
+scene3d panda-plane-reapproach 7 0.30 1000 '["approach","ramp","track","retract","hold"]'
+
 cat > "$out/long.json" <<JSON
 {"name": "long", "file": "$out/long.html", "kind": "run", "dof": 2}
 JSON
@@ -102,6 +120,8 @@ for s in sweep sweep-merged; do
  "sort_column": "contact.stiffness"}
 JSON
 done
-node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda.json "$out"/long.json \
+node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda-plane-circle.json \
+  "$out"/ur5e-sphere-polish.json "$out"/panda-heightfield-raster.json "$out"/ur5e-mesh-contour.json \
+  "$out"/panda-plane-reapproach.json "$out"/long.json \
   "$out"/report.json "$out"/report-run.json "$out"/sweep.json "$out"/sweep-merged.json
 echo "browser-test: $(( $(date +%s) - start )) s; screenshots in $out/"

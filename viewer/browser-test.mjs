@@ -5,7 +5,9 @@
 //   node browser-test.mjs NODE_MODULES OUT_DIR PAGE.json...
 // each PAGE.json: {"name", "file", "kind": "run"|"report"|"sweep", "dof"?, "expect_plots"?,
 //                  "expect_series"? (per plot), "sort_column"? (sweep: a header to sort by),
-//                  "screenshot"? (a second, viewport-only PNG), "screenshot_frame"?}
+//                  "screenshot"? (a second, viewport-only PNG), "screenshot_frame"?,
+//                  "scene3d"? (true: measure the 3-D canvas, scene3d below), "min_workpiece_share"?,
+//                  "min_path_pixels"?, "phases"? (the phase names the bands' legend lists)}
 // Pages open in a 1280 x 900 window; every plot and the animation must fit the window's width
 // there and after the window shrinks to 1000 px.
 import { createRequire } from 'node:module';
@@ -24,8 +26,11 @@ const check = (ok, what) => {
   if (!ok) failures += 1;
 };
 
-// pixels of the animation canvas: how many differ from its corner pixel, and a checksum
-const canvasStats = () => {
+// the animation canvas by what its pixels show (and a checksum): the background (`background`,
+// else the corner's colour), the tool path's
+// colours (the force palette of src/colour.js, within 24 per channel), the workpiece's tan
+// (hue 20-65 degrees, saturation >= 0.12), and anything else; `palette` is a list of [r, g, b]
+const canvasClasses = (palette, background) => {
   const c = document.getElementById('ff-anim');
   const off = document.createElement('canvas');
   off.width = c.width;
@@ -33,13 +38,30 @@ const canvasStats = () => {
   const g = off.getContext('2d');
   g.drawImage(c, 0, 0);
   const d = g.getImageData(0, 0, off.width, off.height).data;
-  let differ = 0, sum = 0;
+  let differ = 0, path = 0, work = 0, sum = 0;
   for (let i = 0; i < d.length; i += 4) {
-    if (d[i] !== d[0] || d[i + 1] !== d[1] || d[i + 2] !== d[2]) differ += 1;
-    sum = (sum * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) % 1000000007;
+    const r = d[i], gr = d[i + 1], b = d[i + 2];
+    sum = (sum * 31 + r + 7 * gr + 13 * b) % 1000000007;
+    const bg = background || [d[0], d[1], d[2]];
+    if (r === bg[0] && gr === bg[1] && b === bg[2]) continue;
+    differ += 1;
+    if (palette.some(p => Math.abs(p[0] - r) <= 24 && Math.abs(p[1] - gr) <= 24 && Math.abs(p[2] - b) <= 24)) { path += 1; continue; }
+    const mx = Math.max(r, gr, b), mn = Math.min(r, gr, b);
+    if (mx === 0 || (mx - mn) / mx < 0.12 || mx !== r) continue;
+    const hue = 60 * ((gr - b) / (mx - mn));
+    if (hue >= 20 && hue <= 65) work += 1;
   }
-  return { differ, total: d.length / 4, sum };
+  return { total: d.length / 4, differ, path, work, sum };
 };
+// the force palette of viewer/src/colour.js: blue (f_min) -> green (f_dm) -> red (f_max), grey
+const forcePalette = [];
+for (let k = 0; k <= 50; ++k) {
+  const s = k / 50, lerp = (a, b) => a.map((v, i) => Math.round(v + (b[i] - v) * s));
+  forcePalette.push(lerp([40, 90, 220], [30, 170, 60]), lerp([30, 170, 60], [220, 30, 30]));
+}
+const pathPalette = forcePalette.concat([[150, 150, 150]]);  // and no contact's grey
+const WHITE = [255, 255, 255];  // the 3-D renderer's clear colour
+const pct = x => (100 * x).toFixed(1) + ' %';
 
 // the plots and the animation canvas inside the window: none reaches past the right edge
 const layoutStats = () => {
@@ -55,6 +77,47 @@ const fitsWindow = async (page, what) => {
   check(l.n > 0 && l.left >= 0 && l.right <= l.window + 0.5 && l.scroll <= l.window,
     `${what}: ${l.n} plots/canvas within the ${l.window} px window (rightmost edge ${l.right.toFixed(1)} px, page ${l.scroll} px wide)`);
 };
+
+// A 3-D page at its last frame (the whole path drawn), as framed on load: the share of the canvas
+// the workpiece covers (only its layer drawn), the tool path's pixels in the force palette (only
+// its layer), the whole canvas's classes, the floor below the workpiece; the relief slider and
+// "frame arm" change the picture. spec: min_workpiece_share, min_path_pixels.
+async function scene3d(page, spec) {
+  await page.evaluate(() => window.ffPage.setFrame(window.ffPage.frames - 1));
+  const whole = await page.evaluate(canvasClasses, forcePalette, WHITE);
+  console.log(`  canvas at the last frame: ${pct(whole.differ / whole.total)} not background, ` +
+    `${pct(whole.work / whole.total)} workpiece-coloured, ${whole.path} px in the force palette`);
+  const scene = await page.evaluate(() => !!(window.ffPage.scene));
+  check(scene, 'the 3-D scene answers the test (ffPage.scene)');
+  if (!scene) return;
+  const only = layer => page.evaluate(l => window.ffPage.scene.layers(
+    { workpiece: l === 'workpiece', path: l === 'path', arm: false, floor: false, arrow: false }), layer);
+  await only('workpiece');
+  const wp = await page.evaluate(canvasClasses, forcePalette, WHITE);
+  await only('path');
+  const path = await page.evaluate(canvasClasses, pathPalette, WHITE);
+  await page.evaluate(() => window.ffPage.scene.layers({ workpiece: true, path: true, arm: true, floor: true, arrow: true }));
+  check(wp.differ >= spec.min_workpiece_share * wp.total,
+    `the workpiece covers ${pct(wp.differ / wp.total)} of the canvas (>= ${pct(spec.min_workpiece_share)})`);
+  check(path.path >= spec.min_path_pixels && path.path >= 0.5 * path.differ,
+    `the tool path: ${path.path} px in the force palette (>= ${spec.min_path_pixels}), ${pct(path.path / Math.max(1, path.differ))} of its ${path.differ} drawn px`);
+  const z = await page.evaluate(() => [window.ffPage.scene.floorZ(), window.ffPage.scene.workpieceMinZ()]);
+  check(z[0] < z[1], `the floor (z = ${z[0].toFixed(4)} m) below the workpiece's lowest point (z = ${z[1].toFixed(4)} m)`);
+  if (await page.$('#ff-relief')) {
+    await page.evaluate(() => window.ffPage.scene.setRelief(10));
+    const z10 = await page.evaluate(() => [window.ffPage.scene.floorZ(), window.ffPage.scene.workpieceMinZ()]);
+    const r10 = await page.evaluate(canvasClasses, forcePalette, WHITE);
+    await page.evaluate(() => window.ffPage.scene.setRelief(1));
+    check(r10.sum !== whole.sum && z10[0] < z10[1],
+      `relief x10 redraws the workpiece (checksum ${whole.sum} -> ${r10.sum}), the floor still below it (${z10[0].toFixed(4)} < ${z10[1].toFixed(4)})`);
+  }
+  await page.click('#ff-frame-arm');
+  const arm = await page.evaluate(canvasClasses, forcePalette, WHITE);
+  await page.click('#ff-frame-work');
+  const back = await page.evaluate(canvasClasses, forcePalette, WHITE);
+  check(arm.sum !== whole.sum && back.sum === whole.sum,
+    `"frame arm" reframes (workpiece-coloured ${pct(arm.work / arm.total)}), "frame work" returns to the first view`);
+}
 
 const browser = await puppeteer.launch({
   executablePath: chromium,
@@ -98,14 +161,14 @@ try {
       const hasAnim = await page.$('#ff-anim');
       check(!!hasAnim, 'animation canvas #ff-anim');
       check(!!(await page.$('#ff-time')) && !!(await page.$('#ff-play')), 'time slider and play button');
-      const s0 = await page.evaluate(canvasStats);
+      const s0 = await page.evaluate(canvasClasses, forcePalette);
       check(s0.differ > 0.01 * s0.total, `canvas drawn: ${s0.differ} of ${s0.total} pixels differ from the background`);
       await page.evaluate(() => {
         const s = document.getElementById('ff-time');
         s.value = String(Math.round(0.4 * Number(s.max)));
         s.dispatchEvent(new Event('input'));
       });
-      const s1 = await page.evaluate(canvasStats);
+      const s1 = await page.evaluate(canvasClasses, forcePalette);
       check(s1.sum !== s0.sum, `moving the time slider redraws the arm (checksum ${s0.sum} -> ${s1.sum})`);
       // play for a moment: the slider advances
       const before = await page.$eval('#ff-time', e => Number(e.value));
@@ -115,6 +178,11 @@ try {
       const after = await page.$eval('#ff-time', e => Number(e.value));
       check(after > before, `play advances the time slider (${before} -> ${after})`);
       check(!!(await page.$('#ff-metrics')) && !!(await page.$('#ff-scenario')), 'metrics table and scenario text');
+      if (spec.scene3d) await scene3d(page, spec);
+      if (spec.phases !== undefined) {
+        const shown = await page.$$eval('#ff-phases [data-phase]', es => es.map(e => e.dataset.phase));
+        check(JSON.stringify(shown) === JSON.stringify(spec.phases), `phase bands' legend ${JSON.stringify(shown)} = ${JSON.stringify(spec.phases)}`);
+      }
     } else if (spec.kind === 'report') {
       check(info.runs > 0 && (await page.$$('#ff-runs a')).length > 0, `runs table with ${info.runs} runs and links to viewer pages`);
       if (info.environments) {

@@ -133,6 +133,14 @@ void Planar2Link::tool_frame(const VectorQ& q, Eigen::Vector3d& p, Eigen::Matrix
   R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
 }
 
+int Planar2Link::link_points(const VectorQ& q, LinkPoints& out) const noexcept {
+  out[0].setZero();  // the base, then joint 1 at the base
+  out[1].setZero();
+  out[2] << p_.l[0] * std::cos(q[0]), p_.l[0] * std::sin(q[0]), 0.0;
+  out[3] = out[2] + Eigen::Vector3d(p_.l[1] * std::cos(q[0] + q[1]), p_.l[1] * std::sin(q[0] + q[1]), 0.0);
+  return 4;
+}
+
 double Planar2Link::kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept {
   const double b = p_.m[1] * p_.l[0] * p_.lc[1];
   const double dd = p_.m[1] * p_.lc[1] * p_.lc[1] + p_.I[1];

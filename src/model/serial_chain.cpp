@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -142,6 +143,25 @@ SerialChain::SerialChain(ChainDescription d, const RobotKeys& keys) : d_(std::mo
 }
 
 // forward pass (Featherstone Table 5.1, first loop) in base coordinates
+namespace {
+
+// X = Xj Tz(v) for a prismatic joint, X = Xj Rz(v) for a revolute one (two columns of the frame
+// mixed by cos v and sin v)
+inline void move_joint(bool prismatic, const Transform& Xj, double v, Transform& X) noexcept {
+  if (prismatic) {
+    X.R = Xj.R;
+    X.t = Xj.t + v * Xj.R.col(2);
+    return;
+  }
+  const double c = std::cos(v), s = std::sin(v);
+  X.R.col(0) = c * Xj.R.col(0) + s * Xj.R.col(1);
+  X.R.col(1) = c * Xj.R.col(1) - s * Xj.R.col(0);
+  X.R.col(2) = Xj.R.col(2);
+  X.t = Xj.t;
+}
+
+}  // namespace
+
 void SerialChain::forward(const VectorQ& q, const VectorQ* dq, Pass& p) const noexcept {
   p.n = dof();
   Transform X;  // the previous link's frame: the base
@@ -150,20 +170,10 @@ void SerialChain::forward(const VectorQ& q, const VectorQ* dq, Pass& p) const no
     const Link& l = links_[static_cast<std::size_t>(i)];
     const Transform Xj = X * l.X_tree;  // the joint frame at q_i = 0, z along the axis
     const Vec3 z = Xj.R.col(2);
-    if (l.prismatic) {
-      // X = Xj Tz(q_i); S_i = [0; z]
-      X.R = Xj.R;
-      X.t = Xj.t + q[i] * z;
-      p.S[i] = {Vec3::Zero(), z};
-    } else {
-      // X = Xj Rz(q_i); S_i = [z; p x z] for the axis z through the joint origin p
-      const double c = std::cos(q[i]), s = std::sin(q[i]);
-      X.R.col(0) = c * Xj.R.col(0) + s * Xj.R.col(1);
-      X.R.col(1) = c * Xj.R.col(1) - s * Xj.R.col(0);
-      X.R.col(2) = z;
-      X.t = Xj.t;
-      p.S[i] = {z, Xj.t.cross(z)};
-    }
+    move_joint(l.prismatic, Xj, q[i], X);
+    // prismatic: X = Xj Tz(q_i), S_i = [0; z]; revolute: X = Xj Rz(q_i), S_i = [z; p x z] for
+    // the axis z through the joint origin p
+    p.S[i] = l.prismatic ? Spatial{Vec3::Zero(), z} : Spatial{z, Xj.t.cross(z)};
     p.I[i] = at_origin(l.body, X);
     if (dq != nullptr) {
       v += p.S[i] * (*dq)[i];
@@ -265,6 +275,26 @@ Transform SerialChain::tool_pose(const VectorQ& q) const noexcept {
   Pass p;
   forward(q, nullptr, p);
   return p.X * tool_;
+}
+
+int SerialChain::link_points(const VectorQ& q, LinkPoints& out) const noexcept {
+  const int n = dof();
+  Transform X;
+  out[0].setZero();
+  for (int i = 0; i < n; ++i) {
+    const Link& l = links_[static_cast<std::size_t>(i)];
+    const Transform Xj = X * l.X_tree;
+    out[static_cast<std::size_t>(i + 1)] = Xj.t;
+    move_joint(l.prismatic, Xj, q[i], X);
+  }
+  out[static_cast<std::size_t>(n + 1)] = X.R * tool_.t + X.t;
+  return n + 2;
+}
+
+double SerialChain::link_radius(int k) const noexcept {
+  const auto& r = d_.link_radii;
+  return k >= 0 && static_cast<std::size_t>(k) < r.size() ? r[static_cast<std::size_t>(k)]
+                                                          : std::numeric_limits<double>::quiet_NaN();
 }
 
 void SerialChain::tool_frame(const VectorQ& q, Eigen::Vector3d& pos, Eigen::Matrix3d& R) const noexcept {

@@ -6,9 +6,11 @@
 #include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -39,6 +41,31 @@ BodyInertia link_inertia(const urdf::Link& link) {
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const BodyInertia b{in.mass, Eigen::Vector3d::Zero(), I};
   return b.transformed(to_transform(in.origin));
+}
+
+// The radius of a link's capsule (ChainDescription::link_radii): its largest collision
+// primitive, else visual (sphere, cylinder: the radius; box: half its middle side); NaN: none
+double primitive_radius(const urdf::Link& link) {
+  const auto largest = [](const auto& list) {
+    double r = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& e : list) {
+      if (!e || !e->geometry) continue;
+      const urdf::Geometry& g = *e->geometry;
+      double v = std::numeric_limits<double>::quiet_NaN();
+      if (g.type == urdf::Geometry::SPHERE) v = static_cast<const urdf::Sphere&>(g).radius;
+      if (g.type == urdf::Geometry::CYLINDER) v = static_cast<const urdf::Cylinder&>(g).radius;
+      if (g.type == urdf::Geometry::BOX) {
+        const auto& d = static_cast<const urdf::Box&>(g).dim;
+        std::array<double, 3> s{d.x, d.y, d.z};
+        std::sort(s.begin(), s.end());
+        v = 0.5 * s[1];
+      }
+      if (std::isfinite(v) && v > 0.0) r = std::fmax(r, v);
+    }
+    return r;
+  };
+  const double c = largest(link.collision_array);
+  return std::isnan(c) ? largest(link.visual_array) : c;
 }
 
 std::string link_list(const urdf::ModelInterface& model) {
@@ -386,9 +413,14 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
   d.joint_dynamics = opt.joint_dynamics;
   Transform X;  // the current link's frame in the current body's frame
   BodyInertia* body = nullptr;  // nullptr: still the fixed base
+  d.link_radii.push_back(primitive_radius(*model->getLink(opt.base)));
   for (const auto& joint : path) {
     X = X * to_transform(joint->parent_to_joint_origin_transform);
     const urdf::Link& child_link = *model->getLink(joint->child_link_name);
+    // a fixed link widens the link before it, a moving joint starts the next
+    const double radius = primitive_radius(child_link);
+    if (joint->type == urdf::Joint::FIXED) d.link_radii.back() = std::fmax(d.link_radii.back(), radius);
+    else d.link_radii.push_back(radius);
     if (const std::string problem = inertial_problem(child_link); !problem.empty()) {
       fail(source, keys.robot, "", "", problem);
     }

@@ -239,6 +239,21 @@ std::string setup_table(const ReportData& rd) {
       "| metrics window | - | t >= {} s | excludes the start-up transient in which the force "
       "rises from 0 |\n",
       s.metrics.from);
+  // the links against the workpiece (metrics' link_contact_s), in the shipped fuzzy run
+  const std::string fuzzy_run =
+      st::run_name("fuzzy", figure_variant(rd).key, st::main_direction().key);
+  if (rd.metrics.count(fuzzy_run) > 0) {
+    const Metrics& m = rd.metrics.at(fuzzy_run);
+    t += fmt::format(
+        "| links against the workpiece | not stated | not modelled (the contact acts on the tool "
+        "only); checked as capsules: a link is inside the disc for {:.4g} s of the {:.4g} s fuzzy "
+        "run (`link_contact_s`) | {} |\n",
+        m.link_contact_s, s.simulation.duration,
+        m.link_contact_s > 0.0
+            ? "a fact of the paper's set-up (where the disc lies and the elbow the start takes), "
+              "not of a controller: the forearm passes through the workpiece on its way to the tool"
+            : "the arm stays clear of the workpiece");
+  }
   return t;
 }
 

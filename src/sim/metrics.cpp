@@ -21,7 +21,134 @@ bool law_phase(int phase) noexcept {
          phase == static_cast<int>(Phase::kTrack);
 }
 
+// the link-workpiece check: samples along a link, then golden-section steps around the best
+constexpr int kLinkSamples = 9;
+constexpr int kGoldenSteps = 24;
+
+double signed_distance(const Surface& surface, const Eigen::Vector3d& p, SurfaceQuery& q) noexcept {
+  VectorX x(surface.dim());
+  for (int i = 0; i < surface.dim(); ++i) x[i] = p[i];
+  surface.query(x, q);
+  return q.distance;
+}
+
+// The largest d(p) + r over the segment a..b (d the signed distance, 1-Lipschitz): a value
+// <= 0 when the capsule stays out; refined (golden section around the best of kLinkSamples
+// samples) only where it could exceed `need`, else a lower bound of it.
+double capsule_depth(const Surface& surface, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                     double r, double need, SurfaceQuery& q) noexcept {
+  const double len = (b - a).norm();
+  const auto at = [&](double u) { return signed_distance(surface, a + u * (b - a), q); };
+  const double mid = at(0.5);
+  if (mid + r + 0.5 * len <= std::min(0.0, need)) return mid + r;  // nowhere near the part
+  int best = 0;
+  double f_best = -HUGE_VAL;
+  for (int j = 0; j < kLinkSamples; ++j) {
+    const double f = j == (kLinkSamples - 1) / 2 ? mid : at(double(j) / (kLinkSamples - 1));
+    if (f > f_best) f_best = f, best = j;
+  }
+  const double h = len / (kLinkSamples - 1);
+  const double d = f_best + r;
+  // between samples d rises at most h / 2 above them: refine for the sign or a deeper maximum
+  if (!((d <= 0.0 && d + 0.5 * h > 0.0) || d + 0.5 * h > need)) return d;
+  constexpr double kGolden = 0.6180339887498949;
+  double lo = std::max(0.0, double(best - 1) / (kLinkSamples - 1));
+  double hi = std::min(1.0, double(best + 1) / (kLinkSamples - 1));
+  double u1 = hi - kGolden * (hi - lo), u2 = lo + kGolden * (hi - lo);
+  double f1 = at(u1), f2 = at(u2);
+  for (int k = 0; k < kGoldenSteps; ++k) {
+    if (f1 < f2) {
+      lo = u1, u1 = u2, f1 = f2;
+      u2 = lo + kGolden * (hi - lo);
+      f2 = at(u2);
+    } else {
+      hi = u2, u2 = u1, f2 = f1;
+      u1 = hi - kGolden * (hi - lo);
+      f1 = at(u1);
+    }
+  }
+  return std::max({f_best, f1, f2}) + r;
+}
+
+// Whether the solid is bounded (a disc, a ball, a closed mesh): no kind that extends without end
+// (a line, a plane, a heightfield, a cylinder) and outside the solid far away in each of the 26
+// directions of a cube's neighbours. A link below an unbounded solid (a robot's base under a
+// tilted plane) is inside the model, not inside a real part.
+bool bounded_solid(const Surface& surface, SurfaceQuery& q) {
+  for (const char* kind : {"line", "plane", "heightfield", "cylinder"}) {
+    if (std::string(surface.type_name()) == kind) return false;
+  }
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      for (int k = -1; k <= 1; ++k) {
+        if ((i != 0 || j != 0 || k != 0) && (surface.dim() == 3 || k == 0) &&
+            signed_distance(surface, 1e3 * Eigen::Vector3d(i, j, k), q) > 0.0) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
+
+void MetricsAccumulator::set_links(const RobotModel& plant, const Surface& surface,
+                                   std::vector<double> radii) {
+  LinkPoints p;
+  const int n = plant.link_points(VectorQ::Zero(plant.dof()), p);
+  link_checked_ = false;
+  if (n < 2) return;
+  double reach = 0.0;
+  for (int k = 0; k + 1 < n; ++k) reach += (p[std::size_t(k + 1)] - p[std::size_t(k)]).norm();
+  for (int k = 0; k + 1 < n; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    double r = u < radii.size() ? radii[u] : std::numeric_limits<double>::quiet_NaN();
+    if (std::isnan(r)) r = plant.link_radius(k);
+    if (std::isnan(r)) r = kDefaultLinkRadiusPerReach * reach;
+    link_radius_[u] = r;
+  }
+  link_query_ = make_surface_query(surface.dim());
+  link_plant_ = &plant;
+  link_surface_ = &surface;
+  link_checked_ = bounded_solid(surface, link_query_);
+}
+
+double MetricsAccumulator::deepest_link(const VectorQ& q, double need, int& link) const noexcept {
+  LinkPoints p;
+  const int n = link_plant_->link_points(q, p);
+  double deepest = -HUGE_VAL;
+  link = -1;
+  for (int k = 0; k + 1 < n; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    Eigen::Vector3d a = p[u], b = p[u + 1];
+    double r = link_radius_[u];
+    if (k + 2 == n) {  // the tool's link: its axis, without the zone where the tool touches
+      const double len = (b - a).norm();
+      if (len <= kToolZone) continue;
+      b = a + (1.0 - kToolZone / len) * (b - a);
+      r = 0.0;
+    }
+    const double d = capsule_depth(*link_surface_, a, b, r, need, link_query_);
+    if (d > deepest) deepest = d, link = k;
+  }
+  return deepest;
+}
+
+double MetricsAccumulator::link_penetration(const VectorQ& q, int& link) const noexcept {
+  link = -1;
+  if (link_plant_ == nullptr) return -HUGE_VAL;
+  return deepest_link(q, -HUGE_VAL, link);  // refined everywhere
+}
+
+void MetricsAccumulator::add_links(const SimSample& s, double dt) noexcept {
+  int link = -1;
+  const double d = deepest_link(s.q, std::max(0.0, link_depth_), link);
+  if (!(d > 0.0)) return;
+  link_contact_ += dt;
+  if (link_first_t_ < 0.0) link_first_t_ = s.t;
+  if (d > link_depth_) link_depth_ = d, link_deepest_ = link;
+}
 
 MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
                                        double t_disturbance)
@@ -39,6 +166,7 @@ void MetricsAccumulator::set_joint_speed_limits(const RobotModel& plant) {
 void MetricsAccumulator::add(const SimSample& s, double dt) noexcept {
   any_contact_ = any_contact_ || s.fn > 0.0;
   if (s.phase != 0) add_phase(s, dt);
+  if (link_checked_ && link_plant_ != nullptr) add_links(s, dt);
   // the joint speeds against their limits over the whole run
   if (inv_speed_limit_.size() == s.dq.size() && s.dq.size() > 0) {
     max_speed_ratio_ =
@@ -126,6 +254,20 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
         "no contact: the normal force never rose above 0 N in the whole run (check the start, "
         "the surface and the reference)");
   }
+  if (link_first_t_ >= 0.0) {
+    LinkPoints p;
+    const int ends = link_plant_->link_points(VectorQ::Zero(link_plant_->dof()), p);
+    const auto end = [&](int k) {
+      return k == 0 ? std::string("the base") : k + 1 == ends ? std::string("the tool")
+                                                              : fmt::format("joint {}", k);
+    };
+    m.warnings.push_back(fmt::format(
+        "link contact: the arm passed through the workpiece for {:.4g} s of the run (first at "
+        "t = {:.4g} s; deepest the link from {} to {}, {:.3g} mm inside); the contact acts on "
+        "the tool only, so nothing pushed the link out: check the arm's pose against the part",
+        link_contact_, link_first_t_, end(link_deepest_), end(link_deepest_ + 1),
+        1e3 * link_depth_));
+  }
   const double n = n_ > 0 ? static_cast<double>(n_) : 1.0;
   m.min_normal_force_N = min_fn_;
   m.max_normal_force_N = max_fn_;
@@ -152,6 +294,8 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.peak_force_t_s = peak_t_;
   m.metrics_from_s = from_;
   m.max_joint_speed_ratio = max_speed_ratio_;
+  // not checked (an unbounded solid, a plant without link points): null in metrics.json
+  m.link_contact_s = link_checked_ ? link_contact_ : std::numeric_limits<double>::quiet_NaN();
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;
@@ -183,6 +327,7 @@ std::vector<std::pair<std::string, double>> Metrics::base_numeric() const {
           {"peak_force_t_s", peak_force_t_s},
           {"metrics_from_s", metrics_from_s},
           {"max_joint_speed_ratio", max_joint_speed_ratio},
+          {"link_contact_s", link_contact_s},
           {"steps", static_cast<double>(steps)},
           {"wall_time_s", wall_time_s}};
 }

@@ -37,6 +37,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
   for (const auto& d : sc.disturbances) t_dist = std::min(t_dist, d.start);
   MetricsAccumulator acc(sc.metrics.from, sc.force.desired, sc.force.max, t_dist);
   acc.set_joint_speed_limits(sim.plant());
+  acc.set_links(sim.plant(), sim.surface());
 
   const bool phase = sc.phases.enabled;  // the phase column only when phases are on
   std::unique_ptr<TimeseriesRecorder> rec;

@@ -23,6 +23,7 @@
 #include "fuzzyforce/model/planar_2link.hpp"
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
+#include "fuzzyforce/sim/supervisor.hpp"
 #include "fuzzyforce/view/decimate.hpp"
 #include "fuzzyforce/view/html.hpp"
 #include "fuzzyforce/view/json.hpp"
@@ -412,7 +413,9 @@ std::string run_view_json(const Scenario& sc, const RunTable& ts, const std::str
                      {{"f_dm", sc.force.desired}, {"f_max", sc.force.max}, {"f_min", sc.force.min},
                       {"0", 0.0}});
   plots += ",";
-  plots += plot_json("error", "Position error", "m", t,
+  // errors in mm (the plots' unit per quantity: mm, N, N m)
+  for (std::size_t r = 0; r < n; ++r) err[r] *= 1e3, tan_err[r] *= 1e3;
+  plots += plot_json("error", "Position error", "mm", t,
                      {{"|r_d - r|", err, ""}, {"tangential", tan_err, ""}}, kPlotPoints, {});
   plots += ",";
   plots += plot_json("torque", "Joint torques", "N m", t, torques, kPlotPoints, {});
@@ -433,6 +436,23 @@ std::string run_view_json(const Scenario& sc, const RunTable& ts, const std::str
   }
   disturbances += "]";
 
+  // the supervisor's phases (the column `phase`, only with phases:) as runs [t0, t1, phase]
+  std::string phases = "[";
+  if (const auto* ph = ts.column("phase"); ph != nullptr && n > 0) {
+    std::size_t from = 0;
+    for (std::size_t r = 1; r <= n; ++r) {
+      if (r < n && (*ph)[r] == (*ph)[from]) continue;
+      if (phases.size() > 1) phases += ',';
+      phases += fmt::format("[{},{},{}]", json_number(t[from]), json_number(t[r < n ? r : n - 1]),
+                            static_cast<long>((*ph)[from]));
+      from = r;
+    }
+  }
+  phases += "]";
+  std::string phase_names = "[";
+  for (const auto& nm : kPhaseNames) phase_names += (phase_names.size() > 1 ? "," : "") + json_string(std::string(nm));
+  phase_names += "]";
+
   std::string out = "{";
   out += fmt::format("\"kind\":\"run\",\"title\":{},\"name\":{},\"space\":{},", json_string(title),
                      json_string(sc.name), ax.n);
@@ -442,6 +462,7 @@ std::string run_view_json(const Scenario& sc, const RunTable& ts, const std::str
                      json_number(sc.force.desired), json_number(sc.force.max),
                      json_number(sc.force.min));
   out += "\"disturbances\":" + disturbances + ",";
+  out += "\"phases\":" + phases + ",\"phase_names\":" + phase_names + ",";
   out += "\"rows\":" + fmt::format("{}", n) + ",";
   out += "\"anim\":{\"t\":" + json_numbers(pick(t, frames)) + ",\"frames\":" + fr +
          ",\"frame_names\":" + names + ",\"tool\":" + tool + ",\"reference\":" + ref +

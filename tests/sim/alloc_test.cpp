@@ -30,6 +30,8 @@
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
+#include "fuzzyforce/sim/metrics.hpp"
+#include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 #include "support/paper_scenario.hpp"
 
@@ -495,6 +497,24 @@ TEST_P(SupervisedStepAllocation, EveryPhaseAllocatesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(TwoLinkAndPanda, SupervisedStepAllocation,
                          ::testing::Values("huang2003-fuzzy", "panda-plane-circle"));
+
+// the metrics' sample with the link-workpiece check (set_links) allocates nothing, on the paper's
+// arm (whose forearm crosses the disc: the refined path runs) and on every shipped 3-D arm
+TEST(ZeroAllocation, MetricsWithLinkCheck) {
+  for (const char* name : {"huang2003-fuzzy", "panda-plane-circle", "ur5e-sphere-polish",
+                           "panda-heightfield-raster", "ur5e-mesh-contour"}) {
+    Simulator sim(load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/" + name + ".yaml",
+                                {{"metrics.from", "0"}}));
+    MetricsAccumulator acc(0.0, 10.0, 12.0, 1.0);
+    acc.set_links(sim.plant(), sim.surface());
+    AllocationCounter counter;
+    const Status st = step_until(sim, 300, &acc);
+    counter.stop();
+    ASSERT_EQ(st, Status::kOk) << sim.failure();
+    EXPECT_EQ(counter.new_calls(), 0) << name;
+    EXPECT_EQ(counter.malloc_calls(), 0) << name;
+  }
+}
 
 }  // namespace
 }  // namespace fuzzyforce

@@ -224,6 +224,54 @@ TEST(RunView, PaperRunPageFramesMatchTheRecordedPath) {
   fs::remove_all(dir);
 }
 
+// the supervisor's phases as runs [t0, t1, phase] that tile the run and follow the `phase`
+// column; the position error plotted in mm, 1000 |e| of the timeseries' error columns
+TEST(RunView, PhaseBandsAndErrorInMillimetres) {
+  const std::string path = std::string(FF_SOURCE_DIR) + "/scenarios/huang2003-fuzzy.yaml";
+  for (const bool phased : {false, true}) {
+    std::vector<Override> o{{"simulation.duration", "1.0"}, {"metrics.from", "0"}};
+    if (phased) {
+      o.push_back({"initial.at", "standoff"});
+      o.push_back({"initial.standoff", "0.002"});
+      o.push_back({"phases", "{approach: {speed: 0.01}}"});
+    }
+    const Scenario sc = load_scenario(path, o);
+    const fs::path dir = temp_dir(phased ? "phased" : "plain");
+    RunOptions ro;
+    ro.out_dir = dir.string();
+    ASSERT_TRUE(run_scenario(sc, ro).ok);
+    const RunTable ts = read_timeseries((dir / "timeseries.csv").string());
+    const JsonValue v = parse_json(run_view_json(sc, ts, "", "", "t"), "page");
+    const auto& runs = v.find("phases")->array;
+    const auto& t = *ts.column("t");
+    if (!phased) {
+      EXPECT_TRUE(runs.empty());
+    } else {
+      const auto& ph = *ts.column("phase");
+      ASSERT_GE(runs.size(), 2u);  // approach, then ramp at the contact
+      EXPECT_EQ(runs.front().array[0].number, t.front());
+      EXPECT_EQ(runs.back().array[1].number, t.back());
+      std::size_t r = 0;
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        const auto& run = runs[i].array;
+        if (i > 0) {
+          EXPECT_EQ(run[0].number, runs[i - 1].array[1].number);
+          EXPECT_NE(run[2].number, runs[i - 1].array[2].number);
+        }
+        for (; r < t.size() && t[r] < run[1].number; ++r) ASSERT_EQ(ph[r], run[2].number) << t[r];
+      }
+      EXPECT_EQ(v.find("phase_names")->array[static_cast<std::size_t>(runs.front().array[2].number)].string,
+                "approach");
+    }
+    const JsonValue& err = v.find("plots")->array[1];
+    EXPECT_EQ(err.find("unit")->string, "mm");
+    const std::size_t row = ts.rows() / 2;
+    const double e = std::hypot((*ts.column("ex"))[row], (*ts.column("ey"))[row]);
+    EXPECT_NEAR(err.find("series")->array[0].find("values")->array[row].number, 1e3 * e, 1e-6 * (1.0 + 1e3 * e));
+    fs::remove_all(dir);
+  }
+}
+
 namespace {
 
 struct Result {

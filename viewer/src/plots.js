@@ -38,6 +38,69 @@ button { font: inherit; padding: 2px 10px; }
 `);
 }
 
+/// The unit a plot shows a quantity in: positions and errors in mm, angles in deg, the rest as
+/// given; a plot without a unit takes it from its title's suffix (a metric's name: _m, _rad, _N).
+/// Returns {unit, factor}: the values are multiplied by factor.
+export function displayUnit(unit, title) {
+  let u = unit || '';
+  if (!u && title) {
+    const m = /_(m|rad|N|s|J|Nm)$/.exec(title);
+    if (m) u = m[1] === 'Nm' ? 'N m' : m[1];
+  }
+  if (u === 'm') return { unit: 'mm', factor: 1e3 };
+  if (u === 'rad') return { unit: 'deg', factor: 180 / Math.PI };
+  return { unit: u, factor: 1 };
+}
+
+/// Tick labels with the fewest decimals that keep every label of the axis distinct and each
+/// within 1e-6 of the tick spacing of its value (0.25 never prints as 0.3).
+export function distinctLabels(splits) {
+  const vals = splits.filter(v => v != null);
+  let step = Infinity;
+  for (let i = 1; i < vals.length; ++i) step = Math.min(step, Math.abs(vals[i] - vals[i - 1]) || Infinity);
+  if (!Number.isFinite(step)) step = Math.abs(vals[0] || 1);
+  for (let d = 0; d <= 12; ++d) {
+    const labels = splits.map(v => (v == null ? '' : (Math.abs(v) < 1e-9 * step ? 0 : v).toFixed(d)));
+    const exact = splits.every((v, i) => v == null || Math.abs(Number(labels[i]) - v) <= 1e-6 * step);
+    if (exact && new Set(labels).size === labels.length) return labels;
+  }
+  return splits.map(v => (v == null ? '' : v.toPrecision(12)));
+}
+
+/// Indices j of the series (arrays) that coincide on screen with an earlier one on the same
+/// scale: every finite pair within 1 % of the scale's range.
+export function coincidingSeries(values, scaleOf) {
+  const range = {};
+  values.forEach((v, i) => {
+    const r = range[scaleOf[i]] || (range[scaleOf[i]] = [Infinity, -Infinity]);
+    for (const x of v) if (Number.isFinite(x)) { r[0] = Math.min(r[0], x); r[1] = Math.max(r[1], x); }
+  });
+  // each series on its own scale's range, 0..1
+  const norm = values.map((v, i) => {
+    const [lo, hi] = range[scaleOf[i]];
+    const w = hi > lo ? hi - lo : 1;
+    return { lo, w };
+  });
+  const out = new Set();
+  for (let j = 1; j < values.length; ++j) {
+    for (let i = 0; i < j; ++i) {
+      let same = true, any = false;
+      const a = values[i], b = values[j];
+      for (let k = 0; k < a.length && same; ++k) {
+        if (!Number.isFinite(a[k]) || !Number.isFinite(b[k])) continue;
+        any = true;
+        same = Math.abs((a[k] - norm[i].lo) / norm[i].w - (b[k] - norm[j].lo) / norm[j].w) < 0.01;
+      }
+      if (same && any) { out.add(j); break; }
+    }
+  }
+  return out;
+}
+
+// the supervisor's phases (sim/supervisor.hpp), as bands behind the plots
+export const phaseColours = { approach: '#9ecae1', ramp: '#fdae6b', track: '#a1d99b', brake: '#fc9272',
+  retract: '#bcbddc', hold: '#d9d9d9', stop: '#e34a33' };
+
 /// A group of plots sharing the t axis. onPick(t): a click on a plot at time t. Each plot is as
 /// wide as its container (a ResizeObserver follows the window), never wider.
 export class PlotGroup {
@@ -58,16 +121,26 @@ export class PlotGroup {
     const fit = () => Math.max(240, (div.clientWidth || opts.width || 800) - 10);
     const width = fit();
     const data = [spec.t];
+    const shown = displayUnit(spec.unit, spec.title);
+    const scaled = v => (shown.factor === 1 ? v : v.map(x => (x == null ? x : x * shown.factor)));
     const series = [{ label: opts.xLabel || 't (s)' }];
     const scales = { x: { time: false, distr: opts.logX ? 3 : 1 } };
-    const axes = [{ label: opts.xLabel || 't (s)' }];
+    const axes = [{ label: opts.xLabel || 't (s)', values: (u, splits) => distinctLabels(splits) }];
+    const values = spec.series.map(s => ((s.scale || 'y') === 'y' ? scaled(s.values) : s.values));
+    // a series that coincides with an earlier one is dashed and marked, so both stay visible
+    const twins = coincidingSeries(values, spec.series.map(s => s.scale || 'y'));
     spec.series.forEach((s, i) => {
-      data.push(s.values);
-      series.push({ label: s.label, stroke: palette[i % palette.length], width: 1.5,
-        scale: s.scale || 'y', spanGaps: true, points: { show: spec.t.length < 200 } });
+      data.push(values[i]);
+      const colour = palette[i % palette.length];
+      const twin = twins.has(i);
+      const n = spec.t.length, every = Math.max(1, Math.floor(n / 16));
+      const marks = twin ? Array.from({ length: Math.ceil(n / every) }, (_, k) => Math.min(n - 1, k * every + Math.floor(every / 2))) : null;
+      series.push({ label: s.label, stroke: colour, width: twin ? 2.5 : 1.5, dash: twin ? [10, 6] : undefined,
+        scale: s.scale || 'y', spanGaps: true,
+        points: twin ? { show: true, size: 7, stroke: colour, fill: '#fff', filter: () => marks } : { show: n < 200 } });
     });
     (spec.lines || []).forEach((l, i) => {
-      data.push(spec.t.map(() => l.value));
+      data.push(spec.t.map(() => l.value * shown.factor));
       series.push({ label: l.label, stroke: ['#444', '#d62728', '#ff7f0e', '#999'][i % 4],
         width: 1, dash: [6, 4], scale: 'y', points: { show: false } });
     });
@@ -78,7 +151,8 @@ export class PlotGroup {
       scales[sc] = { auto: true };
       const named = spec.series.find(s => (s.scale || 'y') === sc);
       axes.push({ scale: sc, side: k === 0 ? 3 : 1, grid: { show: k === 0 },
-        label: sc === 'y' ? (spec.unit || '') : (named ? named.label : sc) });
+        values: (u, splits) => distinctLabels(splits),
+        label: sc === 'y' ? shown.unit : (named ? named.label : sc) });
     });
     const group = this;
     const u = new uPlot({
@@ -91,6 +165,9 @@ export class PlotGroup {
       cursor: { sync: { key: opts.syncKey || 'ff' }, drag: { x: true, y: false } },
       legend: { live: true },
       hooks: {
+        // without the mouse over a plot its legend shows the values at the animation's time
+        setCursor: [self => { if (self.cursor.idx == null && group.time !== null) group.legendAt(self); }],
+        drawClear: [self => group.drawBands(self, opts.bands)],
         setScale: [(self, key) => {
           if (key !== 'x' || group.syncing) return;
           group.syncing = true;
@@ -121,10 +198,39 @@ export class PlotGroup {
     return entry;
   }
 
-  /// Moves every plot's time line to t (null: hidden).
+  /// Moves every plot's time line to t (null: hidden); the legends show the values there.
   setTime(t) {
     this.time = t;
     this.placeCursors();
+    for (const p of this.plots) if (p.u.cursor.idx == null) this.legendAt(p.u);
+  }
+
+  /// The legend of plot u at the row nearest to the group's time.
+  legendAt(u) {
+    const t = u.data[0];
+    if (this.time === null || !t.length) return;
+    let lo = 0, hi = t.length - 1;
+    while (lo < hi) { const m = (lo + hi) >> 1; if (t[m] < this.time) lo = m + 1; else hi = m; }
+    if (lo > 0 && Math.abs(t[lo - 1] - this.time) < Math.abs(t[lo] - this.time)) lo -= 1;
+    u.setLegend({ idx: lo }, false);
+  }
+
+  /// bands: {runs: [[t0, t1, phase]...], names: [...]}: coloured bands behind the plot.
+  drawBands(u, bands) {
+    if (!bands || !bands.runs.length) return;
+    const ctx = u.ctx, { top, height } = u.bbox;
+    ctx.save();
+    ctx.globalAlpha = 0.28;
+    for (const [t0, t1, ph] of bands.runs) {
+      const colour = phaseColours[bands.names[ph]];
+      if (!colour) continue;
+      const x0 = u.valToPos(t0, 'x', true), x1 = u.valToPos(t1, 'x', true);
+      const l = Math.max(u.bbox.left, Math.min(x0, x1)), r = Math.min(u.bbox.left + u.bbox.width, Math.max(x0, x1));
+      if (r <= l) continue;
+      ctx.fillStyle = colour;
+      ctx.fillRect(l, top, r - l, height);
+    }
+    ctx.restore();
   }
 
   placeCursors() {

@@ -1,7 +1,7 @@
 // The page of one run: the animated arm and workpiece (2-D canvas or three.js), the linked
 // plots, the metrics and the scenario file. The C++ side gives every link frame per displayed
 // sample, so nothing here computes kinematics.
-import { PlotGroup, el, ensureStyle, sortableTable } from './plots.js';
+import { PlotGroup, el, ensureStyle, phaseColours, sortableTable } from './plots.js';
 import { makeScene2d } from './scene2d.js';
 import { makeScene3d } from './scene3d.js';
 
@@ -35,10 +35,13 @@ export function run(data) {
   left.appendChild(el('div', { class: 'ff-controls' }, play, speed, slider, label));
   left.appendChild(el('div', { class: 'ff-legend-note', text:
     'tool path coloured by the normal force: grey no contact, blue f_min, green f_dm, red f_max; ' +
-    'arrow: contact force on the tool; dashed: reference path' }));
+    'arrow: contact force on the tool' + (data.space === 3 ? ' (beside it, its length scaled to stay readable)' : '') +
+    '; dashed: reference path' }));
 
   const width = Math.min(640, Math.max(360, left.clientWidth || 560));
-  const scene = data.space === 3 ? makeScene3d(sceneBox, data, width, Math.round(width * 0.8))
+  const view3d = el('div', { class: 'ff-controls', id: 'ff-view3d' });
+  if (data.space === 3) left.insertBefore(view3d, left.children[2]);  // below play and the slider
+  const scene = data.space === 3 ? makeScene3d(sceneBox, data, width, Math.round(width * 0.8), view3d)
     : makeScene2d(sceneBox, data, width, Math.round(width * 0.8));
 
   let frame = 0;
@@ -88,7 +91,20 @@ export function run(data) {
       on: { click: () => { const w = Math.max(0.2, 3 * (d[1] - d[0])); group.zoom(d[0] - w, d[1] + 2 * w); } } }));
   }
   const pw = right.clientWidth || 700;
-  for (const p of data.plots) group.add(right, p, { width: pw, height: 190 });
+  // the supervisor's phases: bands on the time axis, with their legend
+  const bands = data.phases && data.phases.length ? { runs: data.phases, names: data.phase_names } : null;
+  if (bands) {
+    const legend = el('div', { class: 'ff-controls ff-legend-note', id: 'ff-phases' }, 'task phases:');
+    const seen = new Set(bands.runs.map(r => bands.names[r[2]]));
+    for (const name of bands.names) {
+      if (!seen.has(name) || !phaseColours[name]) continue;
+      const swatch = el('span', { class: 'ff-swatch' });
+      swatch.style.cssText = `display:inline-block;width:12px;height:12px;background:${phaseColours[name]};opacity:.6;margin-right:3px;vertical-align:middle`;
+      legend.appendChild(el('span', { 'data-phase': name }, swatch, name));
+    }
+    right.appendChild(legend);
+  }
+  for (const p of data.plots) group.add(right, p, { width: pw, height: 190, bands });
 
   root.appendChild(el('h2', { text: 'Metrics' }));
   root.appendChild(sortableTable(['metric', 'value'], data.metrics.map(r => [r[0], r[1]]), { id: 'ff-metrics' }));
@@ -96,6 +112,6 @@ export function run(data) {
   root.appendChild(el('pre', { class: 'ff-pre', id: 'ff-scenario', text: data.scenario || '(built in memory; no file)' }));
 
   setFrame(0);
-  window.ffPage = { kind: 'run', setFrame, frames: a.t.length,
+  window.ffPage = { kind: 'run', setFrame, frames: a.t.length, scene: scene.test || null,
     plots: group.plots.map(p => ({ id: p.spec.id, series: p.u.series.length - 1 })) };
 }

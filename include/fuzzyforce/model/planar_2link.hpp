@@ -37,6 +37,8 @@ class Planar2Link final : public RobotModel {
   void forward_kinematics(const VectorQ& q, VectorX& x) const noexcept override;
   bool inverse_kinematics(const VectorX& x, bool elbow_positive, VectorQ& q) const noexcept override;
   void tool_frame(const VectorQ& q, Eigen::Vector3d& p, Eigen::Matrix3d& R) const noexcept override;
+  /// The base, joint 1 (at the base), the elbow and the tool point, z = 0.
+  int link_points(const VectorQ& q, LinkPoints& out) const noexcept override;
   double kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept override;
   double potential_energy(const VectorQ& q) const noexcept override;
   const char* type_name() const noexcept override { return "planar_2link"; }

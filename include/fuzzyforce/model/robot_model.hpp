@@ -10,6 +10,7 @@
 /// call (one virtual call per integrator stage), allocates nothing and never throws.
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <memory>
 
@@ -41,6 +42,10 @@ struct JointLimits {
   double velocity = kInf;              ///< rad/s or m/s, > 0
   double effort = kInf;                ///< N m or N, > 0
 };
+
+/// The ends of an arm's links (RobotModel::link_points): at most the base, kMaxDof joint origins
+/// and the tool centre point.
+using LinkPoints = std::array<Eigen::Vector3d, kMaxDof + 2>;
 
 /// An arm: n revolute or prismatic joints, an end-effector point in a 2-D or 3-D task space.
 class RobotModel {
@@ -90,6 +95,21 @@ class RobotModel {
   virtual JointLimits joint_limits(int i) const noexcept {
     (void)i;
     return {};
+  }
+  /// The ends of the arm's links at q, base coordinates: the base frame's origin, the origin of
+  /// every moving joint's frame from base to tip, then the tool centre point (a planar arm's at
+  /// z = 0). Link k runs from out[k] to out[k + 1] (the capsules of the link-workpiece check,
+  /// sim/metrics.hpp; two ends may coincide). Returns how many points it wrote (dof() + 2), or 0
+  /// for a model that does not say (the default). noexcept, no heap.
+  virtual int link_points(const VectorQ& q, LinkPoints& out) const noexcept {
+    (void)q, (void)out;
+    return 0;
+  }
+  /// The radius of link k (0 <= k <= dof(), as link_points numbers them) from the robot
+  /// description's collision (else visual) primitives, m; NaN where it has none (the default).
+  virtual double link_radius(int k) const noexcept {
+    (void)k;
+    return std::numeric_limits<double>::quiet_NaN();
   }
   /// Short name ("planar_2link").
   virtual const char* type_name() const noexcept = 0;

@@ -87,6 +87,11 @@ struct ChainDescription {
   /// with D and F the diagonal of the joints' `damping` and `friction`. Off by default (a
   /// controller's nominal model never has them).
   bool joint_dynamics = false;
+  /// The radius of each link as link_points numbers them (dof() + 1 entries: the base's, then the
+  /// body of every moving joint with the fixed links after it), from the largest collision
+  /// primitive of its URDF links (else visual; sphere and cylinder: the radius, box: half its
+  /// middle side), m; NaN where there is none. Empty: none known.
+  std::vector<double> link_radii;
 };
 
 /// How messages name the settings of a chain's robot. The defaults are the scenario's keys; a
@@ -127,6 +132,8 @@ class SerialChain final : public RobotModel {
   bool inverse_kinematics_pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                                const VectorQ& rest, VectorQ& q) const noexcept override;
   void tool_frame(const VectorQ& q, Eigen::Vector3d& p, Eigen::Matrix3d& R) const noexcept override;
+  int link_points(const VectorQ& q, LinkPoints& out) const noexcept override;
+  double link_radius(int k) const noexcept override;
   double kinetic_energy(const VectorQ& q, const VectorQ& dq) const noexcept override;
   double potential_energy(const VectorQ& q) const noexcept override;
   JointLimits joint_limits(int i) const noexcept override {

@@ -45,6 +45,13 @@ struct Metrics {
   /// and over the whole run, not only the metrics window (a limit holds from the start); 0 for
   /// an arm without velocity limits. Above 1: the run moved a joint faster than its limit.
   double max_joint_speed_ratio = 0.0;
+  /// time (over the whole run) with a link of the arm inside the workpiece: a link's capsule
+  /// (MetricsAccumulator::set_links) at a positive signed distance; the contact models act on
+  /// the tool only, so this is a collision nothing in the run pushes back on. 0 without
+  /// set_links; NaN (null) when set_links had nothing to check: a plant without link points, or
+  /// a solid without bounds (line, plane, heightfield, cylinder, a hole or a cavity), below which
+  /// a robot's base stands "inside" the model but not inside a real part.
+  double link_contact_s = 0.0;
   long steps = 0;
   double wall_time_s = 0.0;
   // the task supervisor's metrics (phases on: `phases` true), over the whole run, not only
@@ -78,6 +85,24 @@ class MetricsAccumulator {
   /// Take the joints' velocity limits of `plant` for max_joint_speed_ratio (without this call
   /// it stays 0). Configure-time.
   void set_joint_speed_limits(const RobotModel& plant);
+  /// Check the arm's links against the workpiece at every sample (link_contact_s and a warning):
+  /// link k a capsule from link_points()[k] to [k + 1] of radius radii[k] (empty or NaN entries:
+  /// plant.link_radius(k), else kDefaultLinkRadiusPerReach times the arm's reach at q = 0),
+  /// tested against surface.query's signed distance; the last link, which carries the tool
+  /// point, by its axis only and without the kToolZone next to the tool point (where the tool
+  /// touches by design). Both must outlive the accumulator. No check (link_contact_s NaN) for a
+  /// plant without link points or an unbounded solid (Metrics::link_contact_s). Configure-time
+  /// (allocates).
+  void set_links(const RobotModel& plant, const Surface& surface, std::vector<double> radii = {});
+  /// The largest d + r of the link capsules at joint positions q (d the surface's signed
+  /// distance along the link's axis, r its radius): > 0 how deep the deepest link is inside the
+  /// part, m, <= 0 all out; `link` gets its index (-1: no links set). noexcept, no heap.
+  double link_penetration(const VectorQ& q, int& link) const noexcept;
+  /// the default link radius per metre of reach (sum of the links' lengths at q = 0): 2 cm for
+  /// the paper's 1.2 m arm, as the 4 cm links of robots/planar_2link.urdf
+  static constexpr double kDefaultLinkRadiusPerReach = 1.0 / 60.0;
+  /// the stretch of the last link next to the tool point that is not checked, m
+  static constexpr double kToolZone = 0.01;
   /// \param[in] s the state at the end of a step. \param[in] dt the step.
   void add(const SimSample& s, double dt) noexcept;
   Metrics finish(long steps, double wall_time_s) const;
@@ -85,6 +110,9 @@ class MetricsAccumulator {
 
  private:
   void add_phase(const SimSample& s, double dt) noexcept;
+  void add_links(const SimSample& s, double dt) noexcept;
+  // the deepest link at q, refined only where a link could be deeper than `need`
+  double deepest_link(const VectorQ& q, double need, int& link) const noexcept;
   double from_, f_dm_, f_max_, t_dist_;
   long n_ = 0;
   bool prev_contact_ = true;
@@ -103,6 +131,14 @@ class MetricsAccumulator {
   double t_contact_ = -1.0, t_tracking_ = -1.0, peak_ = 0.0;
   long reapproaches_ = 0;
   std::array<double, kPhaseCount> phase_s_{};
+  // the links against the surface (set_links); the query is mutable scratch, sized once
+  const RobotModel* link_plant_ = nullptr;
+  const Surface* link_surface_ = nullptr;
+  std::array<double, kMaxDof + 1> link_radius_{};
+  mutable SurfaceQuery link_query_;
+  double link_contact_ = 0.0, link_depth_ = 0.0, link_first_t_ = -1.0;
+  int link_deepest_ = -1;
+  bool link_checked_ = true;  ///< false: set_links found nothing to check (link_contact_s null)
   VectorQ inv_speed_limit_;  ///< 1 / velocity limit per joint (0: none); empty: not set
   double max_speed_ratio_ = 0.0;
 };
