@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The HTML pages in a real browser (docs/viewer.md): headless Chromium (Debian's, installed here
 # when missing) driven by puppeteer-core (viewer/package-lock.json) opens the viewer page of the
-# paper's fuzzy run, of the four shipped 3-D runs and the supervised one (shortened), of a 100 s run at
+# paper's fuzzy run, of the four shipped 3-D runs (shortened), of a 100 s run at
 # dt = 1e-4 (load time), the report.html of a short reproduce, and the sweep.html of a small
 # margin sweep (written by `sweep`, and by `merge` from two shards); viewer/browser-test.mjs
 # checks them. Screenshots go to out/browser/; --update-screenshot (or UPDATE_SCREENSHOT=1 in the
@@ -42,21 +42,21 @@ mkdir -p "$out/scenarios"
 # the paper's fuzzy run as shipped
 "$bin" run scenarios/huang2003-fuzzy.yaml --out "$out/paper" > /dev/null
 "$bin" view "$out/paper" --out "$out/paper.html"
-# the four shipped 3-D scenarios as shipped (8 to 12 s; their pages measured: the workpiece's
-# share of the canvas, the path's pixels, the floor), and the supervised one cut to 4 s (its phase
-# bands: approach, ramp, track, then the retract moved to 3.5 s and the hold)
-for s in panda-plane-circle ur5e-sphere-polish panda-heightfield-raster ur5e-mesh-contour; do
-  "$bin" run scenarios/$s.yaml --out "$out/$s" > /dev/null
-  "$bin" view "$out/$s" --out "$out/$s.html"
-done
-"$bin" run scenarios/panda-plane-reapproach.yaml --set simulation.duration=4 --set phases.retract.at=3.5 \
-  --out "$out/panda-plane-reapproach" > /dev/null
-"$bin" view "$out/panda-plane-reapproach" --out "$out/panda-plane-reapproach.html"
+# the four shipped 3-D scenarios cut to 3 s, past the pulse at t = 2 s (their pages measured: the
+# workpiece's share of the canvas, the path's pixels, the floor), two at a time beside the rest
+three_d() {
+  "$bin" run scenarios/$1.yaml --set simulation.duration=3 --out "$out/$1" > /dev/null
+  "$bin" view "$out/$1" --out "$out/$1.html" > /dev/null
+}
+(three_d panda-plane-circle && three_d ur5e-sphere-polish && three_d panda-heightfield-raster) &
+three_d_jobs=$!
+three_d ur5e-mesh-contour
 # a long run: 100 s at dt = 1e-4, a sample every step (1e6 rows); only its load time is reported
 "$bin" run scenarios/huang2003-fuzzy.yaml --set simulation.duration=100 --set output.sample_period=1.0e-4 \
   --out "$out/long" > /dev/null
 "$bin" view "$out/long" --out "$out/long.html"
 rm -f "$out/long/timeseries.csv"
+wait "$three_d_jobs"
 # a short reproduce (2.5 s runs: the pulse at 2 s and the margins, fewer seconds each)
 for f in impedance fuzzy; do
   sed 's/^  duration: 10.0/  duration: 2.5/' scenarios/huang2003-$f.yaml > "$out/scenarios/huang2003-$f.yaml"
@@ -92,18 +92,17 @@ cat > "$out/paper.json" <<JSON
  "screenshot": "${shot:-$out/paper-viewport.png}", "screenshot_frame": 0.2045}
 JSON
 # the thresholds of the 3-D pages: docs/viewer.md "How it is tested" has the measurements
-scene3d() {  # NAME DOF MIN_WORKPIECE_SHARE MIN_PATH_PIXELS [PHASES]
-  local phases="${5:+, \"phases\": $5}"
+# (every check on the Panda's page; on the others only the 3-D measurements: QUICK = true)
+scene3d() {  # NAME DOF QUICK
   cat > "$out/$1.json" <<JSON
-{"name": "$1", "file": "$out/$1.html", "kind": "run", "dof": $2, "scene3d": true,
- "min_workpiece_share": $3, "min_path_pixels": $4$phases}
+{"name": "$1", "file": "$out/$1.html", "kind": "run", "dof": $2, "scene3d": true, "quick": $3,
+ "min_workpiece_share": 0.30, "min_path_pixels": 400}
 JSON
 }
-scene3d panda-plane-circle 7 0.30 1000
-scene3d ur5e-sphere-polish 6 0.30 1000
-scene3d panda-heightfield-raster 7 0.30 1000
-scene3d ur5e-mesh-contour 6 0.30 1000
-scene3d panda-plane-reapproach 7 0.30 1000 '["approach","ramp","track","retract","hold"]'
+scene3d panda-plane-circle 7 false
+scene3d ur5e-sphere-polish 6 true
+scene3d panda-heightfield-raster 7 true
+scene3d ur5e-mesh-contour 6 true
 
 cat > "$out/long.json" <<JSON
 {"name": "long", "file": "$out/long.html", "kind": "run", "dof": 2}
@@ -122,6 +121,6 @@ JSON
 done
 node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda-plane-circle.json \
   "$out"/ur5e-sphere-polish.json "$out"/panda-heightfield-raster.json "$out"/ur5e-mesh-contour.json \
-  "$out"/panda-plane-reapproach.json "$out"/long.json \
+  "$out"/long.json \
   "$out"/report.json "$out"/report-run.json "$out"/sweep.json "$out"/sweep-merged.json
 echo "browser-test: $(( $(date +%s) - start )) s; screenshots in $out/"

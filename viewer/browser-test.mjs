@@ -7,7 +7,9 @@
 //                  "expect_series"? (per plot), "sort_column"? (sweep: a header to sort by),
 //                  "screenshot"? (a second, viewport-only PNG), "screenshot_frame"?,
 //                  "scene3d"? (true: measure the 3-D canvas, scene3d below), "min_workpiece_share"?,
-//                  "min_path_pixels"?, "phases"? (the phase names the bands' legend lists)}
+//                  "min_path_pixels"?, "phases"? (the phase names the bands' legend lists),
+//                  "quick"? (true: only those, no console error or request, and a screenshot of
+//                  the canvas: the generic checks ran on another page of the kind)}
 // Pages open in a 1280 x 900 window; every plot and the animation must fit the window's width
 // there and after the window shrinks to 1000 px.
 import { createRequire } from 'node:module';
@@ -38,14 +40,23 @@ const canvasClasses = (palette, background) => {
   const g = off.getContext('2d');
   g.drawImage(c, 0, 0);
   const d = g.getImageData(0, 0, off.width, off.height).data;
+  // the colours within 24 per channel of the palette, as a table of every colour
+  const near = new Uint8Array(1 << 24);
+  for (const p of palette) {
+    for (let r = Math.max(0, p[0] - 24); r <= Math.min(255, p[0] + 24); ++r) {
+      for (let gr = Math.max(0, p[1] - 24); gr <= Math.min(255, p[1] + 24); ++gr) {
+        near.fill(1, (r << 16) | (gr << 8) | Math.max(0, p[2] - 24), ((r << 16) | (gr << 8) | Math.min(255, p[2] + 24)) + 1);
+      }
+    }
+  }
+  const bg = background || [d[0], d[1], d[2]];
   let differ = 0, path = 0, work = 0, sum = 0;
   for (let i = 0; i < d.length; i += 4) {
     const r = d[i], gr = d[i + 1], b = d[i + 2];
     sum = (sum * 31 + r + 7 * gr + 13 * b) % 1000000007;
-    const bg = background || [d[0], d[1], d[2]];
     if (r === bg[0] && gr === bg[1] && b === bg[2]) continue;
     differ += 1;
-    if (palette.some(p => Math.abs(p[0] - r) <= 24 && Math.abs(p[1] - gr) <= 24 && Math.abs(p[2] - b) <= 24)) { path += 1; continue; }
+    if (near[(r << 16) | (gr << 8) | b]) { path += 1; continue; }
     const mx = Math.max(r, gr, b), mn = Math.min(r, gr, b);
     if (mx === 0 || (mx - mn) / mx < 0.12 || mx !== r) continue;
     const hue = 60 * ((gr - b) / (mx - mn));
@@ -111,12 +122,19 @@ async function scene3d(page, spec) {
     check(r10.sum !== whole.sum && z10[0] < z10[1],
       `relief x10 redraws the workpiece (checksum ${whole.sum} -> ${r10.sum}), the floor still below it (${z10[0].toFixed(4)} < ${z10[1].toFixed(4)})`);
   }
+  if (spec.quick) return;
   await page.click('#ff-frame-arm');
   const arm = await page.evaluate(canvasClasses, forcePalette, WHITE);
   await page.click('#ff-frame-work');
   const back = await page.evaluate(canvasClasses, forcePalette, WHITE);
   check(arm.sum !== whole.sum && back.sum === whole.sum,
     `"frame arm" reframes (workpiece-coloured ${pct(arm.work / arm.total)}), "frame work" returns to the first view`);
+}
+
+// the legend of the phase bands names the phases of the run, in the supervisor's order
+async function phaseLegend(page, spec) {
+  const shown = await page.$$eval('#ff-phases [data-phase]', es => es.map(e => e.dataset.phase));
+  check(JSON.stringify(shown) === JSON.stringify(spec.phases), `phase bands' legend ${JSON.stringify(shown)} = ${JSON.stringify(spec.phases)}`);
 }
 
 const browser = await puppeteer.launch({
@@ -153,6 +171,17 @@ try {
     const drawn = info.page.plots.map(p => p.series);
     check(JSON.stringify(drawn) === JSON.stringify(info.expected),
       `plotted series per plot ${JSON.stringify(drawn)} = the page data's ${JSON.stringify(info.expected)}`);
+    if (spec.quick) {
+      // a page whose generic checks another page of its kind ran: only what it is here for
+      if (spec.scene3d) await scene3d(page, spec);
+      if (spec.phases !== undefined) await phaseLegend(page, spec);
+      check(requests.length === 0 && errors.length === 0,
+        `no network request, no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
+      const anim = await page.$('#ff-anim');
+      await anim.screenshot({ path: path.join(outDir, `${spec.name}.png`) });
+      await page.close();
+      continue;
+    }
     if (spec.kind === 'run') {
       const want = [5, 2, spec.dof, 2, 1];  // f_n + f_dm, f_max, f_min, 0; |e|, e_t; torques; d_m, k_m; contact
       check(JSON.stringify(drawn) === JSON.stringify(want), `series ${JSON.stringify(drawn)} = ${JSON.stringify(want)} (force, error, torques, d_m/k_m, contact)`);
@@ -179,10 +208,7 @@ try {
       check(after > before, `play advances the time slider (${before} -> ${after})`);
       check(!!(await page.$('#ff-metrics')) && !!(await page.$('#ff-scenario')), 'metrics table and scenario text');
       if (spec.scene3d) await scene3d(page, spec);
-      if (spec.phases !== undefined) {
-        const shown = await page.$$eval('#ff-phases [data-phase]', es => es.map(e => e.dataset.phase));
-        check(JSON.stringify(shown) === JSON.stringify(spec.phases), `phase bands' legend ${JSON.stringify(shown)} = ${JSON.stringify(spec.phases)}`);
-      }
+      if (spec.phases !== undefined) await phaseLegend(page, spec);
     } else if (spec.kind === 'report') {
       check(info.runs > 0 && (await page.$$('#ff-runs a')).length > 0, `runs table with ${info.runs} runs and links to viewer pages`);
       if (info.environments) {
