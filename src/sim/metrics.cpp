@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -70,6 +71,31 @@ double capsule_depth(const Surface& surface, const Eigen::Vector3d& a, const Eig
   return std::max({f_best, f1, f2}) + r;
 }
 
+// Whether the capsule a..b of radius r reaches into the solid (d + r > 0 somewhere on the axis,
+// d 1-Lipschitz), by bisection: a piece whose midpoint is farther out than its half-length is
+// pruned, the first point inside ends the search; pieces shorter than 2^-kSignLevels of the
+// link count as out (a graze of less than that). `seen` gets the largest d + r evaluated (a
+// lower bound of the depth). Few queries far from the part (one) and inside it (the first hit).
+constexpr int kSignLevels = 14;
+bool capsule_inside(const Surface& surface, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                    double r, SurfaceQuery& q, double& seen) noexcept {
+  const double len = (b - a).norm();
+  std::array<std::pair<double, int>, 2 * kSignLevels + 4> stack;  // (piece start, level)
+  int top = 0;
+  stack[top++] = {0.0, 0};
+  while (top > 0) {
+    const auto [lo, level] = stack[--top];
+    const double w = std::ldexp(1.0, -level);  // the piece's length, in link lengths
+    const double d = signed_distance(surface, a + (lo + 0.5 * w) * (b - a), q) + r;
+    seen = std::max(seen, d);
+    if (d > 0.0) return true;
+    if (d + 0.5 * w * len <= 0.0 || level >= kSignLevels) continue;
+    stack[top++] = {lo + 0.5 * w, level + 1};
+    stack[top++] = {lo, level + 1};
+  }
+  return false;
+}
+
 // Whether the solid is bounded (a disc, a ball, a closed mesh): no kind that extends without end
 // (a line, a plane, a heightfield, a cylinder) and outside the solid far away in each of the 26
 // directions of a cube's neighbours. A link below an unbounded solid (a robot's base under a
@@ -114,21 +140,35 @@ void MetricsAccumulator::set_links(const RobotModel& plant, const Surface& surfa
   link_checked_ = bounded_solid(surface, link_query_);
 }
 
+namespace {
+
+// link k of the n link points p as checked: its ends and radius; false: nothing to check (the
+// tool's link is its axis without the kToolZone where the tool touches by design)
+bool checked_link(const LinkPoints& p, int n, int k, const std::array<double, kMaxDof + 1>& radius,
+                  Eigen::Vector3d& a, Eigen::Vector3d& b, double& r) noexcept {
+  const auto u = static_cast<std::size_t>(k);
+  a = p[u];
+  b = p[u + 1];
+  r = radius[u];
+  if (k + 2 < n) return true;
+  const double len = (b - a).norm();
+  if (len <= MetricsAccumulator::kToolZone) return false;
+  b = a + (1.0 - MetricsAccumulator::kToolZone / len) * (b - a);
+  r = 0.0;
+  return true;
+}
+
+}  // namespace
+
 double MetricsAccumulator::deepest_link(const VectorQ& q, double need, int& link) const noexcept {
   LinkPoints p;
   const int n = link_plant_->link_points(q, p);
   double deepest = -HUGE_VAL;
   link = -1;
+  Eigen::Vector3d a, b;
+  double r = 0.0;
   for (int k = 0; k + 1 < n; ++k) {
-    const auto u = static_cast<std::size_t>(k);
-    Eigen::Vector3d a = p[u], b = p[u + 1];
-    double r = link_radius_[u];
-    if (k + 2 == n) {  // the tool's link: its axis, without the zone where the tool touches
-      const double len = (b - a).norm();
-      if (len <= kToolZone) continue;
-      b = a + (1.0 - kToolZone / len) * (b - a);
-      r = 0.0;
-    }
+    if (!checked_link(p, n, k, link_radius_, a, b, r)) continue;
     const double d = capsule_depth(*link_surface_, a, b, r, need, link_query_);
     if (d > deepest) deepest = d, link = k;
   }
@@ -141,13 +181,25 @@ double MetricsAccumulator::link_penetration(const VectorQ& q, int& link) const n
   return deepest_link(q, -HUGE_VAL, link);  // refined everywhere
 }
 
+// at every step only whether a link is inside (the link found inside last time first, the search
+// ending at the first point inside): link_depth_ keeps the deepest point seen, link_deepest_ the
+// last link found inside
 void MetricsAccumulator::add_links(const SimSample& s, double dt) noexcept {
-  int link = -1;
-  const double d = deepest_link(s.q, std::max(0.0, link_depth_), link);
-  if (!(d > 0.0)) return;
-  link_contact_ += dt;
-  if (link_first_t_ < 0.0) link_first_t_ = s.t;
-  if (d > link_depth_) link_depth_ = d, link_deepest_ = link;
+  LinkPoints p;
+  const int n = link_plant_->link_points(s.q, p);
+  Eigen::Vector3d a, b;
+  double r = 0.0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const int k = i == 0 ? std::max(0, link_deepest_) : (i <= link_deepest_ ? i - 1 : i);
+    if (!checked_link(p, n, k, link_radius_, a, b, r)) continue;
+    double seen = -HUGE_VAL;
+    if (!capsule_inside(*link_surface_, a, b, r, link_query_, seen)) continue;
+    link_contact_ += dt;
+    if (link_first_t_ < 0.0) link_first_t_ = s.t;
+    link_depth_ = std::max(link_depth_, seen);
+    link_deepest_ = k;
+    return;
+  }
 }
 
 MetricsAccumulator::MetricsAccumulator(double from, double f_dm, double f_max,
@@ -263,8 +315,9 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
     };
     m.warnings.push_back(fmt::format(
         "link contact: the arm passed through the workpiece for {:.4g} s of the run (first at "
-        "t = {:.4g} s; deepest the link from {} to {}, {:.3g} mm inside); the contact acts on "
-        "the tool only, so nothing pushed the link out: check the arm's pose against the part",
+        "t = {:.4g} s; the link from {} to {} last, at least {:.3g} mm inside); the contact "
+        "acts on the tool only, so nothing pushed the link out: check the arm's pose against the "
+        "part",
         link_contact_, link_first_t_, end(link_deepest_), end(link_deepest_ + 1),
         1e3 * link_depth_));
   }
@@ -294,8 +347,7 @@ Metrics MetricsAccumulator::finish(long steps, double wall_time_s) const {
   m.peak_force_t_s = peak_t_;
   m.metrics_from_s = from_;
   m.max_joint_speed_ratio = max_speed_ratio_;
-  // not checked (an unbounded solid, a plant without link points): null in metrics.json
-  m.link_contact_s = link_checked_ ? link_contact_ : std::numeric_limits<double>::quiet_NaN();
+  m.link_contact_s = link_contact_;  // 0 where nothing is checked (set_links)
   m.steps = steps;
   m.wall_time_s = wall_time_s;
   return m;

@@ -147,19 +147,29 @@ TEST(LinkContact, TimeAndWarningOverARun) {
     }
     return acc.finish(100, 0.0);
   };
-  // a plane bounds no part: the links are not checked (null), though the query answers above
-  EXPECT_TRUE(std::isnan(run(*wall).link_contact_s));
+  // a plane bounds no part: the links are not checked (0, no warning) though they are inside it
+  // (link 0 at x = 0 < 0.499 only when the wall faces the other way: flipped here)
+  const auto half_space = make_plane(Eigen::Vector3d(0.499, 0.0, 0.0), Eigen::Vector3d(1.0, 0.0, 0.0),
+                                     Solid::kInside);
+  EXPECT_GT(penetration(arm, *half_space, 0.0, link), 0.4);
+  // (the samples have no contact force: "no contact" warns in every run here)
+  const auto warned = [](const Metrics& m) {
+    bool w = false;
+    for (const auto& s : m.warnings) w = w || s.find("link contact") != std::string::npos;
+    return w;
+  };
+  const Metrics m_plane = run(*half_space);
+  EXPECT_EQ(m_plane.link_contact_s, 0.0);
+  EXPECT_FALSE(warned(m_plane));
   const auto far = make_sphere(Eigen::Vector3d(3.0, 0.0, 0.5), 0.3, Solid::kInside);
   const Metrics m_far = run(*far);
   EXPECT_EQ(m_far.link_contact_s, 0.0);
-  for (const auto& w : m_far.warnings) EXPECT_EQ(w.find("link contact"), std::string::npos) << w;
+  EXPECT_FALSE(warned(m_far));
 
   const auto ball = make_sphere(Eigen::Vector3d(0.2, 0.0, 0.5), 0.3, Solid::kInside);
   const Metrics m_in = run(*ball);
   EXPECT_NEAR(m_in.link_contact_s, 1.0, 1e-12);
-  bool warned = false;
-  for (const auto& w : m_in.warnings) warned = warned || w.find("link contact") != std::string::npos;
-  EXPECT_TRUE(warned);
+  EXPECT_TRUE(warned(m_in));
   EXPECT_NE(m_in.to_json().find("\"link_contact_s\": 1"), std::string::npos);
 }
 

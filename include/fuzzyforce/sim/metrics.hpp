@@ -47,10 +47,10 @@ struct Metrics {
   double max_joint_speed_ratio = 0.0;
   /// time (over the whole run) with a link of the arm inside the workpiece: a link's capsule
   /// (MetricsAccumulator::set_links) at a positive signed distance; the contact models act on
-  /// the tool only, so this is a collision nothing in the run pushes back on. 0 without
-  /// set_links; NaN (null) when set_links had nothing to check: a plant without link points, or
-  /// a solid without bounds (line, plane, heightfield, cylinder, a hole or a cavity), below which
-  /// a robot's base stands "inside" the model but not inside a real part.
+  /// the tool only, so this is a collision nothing in the run pushes back on. 0 where nothing is
+  /// checked: without set_links, for a plant without link points, and for a solid without bounds
+  /// (line, plane, heightfield, cylinder, a hole or a cavity), below which a robot's base stands
+  /// "inside" the model but not inside a real part.
   double link_contact_s = 0.0;
   long steps = 0;
   double wall_time_s = 0.0;
@@ -90,7 +90,7 @@ class MetricsAccumulator {
   /// plant.link_radius(k), else kDefaultLinkRadiusPerReach times the arm's reach at q = 0),
   /// tested against surface.query's signed distance; the last link, which carries the tool
   /// point, by its axis only and without the kToolZone next to the tool point (where the tool
-  /// touches by design). Both must outlive the accumulator. No check (link_contact_s NaN) for a
+  /// touches by design). Both must outlive the accumulator. No check (link_contact_s 0) for a
   /// plant without link points or an unbounded solid (Metrics::link_contact_s). Configure-time
   /// (allocates).
   void set_links(const RobotModel& plant, const Surface& surface, std::vector<double> radii = {});
@@ -138,7 +138,7 @@ class MetricsAccumulator {
   mutable SurfaceQuery link_query_;
   double link_contact_ = 0.0, link_depth_ = 0.0, link_first_t_ = -1.0;
   int link_deepest_ = -1;
-  bool link_checked_ = true;  ///< false: set_links found nothing to check (link_contact_s null)
+  bool link_checked_ = true;  ///< false: set_links found nothing to check (link_contact_s 0)
   VectorQ inv_speed_limit_;  ///< 1 / velocity limit per joint (0: none); empty: not set
   double max_speed_ratio_ = 0.0;
 };
