@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The HTML pages in a real browser (docs/viewer.md): headless Chromium (Debian's, installed here
 # when missing) driven by puppeteer-core (viewer/package-lock.json) opens the viewer page of the
-# paper's fuzzy run, of a 3-D run (Panda on a tilted plane, shortened), of a 100 s run at
+# paper's fuzzy run, of the four shipped 3-D runs (shortened), of a 100 s run at
 # dt = 1e-4 (load time), the report.html of a short reproduce, and the sweep.html of a small
 # margin sweep (written by `sweep`, and by `merge` from two shards); viewer/browser-test.mjs
 # checks them. Screenshots go to out/browser/; --update-screenshot (or UPDATE_SCREENSHOT=1 in the
@@ -42,14 +42,21 @@ mkdir -p "$out/scenarios"
 # the paper's fuzzy run as shipped
 "$bin" run scenarios/huang2003-fuzzy.yaml --out "$out/paper" > /dev/null
 "$bin" view "$out/paper" --out "$out/paper.html"
-# a 3-D run, shortened past the pulse at t = 2 s
-"$bin" run scenarios/panda-plane-circle.yaml --set simulation.duration=2.5 --out "$out/panda" > /dev/null
-"$bin" view "$out/panda" --out "$out/panda.html"
+# the four shipped 3-D scenarios cut to 3 s, past the pulse at t = 2 s (their pages measured: the
+# workpiece's share of the canvas, the path's pixels, the floor), two at a time beside the rest
+three_d() {
+  "$bin" run scenarios/$1.yaml --set simulation.duration=3 --out "$out/$1" > /dev/null
+  "$bin" view "$out/$1" --out "$out/$1.html" > /dev/null
+}
+(three_d panda-plane-circle && three_d ur5e-sphere-polish && three_d panda-heightfield-raster) &
+three_d_jobs=$!
+three_d ur5e-mesh-contour
 # a long run: 100 s at dt = 1e-4, a sample every step (1e6 rows); only its load time is reported
 "$bin" run scenarios/huang2003-fuzzy.yaml --set simulation.duration=100 --set output.sample_period=1.0e-4 \
   --out "$out/long" > /dev/null
 "$bin" view "$out/long" --out "$out/long.html"
 rm -f "$out/long/timeseries.csv"
+wait "$three_d_jobs"
 # a short reproduce (2.5 s runs: the pulse at 2 s and the margins, fewer seconds each)
 for f in impedance fuzzy; do
   sed 's/^  duration: 10.0/  duration: 2.5/' scenarios/huang2003-$f.yaml > "$out/scenarios/huang2003-$f.yaml"
@@ -84,9 +91,19 @@ cat > "$out/paper.json" <<JSON
 {"name": "paper", "file": "$out/paper.html", "kind": "run", "dof": 2,
  "screenshot": "${shot:-$out/paper-viewport.png}", "screenshot_frame": 0.2045}
 JSON
-cat > "$out/panda.json" <<JSON
-{"name": "panda", "file": "$out/panda.html", "kind": "run", "dof": 7}
+# the thresholds of the 3-D pages: docs/viewer.md "How it is tested" has the measurements
+# (every check on the Panda's page; on the others only the 3-D measurements: QUICK = true)
+scene3d() {  # NAME DOF QUICK
+  cat > "$out/$1.json" <<JSON
+{"name": "$1", "file": "$out/$1.html", "kind": "run", "dof": $2, "scene3d": true, "quick": $3,
+ "min_workpiece_share": 0.30, "min_path_pixels": 400}
 JSON
+}
+scene3d panda-plane-circle 7 false
+scene3d ur5e-sphere-polish 6 true
+scene3d panda-heightfield-raster 7 true
+scene3d ur5e-mesh-contour 6 true
+
 cat > "$out/long.json" <<JSON
 {"name": "long", "file": "$out/long.html", "kind": "run", "dof": 2}
 JSON
@@ -102,6 +119,8 @@ for s in sweep sweep-merged; do
  "sort_column": "contact.stiffness"}
 JSON
 done
-node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda.json "$out"/long.json \
+node viewer/browser-test.mjs "$modules" "$out" "$out"/paper.json "$out"/panda-plane-circle.json \
+  "$out"/ur5e-sphere-polish.json "$out"/panda-heightfield-raster.json "$out"/ur5e-mesh-contour.json \
+  "$out"/long.json \
   "$out"/report.json "$out"/report-run.json "$out"/sweep.json "$out"/sweep-merged.json
 echo "browser-test: $(( $(date +%s) - start )) s; screenshots in $out/"
