@@ -185,6 +185,14 @@ double MetricsAccumulator::link_penetration(const VectorQ& q, int& link) const n
 // ending at the first point inside): link_depth_ keeps the deepest point seen, link_deepest_ the
 // last link found inside
 void MetricsAccumulator::add_links(const SimSample& s, double dt) noexcept {
+  // at most one check per kLinkCheckPeriod of simulated time (the first sample always), which
+  // credits the time since the last check: a link entering the part is not a sub-millisecond
+  // event, and the check costs several surface queries
+  link_pending_ += dt;
+  if (link_checked_once_ && link_pending_ < kLinkCheckPeriod - 1e-12) return;
+  link_checked_once_ = true;
+  const double credit = link_pending_;
+  link_pending_ = 0.0;
   LinkPoints p;
   const int n = link_plant_->link_points(s.q, p);
   Eigen::Vector3d a, b;
@@ -194,7 +202,7 @@ void MetricsAccumulator::add_links(const SimSample& s, double dt) noexcept {
     if (!checked_link(p, n, k, link_radius_, a, b, r)) continue;
     double seen = -HUGE_VAL;
     if (!capsule_inside(*link_surface_, a, b, r, link_query_, seen)) continue;
-    link_contact_ += dt;
+    link_contact_ += credit;
     if (link_first_t_ < 0.0) link_first_t_ = s.t;
     link_depth_ = std::max(link_depth_, seen);
     link_deepest_ = k;

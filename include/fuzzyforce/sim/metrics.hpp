@@ -93,7 +93,8 @@ class MetricsAccumulator {
   /// Take the joints' velocity limits of `plant` for max_joint_speed_ratio (without this call
   /// it stays 0). Configure-time.
   void set_joint_speed_limits(const RobotModel& plant);
-  /// Check the arm's links against the workpiece at every sample (link_contact_s and a warning):
+  /// Check the arm's links against the workpiece every kLinkCheckPeriod (link_contact_s and a
+  /// warning):
   /// link k a capsule from link_points()[k] to [k + 1] of radius radii[k] (empty or NaN entries:
   /// plant.link_radius(k), else kDefaultLinkRadiusPerReach times the arm's reach at q = 0),
   /// tested against surface.query's signed distance; the last link, which carries the tool
@@ -111,6 +112,8 @@ class MetricsAccumulator {
   static constexpr double kDefaultLinkRadiusPerReach = 1.0 / 60.0;
   /// the stretch of the last link next to the tool point that is not checked, m
   static constexpr double kToolZone = 0.01;
+  /// the links are checked at most this often (simulated time, s; every step when dt is longer)
+  static constexpr double kLinkCheckPeriod = 1e-3;
   /// \param[in] s the state at the end of a step. \param[in] dt the step.
   void add(const SimSample& s, double dt) noexcept;
   Metrics finish(long steps, double wall_time_s) const;
@@ -148,6 +151,8 @@ class MetricsAccumulator {
   double link_contact_ = 0.0, link_depth_ = 0.0, link_first_t_ = -1.0;
   int link_deepest_ = -1;
   bool link_checked_ = true;  ///< false: set_links found nothing to check (link_contact_s 0)
+  bool link_checked_once_ = false;
+  double link_pending_ = 0.0;  ///< simulated time since the last check, s
   VectorQ inv_speed_limit_;  ///< 1 / velocity limit per joint (0: none); empty: not set
   double max_speed_ratio_ = 0.0;
 };
