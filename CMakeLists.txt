@@ -32,6 +32,10 @@ find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
+# the MuJoCo plant (plant.engine: mujoco, docs/plants.md): Debian's libmujoco-dev 2.2.2 (with
+# libqhull-dev and libgl-dev, scripts/deps.sh); tinyxml2 (urdfdom's parser) edits its XML
+find_package(mujoco REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 # Python bindings (python/, docs/python.md): on by default when Python 3 with its headers and
 # pybind11 are found. Debian's /usr/bin/python3 is preferred: numpy, pytest and matplotlib come
@@ -79,7 +83,8 @@ ff_layer(ff_trajectory AREA trajectory DEPS ff_geometry PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_control   AREA control    DEPS ff_model ff_fuzzy ff_schema PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_io        AREA io         DEPS ff_core PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_sim       AREA sim
-         DEPS ff_control ff_contact ff_geometry ff_trajectory ff_io PRIVATE_DEPS fmt::fmt)
+         DEPS ff_control ff_contact ff_geometry ff_trajectory ff_io
+         PRIVATE_DEPS fmt::fmt mujoco::mujoco tinyxml2::tinyxml2)
 ff_layer(ff_scenario  AREA scenario   DEPS ff_sim PRIVATE_DEPS fmt::fmt)
 ff_layer(ff_view      AREA view       DEPS ff_scenario
          PRIVATE_DEPS fmt::fmt urdfdom::urdfdom_model console_bridge::console_bridge)

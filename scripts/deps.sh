@@ -22,6 +22,9 @@ PACKAGES=(
   # URDF arms: urdfdom and its console_bridge (both find_package'd directly), urdfdom's headers
   # (urdf_model/model.h, found by tests/model/extra.cmake)
   liburdfdom-dev libconsole-bridge-dev liburdfdom-headers-dev
+  # the MuJoCo plant (plant.engine: mujoco): MuJoCo with qhull and OpenGL's headers (see below),
+  # tinyxml2 to edit its XML
+  libmujoco-dev libqhull-dev libgl-dev libtinyxml2-dev
   # the test suite and the benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # independent oracles of the tests and peers of the benchmarks: fuzzylite (fuzzy layer), KDL and

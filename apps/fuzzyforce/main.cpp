@@ -28,6 +28,7 @@
 #include "fuzzyforce/fuzzy/fll.hpp"
 #include "fuzzyforce/scenario/loader.hpp"
 #include "fuzzyforce/sim/build.hpp"
+#include "fuzzyforce/sim/mujoco.hpp"
 #include "fuzzyforce/sim/run.hpp"
 #include "fuzzyforce/view/run_view.hpp"
 #include "fuzzyforce/sweep/progress.hpp"
@@ -223,6 +224,15 @@ int cmd_fll(const std::string& path) {
   return 0;
 }
 
+// the MuJoCo model the scenario's plant runs on with plant.engine: mujoco (docs/plants.md)
+int cmd_mjcf(const std::string& path, const std::string& out, const std::vector<std::string>& sets) {
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(parse_override(s));
+  write_file_atomic(out, mujoco_scene(load_scenario(path, overrides)));
+  fmt::print("mjcf: {}\n", out);
+  return 0;
+}
+
 int cmd_robustness(const std::string& out, const std::string& scenarios, int jobs) {
   RobustnessOptions opt;
   opt.out_file = out;
@@ -283,6 +293,14 @@ int main(int argc, char** argv) {
   auto* fll = app.add_subcommand("fll", "print the scenario's rule base in fuzzylite's FLL format");
   fll->add_option("scenario", fll_path, "scenario YAML file with a fuzzy controller")->required();
 
+  std::string mjcf_path, mjcf_out;
+  std::vector<std::string> mjcf_sets;
+  auto* mjcf = app.add_subcommand(
+      "mjcf", "write the MuJoCo model (MJCF) the scenario's plant runs on plant.engine: mujoco");
+  mjcf->add_option("scenario", mjcf_path, "scenario YAML file")->required();
+  mjcf->add_option("--out", mjcf_out, "the MJCF file to write")->required();
+  mjcf->add_option("--set", mjcf_sets, "override a scenario key: key.path=value (repeatable)");
+
   DynamicsCommand dyn;
   add_dynamics_command(app, dyn);
   RobotCommand robot_opts;
@@ -322,6 +340,7 @@ int main(int argc, char** argv) {
     }
     if (*rob) return cmd_robustness(rob_out, rob_scen, rob_jobs);
     if (*fll) return cmd_fll(fll_path);
+    if (*mjcf) return cmd_mjcf(mjcf_path, mjcf_out, mjcf_sets);
     if (*ctrls) return cmd_controllers();
     if (*view) return cmd_view(view_dir, view_out);
     if (*dyn.app) return run_dynamics(dyn);

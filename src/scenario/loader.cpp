@@ -438,7 +438,16 @@ Scenario build(const Reader& r, const schema::TreeNode& root_node) {
   std::size_t dof = 0;  // the arm's joints: the length of every per-joint list
   s.robot = read_robot(r, r.child(root, "robot"), dof);
   const Field plant = r.child(root, "plant");
-  s.plant_given = plant.node != nullptr;
+  // plant.engine alone (--set plant.engine=mujoco on a scenario without a plant) changes the
+  // physics, not the arm: the plant is then robot's, as without the section
+  const Field engine = plant.node ? r.child(plant, "engine") : Field{};
+  if (engine.node) {
+    s.plant_engine = r.choice(engine, {"fuzzyforce", "mujoco"}) == 1 ? PlantEngine::kMujoco
+                                                                     : PlantEngine::kFuzzyforce;
+  }
+  const bool engine_only = plant.node && plant.node->kind == schema::TreeNode::Kind::kMap &&
+                           engine.node && plant.node->entries.size() == 1;
+  s.plant_given = plant.node != nullptr && !engine_only;
   s.plant = s.plant_given ? read_plant(r, plant, s.robot, dof) : s.robot;
   s.surface = read_surface(r, r.child(root, "surface"));
   s.contact = read_contact(r, r.child(root, "contact"));

@@ -71,8 +71,8 @@ void read_arm(const Reader& r, const Field& f, bool partial, RobotSpec& spec) {
 const KeySet kPlanarKeys{"planar_2link",
                          {"type", "link_lengths", "masses", "com", "inertias", "gravity"}};
 const KeySet kUrdfKeys{"urdf", {"type", "file", "base", "tip", "task", "tool", "payload", "gravity"}};
-const std::vector<std::string_view> kUrdfPlantKeys{"file", "tool", "payload", "gravity",
-                                                   "joint_dynamics"};
+const std::vector<std::string_view> kUrdfPlantKeys{"engine", "file", "tool", "payload",
+                                                   "gravity", "joint_dynamics"};
 const std::vector<std::string_view> kTasks{"planar", "position", "pose"};
 // largest URDF read (the shipped ones are below 30 kB; a URDF refers to its meshes by name)
 constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{16} << 20;
@@ -380,8 +380,8 @@ void read_torque_limits(const Reader& r, const Field& f, const std::vector<Chain
 // plant: the true arm (paper Remark 3), robot with the given keys replaced
 RobotSpec read_plant(const Reader& r, const Field& f, const RobotSpec& robot, std::size_t dof) {
   if (robot.type == "urdf") return read_urdf_plant(r, f, robot, dof);
-  static const std::vector<std::string_view> kKeys{"link_lengths", "masses", "com", "inertias",
-                                                   "gravity"};
+  static const std::vector<std::string_view> kKeys{"engine", "link_lengths", "masses", "com",
+                                                   "inertias", "gravity"};
   check_plant_keys(r, f, kKeys, {"type"}, "the plant always has robot.type");
   RobotSpec spec = robot;
   read_arm(r, f, true, spec);

@@ -233,6 +233,7 @@ std::string Metrics::to_json() const {
   if (!safety_stop_reason.empty()) {
     out += fmt::format("  \"safety_stop_reason\": {},\n", json_literal(safety_stop_reason));
   }
+  out += fmt::format("  \"plant_engine\": {},\n", json_literal(plant_engine));
   out += fmt::format("  \"status\": {},\n", json_literal(status));
   out += fmt::format("  \"failure\": {}\n}}\n", json_literal(failure));
   return out;

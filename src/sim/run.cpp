@@ -78,6 +78,7 @@ Metrics run_scenario(const Scenario& sc, const RunOptions& opt,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   Metrics m = acc.finish(sim.step_index(), wall);
   m.warnings.insert(m.warnings.begin(), sim.warnings().begin(), sim.warnings().end());
+  m.plant_engine = to_string(sim.scenario().plant_engine);
   if (st != Status::kOk) {
     m.ok = false;
     m.status = "failed";

@@ -195,6 +195,8 @@ Status Simulator::evaluate_sized(double t, const VectorQ& q, const VectorQ& dq, 
   Status st = Status::kOk;
   if (constraint_ && contact_mode) {
     st = constraint_force(control_now, out);
+  } else if (mujoco_) {
+    st = respond_sized<N, M>(mujoco_contact(out), control_now, out);
   } else {
     const double vn = -sized<M>(out.normal).dot(sized<M>(out.xdot));
     st = respond_sized<N, M>(contact_->normal_force(out.delta, vn), control_now, out);
@@ -324,8 +326,9 @@ Status Simulator::step() noexcept {
   if (st_.k >= n_steps_) return Status::kOk;
   const bool continuous = control_every_ == 0;
   VectorQ q = st_.now.q, dq = st_.now.dq;
-  const Status st = contact_->can_open() ? step_with_events(continuous, q, dq)
-                                         : advance(dt_, continuous, st_.now, q, dq);
+  const Status st = mujoco_                ? mujoco_step(q, dq)
+                    : contact_->can_open() ? step_with_events(continuous, q, dq)
+                                           : advance(dt_, continuous, st_.now, q, dq);
   if (st != Status::kOk) {
     set_failure(st, "integrator stage");
     return st;

@@ -16,6 +16,7 @@
 #include "fuzzyforce/sim/simulator.hpp"
 #include "fuzzyforce/sim/start.hpp"
 #include "guarded_move.hpp"
+#include "mujoco_plant.hpp"
 
 namespace fuzzyforce {
 
@@ -135,7 +136,8 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   control_every_ =
       sc.simulation.control_period > 0.0 ? std::llround(sc.simulation.control_period / dt_) : 0;
   if (sc.simulation.control_period > 0.0 && control_every_ < 1) control_every_ = 1;
-  constraint_ = contact_->is_constraint();
+  // on MuJoCo's plant a rigid model is MuJoCo's own contact: no constraint of ours
+  constraint_ = contact_->is_constraint() && sc.plant_engine != PlantEngine::kMujoco;
   sensing_ = sc.sensor.active() || sc.controller.normal == NormalSource::kMeasuredForce;
   joints_sampled_ = sc.sensor.joints_sampled();
 
@@ -165,6 +167,10 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
   // controller reads the factor only with model_data, which control() sets per stage
   cin_.mass_factor = n > 2 ? &mass_factor_ : nullptr;
   st_.held_tau = VectorQ::Zero(n);
+  if (sc.plant_engine == PlantEngine::kMujoco) {
+    mujoco_ = std::make_unique<MujocoPlant>(sc);
+    mujoco_tau_ = VectorQ::Zero(n);
+  }
   end_q_ = VectorQ::Zero(n);
   end_dq_ = VectorQ::Zero(n);
   if (!sc.actuators.torque_limits.empty()) {
@@ -291,7 +297,7 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
   plant_->forward_kinematics(q, x0);
   surface_->query(x0, sq_);
   const ContactModelType cm = contact_->type();
-  if (contact_->is_constraint()) {
+  if (constraint_) {
     // a constraint holds only on the surface; a unilateral one may also start in flight
     if (sq_.distance > kOnSurfaceTol ||
         (!contact_->can_open() && std::abs(sq_.distance) > kOnSurfaceTol)) {
@@ -304,7 +310,7 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
   }
   // a compliant contact takes any depth, but a start deeper than the fault bound fails at the
   // first step as a "penetration beyond bound" of unknown cause: said here, with what to change
-  if (!contact_->is_constraint() && sq_.distance > sc_.simulation.max_penetration) {
+  if (!constraint_ && sq_.distance > sc_.simulation.max_penetration) {
     throw ScenarioError(fmt::format(
         "{}: initial: the tool starts {:.4g} mm inside the workpiece at t = 0, deeper than "
         "simulation.max_penetration = {:.4g} mm allows; start on or outside the surface: {}",
@@ -316,6 +322,7 @@ void Simulator::start(const VectorQ& q, const VectorQ& dq) {
               "with a trajectory on the surface"));
   }
   sensors_.reset(sq_.normal, q, dq);  // the estimate has the surface's rows
+  if (mujoco_) mujoco_->forward(q, dq, st_.held_tau);  // the contact the start evaluates
   begin_supervisor(x0);
   Status st = evaluate_mode(0.0, q, dq, true, 0.5 * dt_, st_.now, false);
   if (st == Status::kOk && sup_) {

@@ -383,6 +383,26 @@ void PrintTo(const SpatialCase& c, std::ostream* os) {
   *os << c.scenario << '/' << c.contact << '/' << c.controller;
 }
 
+// the allocations of `steps` steps of sim, and the step that failed (-1: none)
+struct CountedSteps {
+  long failed_at = -1, new_calls = 0, malloc_calls = 0;
+};
+
+CountedSteps count_steps(Simulator& sim, long steps) {
+  CountedSteps out;
+  AllocationCounter counter;
+  for (long k = 0; k < steps; ++k) {
+    if (sim.step() != Status::kOk) {
+      out.failed_at = k;
+      break;
+    }
+  }
+  counter.stop();
+  out.new_calls = counter.new_calls();
+  out.malloc_calls = counter.malloc_calls();
+  return out;
+}
+
 class SpatialStepAllocation : public ::testing::TestWithParam<SpatialCase> {};
 
 TEST_P(SpatialStepAllocation, ThousandStepsAllocateNothing) {
@@ -412,18 +432,10 @@ TEST_P(SpatialStepAllocation, ThousandStepsAllocateNothing) {
     o.push_back({"controller", "{type: fuzzy_rule_set_1, inertia: 1.2}"});
   }
   Simulator sim(load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml", o));
-  long failed_at = -1;
-  AllocationCounter counter;
-  for (long k = 0; k < 1000; ++k) {
-    if (sim.step() != Status::kOk) {
-      failed_at = k;
-      break;
-    }
-  }
-  counter.stop();
-  ASSERT_EQ(failed_at, -1) << sim.failure();
-  EXPECT_EQ(counter.new_calls(), 0);
-  EXPECT_EQ(counter.malloc_calls(), 0);
+  const CountedSteps c = count_steps(sim, 1000);
+  ASSERT_EQ(c.failed_at, -1) << sim.failure();
+  EXPECT_EQ(c.new_calls, 0);
+  EXPECT_EQ(c.malloc_calls, 0);
 }
 
 std::vector<SpatialCase> spatial_cases() {
@@ -450,6 +462,29 @@ INSTANTIATE_TEST_SUITE_P(EverySpatialScenario, SpatialStepAllocation,
                            return n;
                          });
 
+
+// the MuJoCo plant's step (plant.engine: mujoco, docs/plants.md): MuJoCo works in the arena and
+// stack mjData allocated at load, so after the constructor the step allocates nothing, on the
+// paper's arm and the Panda, with continuous and sampled control and with sensing on
+class MujocoStepAllocation : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MujocoStepAllocation, AllocatesNothingAfterLoad) {
+  const std::string file = std::string(FF_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml";
+  for (const char* period : {"0.0", "1.0e-3"}) {
+    const std::vector<Override> o{{"plant.engine", "mujoco"},
+                                  {"simulation.control_period", period},
+                                  {"sensor", "{force_noise: 0.05, force_cutoff: 200}"}};
+    Simulator sim(load_scenario(file, o));
+    const CountedSteps c = count_steps(sim, 1000);
+    ASSERT_EQ(c.failed_at, -1) << sim.failure();
+    EXPECT_GT(sim.sample().fn, 0.0) << GetParam() << " " << period;  // the contact ran too
+    EXPECT_EQ(c.new_calls, 0) << GetParam() << " " << period;
+    EXPECT_EQ(c.malloc_calls, 0) << GetParam() << " " << period;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoLinkAndPanda, MujocoStepAllocation,
+                         ::testing::Values("huang2003-fuzzy", "panda-plane-circle"));
 
 // the task supervisor's step (sim/supervisor.hpp): from a standoff through the approach, the
 // contact, the ramp, tracking, a pulse that opens the contact, the brake and the re-approach,

@@ -56,6 +56,7 @@ struct Metrics {
   long reapproaches = 0;  ///< approaches after a loss
   std::array<double, kPhaseCount> phase_s{};  ///< time in each Phase, s (index: the Phase)
   bool ok = true;
+  std::string plant_engine = "fuzzyforce";  ///< plant.engine of the run: fuzzyforce | mujoco
   std::string status = "ok";  ///< ok | failed | safety_stop | no_contact (docs/outputs.md)
   std::string failure;        ///< why, when failed or no_contact
   std::string safety_stop_reason;  ///< the limit, its value, its bound and the time (safety_stop)

@@ -41,6 +41,7 @@
 namespace fuzzyforce {
 
 class GuardedMove;
+class MujocoPlant;
 class SupervisedLaw;
 
 /// Everything known at one instant of the simulation (one integrator stage or a step boundary).
@@ -192,6 +193,11 @@ class Simulator {
   void begin_supervisor(const VectorX& x0);
   SupervisorObservation observation(const SimSample& s) const noexcept;
   Status supervise_step(double t1, double t_dist) noexcept;
+  // the MuJoCo plant (plant.engine mujoco, sim/mujoco.hpp): one mj_step of dt with the held
+  // torque and J^T of the disturbance, and the tool's contact at MuJoCo's state (its normal and
+  // penetration into `out`, its normal force returned); src/sim/mujoco_step.cpp
+  Status mujoco_step(VectorQ& q, VectorQ& dq) noexcept;
+  double mujoco_contact(SimSample& out) const noexcept;
 
   Scenario sc_;
   std::shared_ptr<const RobotModel> plant_;
@@ -239,6 +245,8 @@ class Simulator {
   std::unique_ptr<SupervisedLaw> law_box_;  // the scenario's law or guard_, as the phase says
   Controller* law_ = nullptr;  // what the step calls: controller_, or law_box_ when supervised
   Eigen::Vector3d payload_w_ = Eigen::Vector3d::Zero();  // the weight the law removes, N
+  std::unique_ptr<MujocoPlant> mujoco_;  // null on our engine: the step is as before
+  VectorQ mujoco_tau_;                   // the generalized force MuJoCo's step holds, N m
 };
 
 }  // namespace fuzzyforce

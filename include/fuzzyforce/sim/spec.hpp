@@ -153,15 +153,27 @@ struct MetricsSpec {
   double from = 0.0;  ///< s; metrics over t >= from
 };
 
+/// plant.engine: which physics integrates the arm, the workpiece and the contact (docs/plants.md).
+/// kMujoco: MuJoCo's (src/sim/mujoco_plant.hpp); the controller, sensors, zero-order hold,
+/// disturbances, torque limits and the task supervisor stay this library's.
+enum class PlantEngine { kFuzzyforce, kMujoco };
+
+/// Scenario name of an engine ("fuzzyforce", "mujoco").
+constexpr const char* to_string(PlantEngine e) noexcept {
+  return e == PlantEngine::kMujoco ? "mujoco" : "fuzzyforce";
+}
+
 /// A whole validated scenario.
 struct Scenario {
   std::string name;
   std::string source;  ///< file it came from (for messages)
   RobotSpec robot;  ///< the controller's nominal model (and the plant unless `plant` is given)
   /// plant: the true arm (paper Remark 3); the loader fills every field, taking robot's values
-  /// for the keys plant does not set. plant_given is false when the scenario has no plant key.
+  /// for the keys plant does not set. plant_given is false when the scenario has no plant key
+  /// or a plant section with no key but `engine` (the plant is then robot's arm).
   RobotSpec plant;
   bool plant_given = false;
+  PlantEngine plant_engine = PlantEngine::kFuzzyforce;  ///< plant.engine
   SurfaceSpec surface;
   ContactSpec contact;
   TrajectorySpec trajectory;
