@@ -480,8 +480,8 @@ MujocoContactMap mujoco_contact_map(const ContactSpec& c, double f_desired, doub
   }
   if (c.friction.coefficient > 0.0) {
     no("contact.friction: not yet on the mujoco engine: MuJoCo 2.2's soft friction rows take "
-       "the normal row's damping (no solreffriction), so Coulomb's law cannot be mapped; set "
-       "contact.friction.coefficient: 0");
+       "the normal row's damping (it has no solreffriction), so Coulomb's law cannot be mapped "
+       "(set contact.friction.coefficient: 0 for the frictionless contact)");
   }
   if (!(std::isfinite(inv_weight) && inv_weight > 0.0)) {
     no(fmt::format("plant.engine: mujoco: the tool's body has no inverse weight ({})", inv_weight));

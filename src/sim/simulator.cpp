@@ -193,10 +193,11 @@ Status Simulator::evaluate_sized(double t, const VectorQ& q, const VectorQ& dq, 
   out.loop_iterations = 0;
   out.loop_residual = 0.0;
   Status st = Status::kOk;
-  if (constraint_ && contact_mode) {
-    st = constraint_force(control_now, out);
-  } else if (mujoco_) {
-    st = respond_sized<N, M>(mujoco_contact(out), control_now, out);
+  if (special_contact_ && (contact_mode || mujoco_)) {
+    // a closed rigid constraint, or MuJoCo's contact at this state (its force, penetration and
+    // normal)
+    st = mujoco_ ? respond(mujoco_contact(out), control_now, out)
+                 : constraint_force(control_now, out);
   } else {
     const double vn = -sized<M>(out.normal).dot(sized<M>(out.xdot));
     st = respond_sized<N, M>(contact_->normal_force(out.delta, vn), control_now, out);

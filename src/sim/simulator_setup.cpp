@@ -171,6 +171,7 @@ Simulator::Simulator(const Scenario& sc, std::unique_ptr<Controller> user_contro
     mujoco_ = std::make_unique<MujocoPlant>(sc);
     mujoco_tau_ = VectorQ::Zero(n);
   }
+  special_contact_ = constraint_ || mujoco_;
   end_q_ = VectorQ::Zero(n);
   end_dq_ = VectorQ::Zero(n);
   if (!sc.actuators.torque_limits.empty()) {

@@ -432,10 +432,10 @@ TEST_P(SpatialStepAllocation, ThousandStepsAllocateNothing) {
     o.push_back({"controller", "{type: fuzzy_rule_set_1, inertia: 1.2}"});
   }
   Simulator sim(load_scenario(std::string(FF_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml", o));
-  const CountedSteps c = count_steps(sim, 1000);
-  ASSERT_EQ(c.failed_at, -1) << sim.failure();
-  EXPECT_EQ(c.new_calls, 0);
-  EXPECT_EQ(c.malloc_calls, 0);
+  const CountedSteps counted = count_steps(sim, 1000);
+  ASSERT_EQ(counted.failed_at, -1) << sim.failure();
+  EXPECT_EQ(counted.new_calls, 0);
+  EXPECT_EQ(counted.malloc_calls, 0);
 }
 
 std::vector<SpatialCase> spatial_cases() {

@@ -213,6 +213,7 @@ class Simulator {
   bool sensing_ = false;    // the controller reads the sensors (not the true state)
   bool joints_sampled_ = false;  // ... and its joint signals are sampled and held (sensing.hpp)
   bool constraint_ = false; // contact_->is_constraint(), asked once
+  bool special_contact_ = false;  // constraint_ or the MuJoCo plant: evaluate's one test
   int space_ = 0;           // position rows of the task = the surface's dimension
   bool planar_2x2_ = false; // 2 joints and 2 task rows: the fixed-size paths of the step
   bool friction_ = false;   // contact_->has_friction(), asked once
