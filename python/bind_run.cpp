@@ -30,6 +30,7 @@ py::dict metrics_dict(const Metrics& m) {
   }
   if (!m.warnings.empty()) d["warnings"] = m.warnings;
   if (!m.safety_stop_reason.empty()) d["safety_stop_reason"] = m.safety_stop_reason;
+  d["plant_engine"] = m.plant_engine;
   d["status"] = m.status;
   d["failure"] = m.failure;
   return d;

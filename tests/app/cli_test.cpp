@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "fuzzyforce/control/registry.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -174,4 +175,35 @@ TEST(Cli, ControllersListsEveryKindOfTheRegistry) {
     }
   }
   EXPECT_EQ(count_lines(r.out), 3 * static_cast<int>(fuzzyforce::controller_kinds().size()));
+}
+
+// `fuzzyforce mjcf` (docs/plants.md): the MuJoCo model of the scenario's plant, with the tool,
+// the workpiece and the mapped contact, written to --out (tests/plant loads it in MuJoCo); what
+// MuJoCo's plant cannot represent is one error line and exit 2; a run on it says its engine
+TEST(Cli, MjcfWritesTheMujocoModelAndRunsOnIt) {
+  const fs::path dir = fs::temp_directory_path() / "ff_cli_mjcf";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path xml = dir / "scene.xml";
+  const Result r = run("mjcf " + scenario("panda-plane-circle.yaml") + " --out " + xml.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string text = fuzzyforce::testing::read_text(xml);
+  EXPECT_EQ(text.rfind("<mujoco", 0), 0u) << text.substr(0, 200);
+  for (const char* part : {"integrator=\"RK4\"", "name=\"panda_joint7\"", "name=\"ff_tool\"",
+                           "name=\"ff_workpiece\" type=\"plane\"", "solref=\"-"}) {
+    EXPECT_NE(text.find(part), std::string::npos) << part;
+  }
+  const Result mesh =
+      run("mjcf " + scenario("ur5e-mesh-contour.yaml") + " --out " + (dir / "m.xml").string());
+  EXPECT_EQ(mesh.code, 2);
+  EXPECT_EQ(count_lines(mesh.out), 1) << mesh.out;
+  EXPECT_NE(mesh.out.find("surface.type: mesh"), std::string::npos) << mesh.out;
+  EXPECT_FALSE(fs::exists(dir / "m.xml"));
+  const Result on = run("run " + scenario("huang2003-fuzzy.yaml") +
+                        " --set plant.engine=mujoco --set simulation.duration=0.6 --out " +
+                        (dir / "run").string());
+  ASSERT_EQ(on.code, 0) << on.out;
+  const std::string metrics = fuzzyforce::testing::read_text(dir / "run" / "metrics.json");
+  EXPECT_NE(metrics.find("\"plant_engine\": \"mujoco\""), std::string::npos) << metrics;
+  fs::remove_all(dir);
 }

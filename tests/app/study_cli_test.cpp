@@ -13,6 +13,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "support/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,13 +38,6 @@ Result study(const std::string& args, const fs::path& err_file) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(StudyCli, UnidirectionalWritesTheCsvAndTheMarkdownItPrints) {
   const fs::path dir = fs::temp_directory_path() / "ff_study_cli";
   fs::remove_all(dir);
@@ -54,9 +49,9 @@ TEST(StudyCli, UnidirectionalWritesTheCsvAndTheMarkdownItPrints) {
                              (dir / "out").string() + "'",
                          dir / "stderr.txt");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string csv = read(dir / "out" / "study.csv");
+  const std::string csv = fuzzyforce::testing::read_text(dir / "out" / "study.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 72);  // header + 6 x 6 x 2 cells
-  EXPECT_EQ(read(dir / "out" / "study.md"), r.out);
+  EXPECT_EQ(fuzzyforce::testing::read_text(dir / "out" / "study.md"), r.out);
   EXPECT_NE(r.out.find("one imperfection at a time"), std::string::npos);
   EXPECT_EQ(r.err, std::string(72, '.') + "\n");
   fs::remove_all(dir);

@@ -20,6 +20,8 @@
 #include "fuzzyforce/sim/mujoco.hpp"
 #include "fuzzyforce/sim/simulator.hpp"
 #include "support/paper_scenario.hpp"
+#include "support/random_urdf.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fuzzyforce {
 namespace {
@@ -127,6 +129,50 @@ TEST(MujocoFreeMotion, VendorPandaEqualsOurEngine) {
                                      {"metrics.from", "0"}});
   const std::vector<double> tau{0.5, -1.0, 0.3, 0.8, -0.2, 0.4, 0.1};
   expect_free_motion_agrees(sc, tau, 0.1, "vendor Panda, 0.5 s");
+}
+
+// seeded random chains (tests/support/random_urdf.hpp: revolute, continuous and prismatic
+// joints, default axes, massive fixed links folded into their parents, a massive tip) through
+// MuJoCo's URDF importer: the same free motion as our SerialChain
+TEST(MujocoFreeMotion, RandomChainsEqualOurEngine) {
+  const testing::TempDir dir;
+  for (std::uint64_t seed : {11u, 12u, 13u, 14u, 15u, 16u}) {
+    testing::RandomUrdfOptions opt;
+    opt.force_prismatic = seed % 2 == 0;
+    const testing::RandomUrdf u = testing::random_urdf(seed, opt);
+    Scenario sc = testing::paper_scenario(ContactModelType::kKelvinVoigt, 0.3);
+    sc.disturbances.clear();
+    sc.robot.type = "urdf";
+    sc.robot.file = dir.write("chain" + std::to_string(seed) + ".urdf", u.xml);
+    sc.robot.base = u.base;
+    sc.robot.tip = u.tip;
+    sc.robot.task = TaskKind::kPosition;
+    sc.robot.gravity = {0.0, 0.0, -9.81};
+    sc.plant = sc.robot;
+    sc.surface = SurfaceSpec{};
+    sc.surface.type = "plane";
+    sc.surface.point = {0.0, 0.0, -100.0};  // far below: no contact
+    sc.surface.normal = {0.0, 0.0, 1.0};
+    // start mid-range, the reference held at the tool's start
+    VectorQ q0(u.dof);
+    sc.initial.q.clear();
+    for (int i = 0; i < u.dof; ++i) {
+      const auto [lo, hi] = u.range[static_cast<std::size_t>(i)];
+      q0[i] = 0.5 * (lo + hi);
+      sc.initial.q.push_back(q0[i]);
+    }
+    sc.initial.at_reference = false;
+    sc.initial.q_rest = sc.initial.q;
+    VectorX x0;
+    make_robot(sc.robot)->forward_kinematics(q0, x0);
+    sc.trajectory = TrajectorySpec{};
+    sc.trajectory.type = TrajectoryType::kHold;
+    sc.trajectory.point = {x0[0], x0[1], x0[2]};
+    sc.metrics.from = 0.0;
+    std::vector<double> tau(static_cast<std::size_t>(u.dof), 0.05);
+    expect_free_motion_agrees(sc, tau, 1e-3,
+                              ("random chain " + std::to_string(seed) + ", 0.3 s").c_str());
+  }
 }
 
 // A steady press on a line (the paper's arm, no gravity): the tool pushed along -n with f, the

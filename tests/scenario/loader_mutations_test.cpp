@@ -98,19 +98,19 @@ const Mutation kModelMutations[] = {
      "(did you mean 'gravity'?)"},
     // plant: any subset of robot's keys, the rest taken from robot
     {"plant_scalar", "plant", "*", "plant: 5\n", "plant",
-     "expected a map with any of link_lengths, masses, com, inertias, gravity, found 5"},
+     "expected a map with any of engine, link_lengths, masses, com, inertias, gravity, found 5"},
     {"plant_null", "plant", "*", "plant:\n", "plant", "found nothing (null)"},
     {"plant_list", "plant", "*", "plant: [0.1, 0.1]\n", "plant", "found a list of 2 items"},
     {"plant_empty", "plant", "*", "plant: {}\n", "plant",
-     "expected at least one of link_lengths, masses, com, inertias, gravity (the robot keys to "
-     "change), found an empty map"},
+     "expected at least one of engine, link_lengths, masses, com, inertias, gravity (the robot "
+     "keys to change), found an empty map"},
     {"plant_misspelt", "plant", "plant:", "plnat:", "plnat", "(did you mean 'plant'?)"},
     {"plant_type", "plant", "  masses:", "  type: planar_2link\n  masses:", "plant.type",
-     "unknown key, expected one of link_lengths, masses, com, inertias, gravity (the plant always "
-     "has robot.type)"},
+     "unknown key, expected one of engine, link_lengths, masses, com, inertias, gravity (the "
+     "plant always has robot.type)"},
     {"plant_unknown_key", "plant", "  masses:", "  mass: [1, 1]\n  masses:", "plant.mass",
-     "unknown key, expected one of link_lengths, masses, com, inertias, gravity (did you mean "
-     "'masses'?)"},
+     "unknown key, expected one of engine, link_lengths, masses, com, inertias, gravity (did you "
+     "mean 'masses'?)"},
     {"plant_masses_zero", "plant", "masses: [0.12, 0.1]", "masses: [0.12, 0]", "plant.masses[1]",
      "expected a number > 0 (kg), found 0"},
     {"plant_masses_nan", "plant", "masses: [0.12, 0.1]", "masses: [.nan, 0.1]", "plant.masses[0]",

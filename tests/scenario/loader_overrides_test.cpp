@@ -171,12 +171,12 @@ TEST(Overrides, NewSectionsOnShippedScenario) {
                 "simulation.dt)) = [0, 5000) (Hz), found 6000");
   EXPECT_EQ(file_error_of(path, {parse_override("plant={}")}),
             path +
-                ": plant (from --set): expected at least one of link_lengths, masses, com, "
-                "inertias, gravity (the robot keys to change), found an empty map");
+                ": plant (from --set): expected at least one of engine, link_lengths, masses, "
+                "com, inertias, gravity (the robot keys to change), found an empty map");
   EXPECT_EQ(file_error_of(path, {parse_override("plant.type=planar_2link")}),
             path +
-                ": plant.type (from --set): unknown key, expected one of link_lengths, masses, "
-                "com, inertias, gravity (the plant always has robot.type)");
+                ": plant.type (from --set): unknown key, expected one of engine, link_lengths, "
+                "masses, com, inertias, gravity (the plant always has robot.type)");
   EXPECT_EQ(file_error_of(path, {parse_override("actuators.torque_limits=[8]")}),
             path +
                 ": actuators.torque_limits (from --set): expected a list of 2 numbers > 0 (N "

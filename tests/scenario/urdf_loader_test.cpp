@@ -299,8 +299,8 @@ TEST(UrdfLoader, Planar2LinkKeepsItsKeysAndTakesQRest) {
   EXPECT_EQ(s.initial.q_rest, (std::vector<double>{0.1, 0.1}));
   const int plant_line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   EXPECT_EQ(error_of(folder, text + "plant: {file: arms/panda.urdf}\n"),
-            fmt::format("{}:{}: plant.file: unknown key, expected one of link_lengths, masses, "
-                        "com, inertias, gravity",
+            fmt::format("{}:{}: plant.file: unknown key, expected one of engine, link_lengths, "
+                        "masses, com, inertias, gravity",
                         folder.scenario(), plant_line));
   EXPECT_EQ(error_of(folder, replace_once(text, "  inertias: [0.3, 0.3]\n",
                                           "  inertias: [0.3, 0.3]\n  base: base\n")),
@@ -506,7 +506,7 @@ TEST(UrdfLoader, PlantErrors) {
   const std::string text = scenario_text(kPanda, "pose");
   const int plant_line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   const std::string src = folder.scenario() + ":" + std::to_string(plant_line + 1) + ": ";
-  const std::string keys = "file, tool, payload, gravity, joint_dynamics";
+  const std::string keys = "engine, file, tool, payload, gravity, joint_dynamics";
   EXPECT_EQ(error_of(folder, text + "plant:\n  base: panda_link1\n"),
             src + "plant.base: unknown key, expected one of " + keys +
                 " (the plant always has robot.type, robot.base, robot.tip and robot.task)");
