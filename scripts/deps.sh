@@ -22,17 +22,17 @@ PACKAGES=(
   # URDF arms: urdfdom and its console_bridge (both find_package'd directly), urdfdom's headers
   # (urdf_model/model.h, found by tests/model/extra.cmake)
   liburdfdom-dev libconsole-bridge-dev liburdfdom-headers-dev
-  # the MuJoCo plant (plant.engine: mujoco): MuJoCo with qhull and OpenGL's headers (see below),
-  # tinyxml2 to edit its XML
+  # the MuJoCo plant (plant.engine: mujoco, find_package'd directly): MuJoCo with qhull and
+  # OpenGL's headers (Debian's mujocoConfig.cmake calls find_dependency(OpenGL) and reports
+  # MuJoCo as not found without them; libmujoco-dev does not depend on them), tinyxml2 to edit
+  # its XML
   libmujoco-dev libqhull-dev libgl-dev libtinyxml2-dev
   # the test suite and the benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # independent oracles of the tests and peers of the benchmarks: fuzzylite (fuzzy layer), KDL and
-  # kdl_parser with tinyxml's header (dynamics, URDF chains), MuJoCo with qhull (dynamics, URDF
-  # import) and OpenGL's headers: Debian's mujocoConfig.cmake calls find_dependency(OpenGL) and
-  # reports MuJoCo as not found without them (libmujoco-dev does not depend on them)
+  # kdl_parser with tinyxml's header (dynamics, URDF chains); MuJoCo (dynamics, URDF import) is
+  # above, a dependency of the library itself
   libfuzzylite-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev
-  libmujoco-dev libqhull-dev libgl-dev
   # figures (pngcairo and svg terminals, no display)
   gnuplot-nox
   # the libFuzzer build (scripts/fuzz.sh) and LeakSanitizer's clang runtime
