@@ -193,8 +193,11 @@ Status Simulator::evaluate_sized(double t, const VectorQ& q, const VectorQ& dq, 
   out.loop_iterations = 0;
   out.loop_residual = 0.0;
   Status st = Status::kOk;
-  if (constraint_ && contact_mode) {
-    st = constraint_force(control_now, out);
+  if (special_contact_ && (contact_mode || mujoco_)) {
+    // a closed rigid constraint, or MuJoCo's contact at this state (its force, penetration and
+    // normal)
+    st = mujoco_ ? respond(mujoco_contact(out), control_now, out)
+                 : constraint_force(control_now, out);
   } else {
     const double vn = -sized<M>(out.normal).dot(sized<M>(out.xdot));
     st = respond_sized<N, M>(contact_->normal_force(out.delta, vn), control_now, out);
@@ -324,8 +327,9 @@ Status Simulator::step() noexcept {
   if (st_.k >= n_steps_) return Status::kOk;
   const bool continuous = control_every_ == 0;
   VectorQ q = st_.now.q, dq = st_.now.dq;
-  const Status st = contact_->can_open() ? step_with_events(continuous, q, dq)
-                                         : advance(dt_, continuous, st_.now, q, dq);
+  const Status st = mujoco_                ? mujoco_step(q, dq)
+                    : contact_->can_open() ? step_with_events(continuous, q, dq)
+                                           : advance(dt_, continuous, st_.now, q, dq);
   if (st != Status::kOk) {
     set_failure(st, "integrator stage");
     return st;
