@@ -270,6 +270,19 @@ CellResult run_cell(const CellDef& cell, const std::string& trace_path) {
     r.margin_bracketed = mr.bracketed;
     r.margin_runs = mr.runs;
     if (mr.failed) note_failure(r, "margin", "a trial run failed");
+    // the same search with the pulse at the other poses (a contact that opens with no pulse
+    // opens there too: 0)
+    double* at[] = {nullptr, &r.margin_t4_2_N, &r.margin_t5_5_N};
+    r.margin_min_N = r.margin_N;
+    for (std::size_t i = 1; i < std::size(kPulsePoses); ++i) {
+      Scenario moved = sc;
+      for (auto& d : moved.disturbances) d.start += kPulsePoses[i] - kPulsePoses[0];
+      const MarginResult mi = mr.opens_without_disturbance ? mr : contact_margin(moved);
+      if (mi.failed) note_failure(r, "margin", fmt::format("a trial run at t = {} s failed",
+                                                           kPulsePoses[i]));
+      *at[i] = mi.opens_without_disturbance ? 0.0 : mi.margin;
+      r.margin_min_N = std::min(r.margin_min_N, *at[i]);
+    }
     const Metrics p = run_scenario(sc);
     if (!p.ok) note_failure(r, "printed pulse", p.failure);
     r.pulse_separations = p.separations;
@@ -287,6 +300,7 @@ const std::vector<std::string>& cell_columns() {
   static const std::vector<std::string> c{
       "arm", "controller", "type", "gains", "contact", "condition",
       "margin_N", "opens_without_pulse", "margin_bracketed", "margin_runs",
+      "margin_t4_2_N", "margin_t5_5_N", "margin_min_N",
       "separations", "contact_lost_s", "rms_force_error_N", "peak_force_N", "peak_over_fmax_N",
       "over_max_s", "stable", "early_envelope_N", "late_envelope_N",
       "limit_cycle", "limit_cycle_amplitude_N", "limit_cycle_period_s",
@@ -304,7 +318,8 @@ std::string row_line(std::size_t index, const CellDef& d, const CellResult& r) {
   std::vector<std::string> f{
       fmt::format("{}", index), d.arm, d.controller, d.type, d.gains, d.contact, d.condition,
       n(r.margin_N), b(r.opens_without_pulse), b(r.margin_bracketed),
-      fmt::format("{}", r.margin_runs), fmt::format("{}", r.separations), n(r.contact_lost_s),
+      fmt::format("{}", r.margin_runs), n(r.margin_t4_2_N), n(r.margin_t5_5_N),
+      n(r.margin_min_N), fmt::format("{}", r.separations), n(r.contact_lost_s),
       n(r.rms_force_error_N), n(r.peak_force_N), n(r.peak_over_fmax_N), n(r.over_max_s),
       b(r.stability.stable), n(r.stability.early_N), n(r.stability.late_N),
       b(r.limit_cycle), n(r.limit_cycle_amplitude_N), n(r.limit_cycle_period_s),

@@ -95,7 +95,7 @@ struct RankMetric {
 };
 const std::vector<RankMetric>& rank_metrics() {
   static const std::vector<RankMetric> m{
-      {"margin_N", "contact-retention margin", true},
+      {"margin_min_N", "contact-retention margin (smallest of the three pulse poses)", true},
       {"contact_lost_s", "time out of contact with no pulse", false},
       {"rms_force_error_N", "RMS normal-force error", false},
       {"peak_over_fmax_N", "peak force over f_max", false},
@@ -312,6 +312,14 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
       table("Contact-retention margin (N): the smallest outward pulse (t = 2 s, 0.06 s) that "
             "opens the contact; 0 (opens): it opens with no pulse",
             [&](const auto& r) { return margin_text(t, r); });
+      table("Margin at the three pulse poses (N): the pulse at t = 2 / 4.2 / 5.5 s, and their "
+            "minimum (ranked)",
+            [&](const auto& r) {
+              if (t.at(r, "opens_without_pulse") == "1") return std::string("0 (opens)");
+              return fmt::format("{} / {} / {}; **{}**", num(t.num(r, "margin_N")),
+                                 num(t.num(r, "margin_t4_2_N")), num(t.num(r, "margin_t5_5_N")),
+                                 num(t.num(r, "margin_min_N")));
+            });
       table("No pulse: separations / time out of contact (s)", [&](const auto& r) {
         return fmt::format("{} / {}", t.at(r, "separations"), num(t.num(r, "contact_lost_s")));
       });
@@ -365,7 +373,7 @@ std::string arena_markdown(const std::vector<std::vector<std::string>>& rows,
   md += "## Ranking\n\n";
   md += "Per arm and condition, over the tuned entries: on every contact model each metric ranks "
         "the controllers (1 = best; ties share the best rank; a failed cell is the worst): "
-        "margin (higher is better), time out of contact with no pulse, RMS normal-force error, "
+        "margin (the smallest of the three pulse poses; higher is better), time out of contact with no pulse, RMS normal-force error, "
         "peak force over f_max, time out of contact under the printed pulse, first-contact "
         "overshoot (lower is better) and stability (stable is better). The score is the mean "
         "rank over all of them; entries with the same score share a place.\n\n";

@@ -81,6 +81,10 @@ std::vector<ArenaController> arena_controllers(const std::string& tuned_dir,
 std::vector<CellDef> arena_cells(const ArenaOptions& options,
                                  std::vector<std::string>* warnings = nullptr);
 
+/// The pulse's start times at which a cell's margin is searched (s): the printed pulse's, then
+/// two more poses along the path.
+inline constexpr double kPulsePoses[] = {2.0, 4.2, 5.5};
+
 /// What a cell measures (docs/arena/README.md defines each).
 struct CellResult {
   // margin (sim/margin.hpp, default MarginOptions)
@@ -88,6 +92,11 @@ struct CellResult {
   bool opens_without_pulse = false;
   bool margin_bracketed = true;      ///< false: no opening up to 4096 N (margin_N = inf)
   int margin_runs = 0;
+  /// the margin with the pulse moved to the other poses of kPulsePoses (t = 4.2 s, 5.5 s: the
+  /// arm elsewhere on its path, another apparent mass), and the smallest of the three
+  double margin_t4_2_N = 0.0;
+  double margin_t5_5_N = 0.0;
+  double margin_min_N = 0.0;
   // no pulse, the whole run, metrics from metrics.from
   long separations = 0;
   double contact_lost_s = 0.0;
