@@ -3,5 +3,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
-scripts/build.sh -DFUZZYFORCE_BUILD_TESTS=ON
+scripts/build.sh -DFUZZYFORCE_BUILD_TESTS=ON -DFUZZYFORCE_TEST_OPT=-O1
 ctest --test-dir build --output-on-failure -j "$(nproc)"

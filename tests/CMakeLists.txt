@@ -4,9 +4,10 @@ include(GoogleTest)
 # The optimisation level of the test executables' own sources (everything compiled in tests/,
 # the <area>/extra.cmake checks included), after the build type's flags, so it wins; the library
 # (src/) keeps the build type's flags, whatever this says. Empty (the default): the build type's
-# level for the tests too. scripts/sanitize.sh passes -O1: the instrumented test sources compile
-# in about a third less CPU time than at -O2 (docs/ci.md); the library code the tests exercise
-# is instrumented at -O2 either way.
+# level for the tests too. scripts/test.sh (the Release suite) and scripts/sanitize.sh pass -O1:
+# the test sources compile in about a quarter (Release) to a third (sanitizers) less CPU time,
+# and the suite runs as fast, because its time is spent in the library, which keeps its flags
+# (docs/ci.md).
 set(FUZZYFORCE_TEST_OPT "" CACHE STRING
   "Optimisation flag for the sources under tests/ only (e.g. -O1); empty: the build type's")
 if(FUZZYFORCE_TEST_OPT)
