@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 
 #include "support/temp_dir.hpp"
+#include "support/sanitizers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,9 +44,10 @@ TEST(StudyCli, UnidirectionalWritesTheCsvAndTheMarkdownItPrints) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scenario = std::string(FF_SOURCE_DIR) + "/scenarios/huang2003-fuzzy.yaml";
-  // the quickest table, on runs of 2.5 s
-  const Result r = study("--scenario " + scenario +
-                             " --only spontaneous --set simulation.duration=2.5 --jobs 2 --out '" +
+  // the quickest table, on runs of 2.5 s (1 s under the sanitizers: tests/support/sanitizers.hpp)
+  const std::string duration = fuzzyforce::test::kUnderSanitizers ? "1.0" : "2.5";
+  const Result r = study("--scenario " + scenario + " --only spontaneous --set simulation.duration=" +
+                             duration + " --jobs 2 --out '" +
                              (dir / "out").string() + "'",
                          dir / "stderr.txt");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -21,6 +21,7 @@
 #include "geometry/allocations.hpp"
 #include "geometry/check3d.hpp"
 #include "geometry/meshes.hpp"
+#include "support/sanitizers.hpp"
 
 namespace fuzzyforce::mesh_test {
 namespace {
@@ -35,7 +36,8 @@ TEST(MeshDistance, MatchesBruteForceOverAllTriangles) {
     std::mt19937_64 rng(kSeed);
     int inside = 0;
     // the part has 76800 triangles: fewer points keep the brute force short
-    const int samples = mesh == &part ? 400 : 1500;
+    // (a quarter of them under the sanitizers: tests/support/sanitizers.hpp)
+    const int samples = (mesh == &part ? 400 : 1500) / (test::kUnderSanitizers ? 4 : 1);
     for (int i = 0; i < samples; ++i) {
       // a wide box, and points within a few mm of a random vertex (near the surface)
       Eigen::Vector3d p = in_box(rng, *mesh, 0.3);

@@ -14,6 +14,7 @@
 #include "fuzzyforce/model/urdf.hpp"
 #include "fuzzyforce/sim/integrator.hpp"
 #include "support/worst.hpp"
+#include "support/sanitizers.hpp"
 
 namespace fuzzyforce {
 namespace {
@@ -279,7 +280,9 @@ TEST(SerialChain, PassiveArmsKeepTheirEnergy) {
     };
     const double e0 = chain.kinetic_energy(q, dq) + chain.potential_energy(q);
     double drift = 0.0;
-    for (int k = 0; k < 100000; ++k) {
+    // 10 s of RK4 at 1e-4 s; 1 s under the sanitizers (tests/support/sanitizers.hpp)
+    const int steps = test::kUnderSanitizers ? 10000 : 100000;
+    for (int k = 0; k < steps; ++k) {
       accel(0.0, q, dq);
       const VectorQ qdd0 = qdd;
       ASSERT_EQ(integrate(IntegratorType::kRk4, 0.0, 1e-4, qdd0, accel, qdd, q, dq), Status::kOk);

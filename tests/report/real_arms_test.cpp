@@ -61,9 +61,9 @@ TEST(RealArms, RigidMarginIsTheClosedFormToFirstOrder) {
     double tol;
   };
   for (const Case c : {Case{"huang2003-urdf", 0.01}, Case{"panda-plane-circle", 0.12}}) {
-    // under the sanitizers the 7-joint arm only (the paper's arm through URDF runs in the other
-    // tests here): tests/support/sanitizers.hpp
-    if (test::kUnderSanitizers && std::string(c.name) == "huang2003-urdf") continue;
+    // under the sanitizers the paper's arm through URDF only (the 7-joint arm's margin search,
+    // about ten times the cost, runs in the other tests here): tests/support/sanitizers.hpp
+    if (test::kUnderSanitizers && std::string(c.name) != "huang2003-urdf") continue;
     Scenario sc = load_scenario(scenario_file(c.name), {{"contact", "{model: rigid_unilateral}"},
                                                         {"controller", "{type: impedance, inertia: "
                                                                        "1.2, damping: 15, stiffness: 60}"}});
