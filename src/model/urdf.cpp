@@ -199,12 +199,14 @@ std::string first_attribute(const std::string& block, const std::string& tag, co
   return block.substr(key + attr.size() + 2, close - key - attr.size() - 2);
 }
 
-// joints whose parent and child links close a loop, "J1 (A -> B), ..." along it, or "": urdfdom
-// refuses such a file, but its links then hold each other alive (a leak of the library's,
-// tests/fuzz_regressions/urdf/leak-*), so a loop is refused before urdfdom reads the text. Each
-// <joint> element with a <parent link> and a <child link> is an edge child -> parent; a scan that
-// misses an edge cannot make a loop of a tree
-std::string joint_loop(const std::string& xml) {
+// why the joints do not make the links a tree, or "": joints whose parent and child links close
+// a loop, "joints that close a loop: J1 (A -> B), ..." along it (a joint from a link to itself is
+// a loop of one), or a link that is the child of two joints. urdfdom refuses such a file, but its
+// links then hold each other alive (a leak of the library's, tests/fuzz_regressions/urdf/leak-*),
+// so it is refused before urdfdom reads the text. Each <joint> element with a <parent link> and a
+// <child link> is an edge child -> parent; a scan that misses an edge cannot make a tree of what
+// is none
+std::string not_a_tree(const std::string& xml) {
   const std::string text = without_comments(xml);
   std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: (parent, joint)
   for (std::size_t at = text.find("<joint"); at != std::string::npos; at = text.find("<joint", at + 6)) {
@@ -213,7 +215,12 @@ std::string joint_loop(const std::string& xml) {
     const std::string name = first_attribute(block, "joint", "name");
     const std::string parent = first_attribute(block, "parent", "link");
     const std::string child = first_attribute(block, "child", "link");
-    if (!parent.empty() && !child.empty()) parent_of.emplace(child, std::make_pair(parent, name));
+    if (parent.empty() || child.empty()) continue;
+    if (parent == child) return "joints that close a loop: " + name + " (" + parent + " -> " + child + ")";
+    const auto [it, fresh] = parent_of.emplace(child, std::make_pair(parent, name));
+    if (!fresh) {
+      return "link " + child + " the child of two joints, " + it->second.second + " and " + name;
+    }
   }
   for (const auto& [start, edge] : parent_of) {
     std::string link = start, path;
@@ -222,7 +229,7 @@ std::string joint_loop(const std::string& xml) {
       if (up == parent_of.end()) break;
       path += (path.empty() ? "" : ", ") + up->second.second + " (" + up->second.first + " -> " + link + ")";
       link = up->second.first;
-      if (link == start) return path;
+      if (link == start) return "joints that close a loop: " + path;
     }
   }
   return {};
@@ -344,8 +351,8 @@ ChainDescription parse_urdf_chain(const std::string& xml, const std::string& sou
     fail(source, "", "a URDF robot description (run `" + xacro_command(source) + "` first)",
          "unexpanded xacro (" + sign + ")");
   }
-  if (const std::string loop = joint_loop(xml); !loop.empty()) {
-    fail(source, "", "a URDF robot description (its links a tree)", "joints that close a loop: " + loop);
+  if (const std::string why = not_a_tree(xml); !why.empty()) {
+    fail(source, "", "a URDF robot description (its links a tree)", why);
   }
   // urdfdom reports through console_bridge; its reason becomes part of the one error line
   std::string reason;

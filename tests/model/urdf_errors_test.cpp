@@ -136,6 +136,15 @@ TEST(UrdfErrors, ALoopOfJointsIsRefusedNamingIt) {
   // a loop in a comment is none
   c.extra = "  <!-- " + c.extra + " -->\n";
   EXPECT_NO_THROW(parse_urdf_chain(c.text(), "arm.urdf", options()));
+  // a joint from a link to itself (the fuzzer's second find), and a link with two parent joints
+  c.extra = R"(  <joint name="self" type="fixed"><parent link="l2"/><child link="l2"/></joint>)" "\n";
+  EXPECT_EQ(refusal(c.text()),
+            "arm.urdf: expected a URDF robot description (its links a tree), found joints that "
+            "close a loop: self (l2 -> l2)");
+  c.extra = R"(  <link name="side"/><joint name="again" type="fixed"><parent link="side"/><child link="l2"/></joint>)" "\n";
+  EXPECT_EQ(refusal(c.text()),
+            "arm.urdf: expected a URDF robot description (its links a tree), found link l2 the "
+            "child of two joints, j2 and again");
 }
 
 // ---- xacro ---------------------------------------------------------------------------------------
